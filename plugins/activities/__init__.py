@@ -1,0 +1,1 @@
+"""Activity plugins: one package per activity."""

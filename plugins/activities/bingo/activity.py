@@ -1,0 +1,78 @@
+"""Bingo as an activity plugin: schema, world-state features, options and defaults (Sect. 4)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from importlib import resources
+
+import numpy as np
+
+from tangy_bt.activity import Activity, Option
+from tangy_bt.behavior import BehaviorSpec
+from tangy_bt.demonstrations import Demonstrations, read_csv
+from tangy_bt.events import EventLog
+from tangy_bt.sim.room import SimRoom
+from tangy_bt.world import Feature, Schema, WorldState
+from tangy_plugins.activities.bingo.behaviors import DEFAULT_BEHAVIORS
+from tangy_plugins.activities.bingo.card import CARD_STATES
+from tangy_plugins.activities.bingo.game import BingoGame
+from tangy_plugins.activities.bingo.patterns import PATTERNS
+
+BEHAVIORS = tuple(b.name for b in DEFAULT_BEHAVIORS)
+
+SCHEMA = Schema(
+    activity="bingo",
+    version=1,
+    features=(
+        Feature("robot_behavior", ("none", *BEHAVIORS), "the behavior the robot is executing or last executed"),
+        Feature("robot_location", ("front", "at_user"), "at the front of the room, or at the seat of the player it is helping"),
+        Feature("help", ("requested", "not_requested"), "whether a player (at the front: any player) is asking for help"),
+        Feature("card", CARD_STATES, "the card of the player the robot is at, as seen; occluded when not visible"),
+    ),
+    behaviors=BEHAVIORS,
+)
+
+
+class BingoActivity(Activity):
+    name = "bingo"
+    title = "Bingo"
+    schema = SCHEMA
+    options = (
+        Option("pattern", tuple(PATTERNS), "line", "the winning pattern: " + "; ".join(
+            f"{p.name} = {p.description}" for p in PATTERNS.values())),
+    )
+
+    def behaviors(self) -> Sequence[BehaviorSpec]:
+        return DEFAULT_BEHAVIORS
+
+    def features(self, world: WorldState) -> dict[str, str]:
+        """At a seat the robot sees that player's help light and card; from the front it sees
+        every help light and no card (Table 3's columns)."""
+        behavior = world.robot.behavior or "none"
+        if world.robot.user is not None:
+            user = world.user(world.robot.user)
+            return {
+                "robot_behavior": behavior,
+                "robot_location": "at_user",
+                "help": "requested" if user.help_requested else "not_requested",
+                "card": user.activity_state or "occluded",
+            }
+        return {
+            "robot_behavior": behavior,
+            "robot_location": "front",
+            "help": "requested" if world.help_queue else "not_requested",
+            "card": "occluded",
+        }
+
+    def default_demonstrations(self) -> Demonstrations:
+        """The five caregivers' pooled demonstrations, Table 3 (see data/README.md)."""
+        data = resources.files("tangy_plugins.activities.bingo") / "data" / "table3.csv"
+        with resources.as_file(data) as path:
+            return read_csv(path, SCHEMA)
+
+    def new_game(self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
+                 options: Mapping[str, str]) -> BingoGame:
+        chosen = self.resolve_options(options)
+        return BingoGame(room=room, players=self.check_players(players), rng=rng, events=events,
+                         pattern=PATTERNS[chosen["pattern"]],
+                         behaviors={b.name: b for b in self.behaviors()})

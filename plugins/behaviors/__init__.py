@@ -1,0 +1,1 @@
+"""Behavior executor plugins: speech, gesture, tablet and navigation drivers."""

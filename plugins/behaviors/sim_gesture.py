@@ -1,0 +1,22 @@
+"""Simulated arms: a gesture lasts as long as its key poses take within the joint speed limit."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tangy_bt.behavior import Command
+from tangy_bt.hookspecs import hookimpl
+from tangy_bt.sim.timed import TimedExecutor
+
+
+class SimGesture(TimedExecutor):
+    def duration(self, command: Command) -> float:
+        if command.gesture is None:
+            return 0.0
+        poses = command.gesture.poses()
+        return sum(self.robot.limits.joint_move_time(a, b) for a, b in zip(poses, poses[1:]))
+
+
+@hookimpl
+def tangy_register_executors(register: Any) -> None:
+    register(modality="gesture", name="sim", factory=SimGesture)

@@ -1,0 +1,1 @@
+"""Sensor driver plugins: each fills one percept the activities read."""

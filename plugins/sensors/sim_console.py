@@ -1,0 +1,22 @@
+"""Simulated facilitator console: the emergency stop and pause switches of the room."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tangy_bt.hookspecs import hookimpl
+from tangy_bt.sim.room import Console
+
+
+class SimConsole:
+    def __init__(self, robot: Any) -> None:
+        self.room = robot.env
+
+    def read(self) -> Console:
+        console = self.room.console
+        return Console(estop=console.estop, paused=console.paused)
+
+
+@hookimpl
+def tangy_register_sensors(register: Any) -> None:
+    register(percept="console", name="sim", factory=SimConsole)

@@ -1,0 +1,100 @@
+"""What happened in a session, for people (a transcript) and for analysis (JSON Lines).
+
+Every executed behavior and every game event goes through one :class:`EventLog`; sinks decide
+the form. A JSON Lines file gets one object per line and is flushed per event, so a session cut
+short still leaves everything up to that moment on disk.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from pathlib import Path
+from typing import IO, Any
+
+Event = dict[str, Any]
+Sink = Callable[[Event], None]
+
+
+class EventLog:
+    """Fans events out to sinks and keeps them for the caller to inspect."""
+
+    def __init__(self, sinks: list[Sink] | None = None) -> None:
+        self.sinks: list[Sink] = list(sinks or [])
+        self.events: list[Event] = []
+
+    def emit(self, t: float, type: str, **fields: Any) -> Event:
+        event: Event = {"t": round(t, 3), "type": type, **fields}
+        self.events.append(event)
+        for sink in self.sinks:
+            sink(event)
+        return event
+
+    def of_type(self, type: str) -> list[Event]:
+        return [e for e in self.events if e["type"] == type]
+
+
+class JsonLinesSink:
+    """Writes each event as one JSON object per line."""
+
+    def __init__(self, path: Path) -> None:
+        self._file: IO[str] = open(path, "w", encoding="utf-8")
+
+    def __call__(self, event: Event) -> None:
+        self._file.write(json.dumps(event, sort_keys=False) + "\n")
+        self._file.flush()
+
+    def close(self) -> None:
+        self._file.close()
+
+
+def _clock(t: float) -> str:
+    seconds = int(t)
+    return f"{seconds // 3600:02d}:{seconds % 3600 // 60:02d}:{seconds % 60:02d}"
+
+
+class TranscriptSink:
+    """A readable live transcript: what the robot says and does, to whom, and what it sees."""
+
+    def __init__(self, stream: IO[str], robot_name: str = "Tangy") -> None:
+        self.stream = stream
+        self.robot = robot_name
+
+    def __call__(self, event: Event) -> None:
+        line = self.format(event)
+        if line:
+            print(f"[{_clock(event['t'])}] {line}", file=self.stream, flush=True)
+
+    def format(self, event: Event) -> str | None:
+        kind = event["type"]
+        if kind == "behavior":
+            return self._behavior(event)
+        if kind == "help":
+            return f"{event['name']} (seat {event['seat']}) pressed the help button"
+        if kind == "card":
+            extra = ""
+            if event.get("wrong"):
+                extra = f" - not called: {', '.join(event['wrong'])}"
+            elif event.get("missing"):
+                extra = f" - not marked: {', '.join(event['missing'])}"
+            return f"{self.robot} sees {event['name']}'s card: {event['state'].replace('_', ' ')}{extra}"
+        if kind == "win":
+            return f"*** {event['name']} wins with {event['pattern']} ***"
+        if kind == "interrupted":
+            return f"{self.robot} stops {event['name']} ({event['reason']})"
+        if kind == "end":
+            return f"Game over: {event['message']}"
+        return None
+
+    def _behavior(self, event: Event) -> str:
+        to = event.get("to") or "everyone"
+        parts = []
+        if event.get("speech"):
+            parts.append(f'{self.robot} to {to}: "{event["speech"]}"')
+        if event.get("destination"):
+            parts.append(f"{self.robot} goes to {event['destination']}")
+        if event.get("gesture"):
+            parts.append(f"({event['gesture']})")
+        if event.get("tablet"):
+            parts.append(f"[tablet: {event['tablet']}]")
+        return " ".join(parts) or f"{self.robot}: {event['name']}"

@@ -1,0 +1,83 @@
+"""A leaf that carries out one robot behavior and stays RUNNING until the robot is done."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import py_trees
+from py_trees.common import Access, Status
+
+from tangy_bt.activity import NotApplicable
+from tangy_bt.behavior import Command
+from tangy_bt.nodes import DECISION, STATE, WORLD
+from tangy_bt.nodes.setup_args import require
+
+
+class ExecuteBehavior(py_trees.behaviour.Behaviour):
+    """Binds the behavior to the world on start, runs it on every executor, cancels on INVALID.
+
+    A behavior whose preconditions do not hold fails at once without moving the robot, and
+    ``not_applicable`` says why; a selector above it then tries another behavior.
+    """
+
+    def __init__(self, behavior: str) -> None:
+        super().__init__(name=behavior)
+        self.blackboard = self.attach_blackboard_client(f"Execute {behavior}")
+        self.blackboard.register_key(key=WORLD, access=Access.READ)
+        self.blackboard.register_key(key=STATE, access=Access.READ)
+        self.blackboard.register_key(key=DECISION, access=Access.READ)
+        self.robot: Any = None
+        self.game: Any = None
+        self.events: Any = None
+        self.command: Command | None = None
+        self.not_applicable: str | None = None
+
+    def setup(self, **kwargs: Any) -> None:
+        self.robot = require(kwargs, "robot", self.name)
+        self.game = require(kwargs, "game", self.name)
+        self.events = require(kwargs, "events", self.name)
+
+    def initialise(self) -> None:
+        self.not_applicable = None
+        try:
+            command = self.game.bind(self.name, self.blackboard.get(WORLD))
+        except NotApplicable as reason:
+            self.not_applicable = str(reason)
+            self.feedback_message = f"not applicable: {reason}"
+            return
+        decision = self.blackboard.get(DECISION) if self.blackboard.exists(DECISION) else None
+        if not decision or decision.get("behavior") != self.name:
+            decision = {"state": self.blackboard.get(STATE), "probabilities": None}
+        self.events.emit(
+            self.robot.clock.now(), "behavior", name=self.name,
+            state=decision["state"], probabilities=decision["probabilities"],
+            redrawn_after=decision.get("excluded", []),
+            speech=command.speech, to=command.user_name, gesture=command.gesture.name if command.gesture else None,
+            tablet=command.tablet,
+            destination=_destination(command),
+        )
+        self.command = command
+        self.robot.start(command)
+        self.game.started(command)
+
+    def update(self) -> Status:
+        if self.command is None:
+            return Status.FAILURE
+        if self.robot.busy():
+            return Status.RUNNING
+        command, self.command = self.command, None
+        self.game.completed(command)
+        return Status.SUCCESS
+
+    def terminate(self, new_status: Status) -> None:
+        if new_status == Status.INVALID and self.command is not None:
+            command, self.command = self.command, None
+            self.robot.cancel()
+            self.game.interrupted(command)
+            self.events.emit(self.robot.clock.now(), "interrupted", name=self.name, reason="preempted")
+
+
+def _destination(command: Command) -> str | None:
+    if command.target is None:
+        return None
+    return command.user_name or "the front of the room"

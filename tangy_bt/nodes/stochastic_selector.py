@@ -1,0 +1,127 @@
+"""A selector whose next child is drawn from a learned distribution, not tried in order.
+
+It is written like ``py_trees.composites.Selector.tick``: on a fresh start it clears stale
+children and picks a ``current_child``, yields from the child's tick, mirrors RUNNING, and
+otherwise stops with the child's status. The pick is a sample from the policy's distribution
+over the children for the state on the blackboard. A child that fails is excluded and another
+is drawn in the same tick, as a selector moves on to its next option; when none with
+non-zero probability is left, the selector fails.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import py_trees
+from py_trees.common import Access, Status
+
+from tangy_bt.errors import PolicyError
+from tangy_bt.nodes import DECISION, STATE
+
+Distribution = Mapping[str, float]
+DistributionFn = Callable[[Mapping[str, str]], Distribution]
+
+
+class StochasticSelector(py_trees.composites.Composite):
+    """Samples a child with the probability ``policy(state)`` gives its name.
+
+    Args:
+        name: the composite's name
+        policy: maps the blackboard state to a probability per child name
+        rng: the seeded generator draws come from (so a seed reproduces a game)
+        children: the behaviors to choose among
+    """
+
+    def __init__(
+        self,
+        name: str,
+        *,
+        policy: DistributionFn,
+        rng: np.random.Generator,
+        children: Sequence[py_trees.behaviour.Behaviour] | None = None,
+        state_key: str = STATE,
+    ) -> None:
+        super().__init__(name, children)
+        self.policy = policy
+        self.rng = rng
+        self.state_key = state_key
+        self.blackboard = self.attach_blackboard_client(name)
+        self.blackboard.register_key(key=state_key, access=Access.READ)
+        self.blackboard.register_key(key=DECISION, access=Access.WRITE)
+        self._excluded: set[str] = set()
+
+    def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        if self.status != Status.RUNNING:
+            for child in self.children:
+                if child.status != Status.INVALID:
+                    child.stop(Status.INVALID)
+            self.current_child = None
+            self._excluded = set()
+            self.initialise()
+        if not self.children:
+            self.stop(Status.FAILURE)
+            yield self
+            return
+        while True:
+            if self.current_child is None:
+                self.current_child = self._draw()
+                if self.current_child is None:
+                    self.stop(Status.FAILURE)
+                    yield self
+                    return
+            child = self.current_child
+            yield from child.tick()
+            if child.status == Status.RUNNING:
+                self.status = Status.RUNNING
+                yield self
+                return
+            if child.status == Status.SUCCESS:
+                self.stop(Status.SUCCESS)
+                yield self
+                return
+            self._excluded.add(child.name)
+            self.current_child = None
+
+    def _checked(self, distribution: Distribution) -> dict[str, float]:
+        names = [child.name for child in self.children]
+        unknown = [b for b in distribution if b not in names]
+        if unknown:
+            raise PolicyError(
+                f"the policy names behavior(s) {', '.join(map(repr, unknown))} that selector "
+                f"'{self.name}' has no child for; its children are: {', '.join(names)}"
+            )
+        checked = {}
+        for behavior, p in distribution.items():
+            p = float(p)
+            if not math.isfinite(p) or p < 0:
+                raise PolicyError(f"the policy gave behavior {behavior!r} the probability {p}")
+            checked[behavior] = p
+        return checked
+
+    def _draw(self) -> py_trees.behaviour.Behaviour | None:
+        state = self.blackboard.get(self.state_key)
+        distribution = self._checked(self.policy(state))
+        options = [c for c in self.children if c.name not in self._excluded and distribution.get(c.name, 0.0) > 0]
+        if not options:
+            return None
+        weights = np.array([distribution[c.name] for c in options])
+        cumulative = np.cumsum(weights / weights.sum())
+        index = min(int(np.searchsorted(cumulative, self.rng.random(), side="right")), len(options) - 1)
+        chosen = options[index]
+        self.blackboard.set(DECISION, {
+            "behavior": chosen.name, "state": dict(state), "probabilities": dict(distribution),
+            "excluded": sorted(self._excluded),
+        })
+        return chosen
+
+    def stop(self, new_status: Status = Status.INVALID) -> None:
+        if new_status == Status.INVALID:
+            self._excluded = set()
+        super().stop(new_status)
+
+    @property
+    def last_decision(self) -> Any:
+        return self.blackboard.get(DECISION)

@@ -1,0 +1,83 @@
+"""The activity policy π_a(W) = Ω_B: a random forest (Gini) over one-hot world-state features.
+
+Caregivers are not deterministic: in one Bingo state they called a number 82 % of the time,
+encouraged 15 % and joked 3 %. The forest's ``predict_proba`` is therefore used as a
+distribution to sample from, never as an argmax (Sect. 3.1.2, 6.2).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+from sklearn.ensemble import RandomForestClassifier
+
+from tangy_bt.demonstrations import Demonstrations
+from tangy_bt.errors import PolicyError
+from tangy_bt.world import Schema
+
+DEFAULT_TREES = 100
+
+
+class ActivityPolicy:
+    """A forest trained on demonstrations, answering with a probability per schema behavior."""
+
+    def __init__(self, schema: Schema, *, n_estimators: int = DEFAULT_TREES, random_state: int = 0) -> None:
+        self.schema = schema
+        self.n_estimators = n_estimators
+        self.random_state = random_state
+        self._memo: dict[tuple[str, ...], dict[str, float]] = {}
+
+    def _check_fitted(self) -> None:
+        if not hasattr(self, "forest_"):
+            raise PolicyError("the policy has not been trained yet")
+
+    def fit(self, demonstrations: Demonstrations) -> ActivityPolicy:
+        if demonstrations.schema != self.schema:
+            raise PolicyError("demonstrations were recorded under another schema")
+        pairs = list(demonstrations.expanded())
+        if not pairs:
+            raise PolicyError("cannot learn from zero demonstrations")
+        X = self.schema.encode([s for s, _ in pairs])
+        y = np.array([b for _, b in pairs])
+        self.forest_ = RandomForestClassifier(
+            n_estimators=self.n_estimators, criterion="gini", random_state=self.random_state
+        ).fit(X, y)
+        self.demonstrations_ = demonstrations
+        self._memo = {}
+        return self
+
+    def distribution(self, state: Mapping[str, str]) -> dict[str, float]:
+        """Ω_B for one state: every schema behavior with its probability (most are 0).
+
+        A forest's answer depends only on the state, and states are few and categorical, so
+        answers are memoised: a tick then costs a dictionary look-up, not a forest vote.
+        """
+        self._check_fitted()
+        key = self.schema.key(state)
+        cached = self._memo.get(key)
+        if cached is None:
+            cached = self.distributions([state])[0]
+            self._memo[key] = cached
+        return dict(cached)
+
+    def distributions(self, states: list[Mapping[str, str]]) -> list[dict[str, float]]:
+        """Ω_B for many states in one forest call (no memo): what ``distribution`` is built on."""
+        self._check_fitted()
+        proba = self.forest_.predict_proba(self.schema.encode(states))
+        classes = [str(c) for c in self.forest_.classes_]
+        out = []
+        for row in proba:
+            dist = {b: 0.0 for b in self.schema.behaviors}
+            dist.update({c: float(p) for c, p in zip(classes, row)})
+            out.append(dist)
+        return out
+
+    def support(self, state: Mapping[str, str]) -> int:
+        """How many demonstrations were recorded in exactly this state."""
+        self._check_fitted()
+        return sum(self.demonstrations_.by_state().get(self.schema.key(state), {}).values())
+
+
+def train(demonstrations: Demonstrations, *, seed: int = 0, n_estimators: int = DEFAULT_TREES) -> ActivityPolicy:
+    return ActivityPolicy(demonstrations.schema, n_estimators=n_estimators, random_state=seed).fit(demonstrations)

@@ -1,0 +1,61 @@
+"""The robot's safety limits, enforced here and only here (paper Sect. 5.4.1).
+
+Around residents Tangy's arm joints move at no more than 15 deg/s and its base at no more
+than 0.5 m/s. Every driver that moves the robot asks this module for its next step, so a limit
+changes in one place and a test can watch every control step go through it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from tangy_bt.world import Position
+
+#: Control rate of the simulated drivers (Hz).
+CONTROL_RATE_HZ = 10.0
+
+
+class SafetyViolation(RuntimeError):
+    """A motion step that would exceed a limit; raised rather than executed."""
+
+
+@dataclass(frozen=True)
+class SafetyLimits:
+    """Limits for one session. ``speed_factor`` > 1 is allowed only while teaching."""
+
+    base_speed: float = 0.5  # m/s
+    joint_speed: float = 15.0  # deg/s
+    speed_factor: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.base_speed <= 0 or self.joint_speed <= 0 or self.speed_factor <= 0:
+            raise ValueError("safety limits must be positive")
+
+    @property
+    def max_base_speed(self) -> float:
+        return self.base_speed * self.speed_factor
+
+    @property
+    def max_joint_speed(self) -> float:
+        return self.joint_speed * self.speed_factor
+
+    def base_step(self, position: Position, target: Position, dt: float) -> Position:
+        """The next base position towards ``target`` within one control step of ``dt`` s."""
+        dx, dy = target[0] - position[0], target[1] - position[1]
+        distance = math.hypot(dx, dy)
+        reach = self.max_base_speed * dt
+        if distance <= reach:
+            return target
+        scale = reach / distance
+        return (position[0] + dx * scale, position[1] + dy * scale)
+
+    def check_base_step(self, before: Position, after: Position, dt: float) -> None:
+        speed = math.hypot(after[0] - before[0], after[1] - before[1]) / dt
+        if speed > self.max_base_speed + 1e-9:
+            raise SafetyViolation(f"base speed {speed:.3f} m/s exceeds {self.max_base_speed} m/s")
+
+    def joint_move_time(self, start: tuple[float, ...], end: tuple[float, ...]) -> float:
+        """Shortest time (s) to move every joint from start to end without exceeding the limit."""
+        largest = max((abs(b - a) for a, b in zip(start, end)), default=0.0)
+        return largest / self.max_joint_speed

@@ -1,0 +1,1 @@
+"""The simulated activity room that stands in for hardware: seats, help buttons, the robot's base."""

@@ -1,0 +1,167 @@
+"""The world model W = {R, U, A} (paper Sect. 3.1.2) and the schema that turns it into features.
+
+The learner never sees W itself: each activity declares a :class:`Schema` of named categorical
+features and a function from W to one value per feature. Keeping the schema explicit is what lets
+demonstrations, policies and coverage reports be checked against each other and rejected with a
+message that names the offending feature and the values it allows.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tangy_bt.errors import SchemaError
+
+Position = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class Feature:
+    """One categorical world-state feature and the values it may take."""
+
+    name: str
+    values: tuple[str, ...]
+    description: str = ""
+
+    def check(self, value: object) -> str:
+        if value not in self.values:
+            raise SchemaError(
+                f"feature '{self.name}' has no value {value!r}; allowed: {', '.join(self.values)}"
+            )
+        return str(value)
+
+
+@dataclass(frozen=True)
+class Schema:
+    """An activity's world-state features and behavior names, versioned with the activity."""
+
+    activity: str
+    version: int
+    features: tuple[Feature, ...]
+    behaviors: tuple[str, ...]
+
+    def __post_init__(self) -> None:
+        names = [f.name for f in self.features]
+        if len(set(names)) != len(names):
+            raise ValueError(f"schema for {self.activity} repeats a feature name: {names}")
+
+    @property
+    def feature_names(self) -> tuple[str, ...]:
+        return tuple(f.name for f in self.features)
+
+    def feature(self, name: str) -> Feature:
+        for feature in self.features:
+            if feature.name == name:
+                return feature
+        raise SchemaError(
+            f"unknown feature '{name}' for {self.activity}; features are: "
+            f"{', '.join(self.feature_names)}"
+        )
+
+    def check_behavior(self, behavior: object) -> str:
+        if behavior not in self.behaviors:
+            raise SchemaError(
+                f"unknown behavior {behavior!r} for {self.activity}; behaviors are: "
+                f"{', '.join(self.behaviors)}"
+            )
+        return str(behavior)
+
+    def validate(self, state: Mapping[str, object]) -> dict[str, str]:
+        """Return the state in schema order, or raise naming the first feature that is wrong."""
+        for name in state:
+            self.feature(name)
+        missing = [name for name in self.feature_names if name not in state]
+        if missing:
+            raise SchemaError(f"world state for {self.activity} lacks feature(s): {', '.join(missing)}")
+        return {f.name: f.check(state[f.name]) for f in self.features}
+
+    def key(self, state: Mapping[str, object]) -> tuple[str, ...]:
+        """A hashable form of a valid state, in schema order."""
+        valid = self.validate(state)
+        return tuple(valid[name] for name in self.feature_names)
+
+    @property
+    def onehot_names(self) -> tuple[str, ...]:
+        return tuple(f"{f.name}={v}" for f in self.features for v in f.values)
+
+    def encode(self, states: Sequence[Mapping[str, object]]) -> np.ndarray:
+        """One-hot encode states: categorical values carry no order, so none is implied."""
+        widths = [len(f.values) for f in self.features]
+        out = np.zeros((len(states), sum(widths)), dtype=np.float64)
+        offsets = np.cumsum([0, *widths[:-1]])
+        for row, state in enumerate(states):
+            valid = self.validate(state)
+            for feature, offset in zip(self.features, offsets):
+                out[row, offset + feature.values.index(valid[feature.name])] = 1.0
+        return out
+
+    def all_states(self) -> Iterator[dict[str, str]]:
+        """Every combination of feature values (reachable or not)."""
+        for values in itertools.product(*(f.values for f in self.features)):
+            yield dict(zip(self.feature_names, values))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "activity": self.activity,
+            "version": self.version,
+            "features": [
+                {"name": f.name, "values": list(f.values), "description": f.description}
+                for f in self.features
+            ],
+            "behaviors": list(self.behaviors),
+        }
+
+
+@dataclass(frozen=True)
+class RobotState:
+    """R = {b, l_r}: the behavior the robot is executing (or last executed) and where it is.
+
+    ``user`` is the participant the robot stands at, or None when it is not at anyone's seat.
+    """
+
+    behavior: str | None
+    position: Position
+    user: str | None = None
+
+
+@dataclass(frozen=True)
+class UserState:
+    """u = {ID, s_ua, s_h, l_u}, plus activity details a behavior may need (e.g. which numbers)."""
+
+    id: str
+    name: str
+    activity_state: str | None
+    help_since: float | None
+    position: Position
+    details: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def help_requested(self) -> bool:
+        return self.help_since is not None
+
+
+@dataclass(frozen=True)
+class WorldState:
+    """W = {R, U, A}, as the robot perceives it at one tick."""
+
+    t: float
+    robot: RobotState
+    users: tuple[UserState, ...]
+    activity: Mapping[str, Any] = field(default_factory=dict)
+
+    def user(self, user_id: str) -> UserState:
+        for user in self.users:
+            if user.id == user_id:
+                return user
+        raise KeyError(user_id)
+
+    @property
+    def help_queue(self) -> tuple[str, ...]:
+        """Users requesting help, the longest-waiting first."""
+        waiting = [u for u in self.users if u.help_since is not None]
+        return tuple(u.id for u in sorted(waiting, key=lambda u: (u.help_since, u.id)))

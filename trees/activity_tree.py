@@ -1,0 +1,69 @@
+"""The activity tree: sense → build W → act, where acting is preempted by higher priorities.
+
+::
+
+    Tangy: <activity>                    Sequence
+    ├── Sense                            Sequence: one node per percept
+    ├── Build world state
+    └── Act                              Selector (priority order)
+        ├── Emergency stop               e-stop pressed → hold still (preempts any behavior)
+        ├── Game over?                   the activity ended → the tree succeeds
+        ├── Paused                       facilitator paused → hold still
+        └── Keep facilitating            a finished behavior means "decide again"
+            └── <decide>                 StochasticSelector (facilitating) or a teacher's choice
+                ├── greet ...            one ExecuteBehavior leaf per schema behavior
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import numpy as np
+import py_trees
+
+from tangy_bt.activity import Activity
+from tangy_bt.nodes.execute_behavior import ExecuteBehavior
+from tangy_bt.nodes.guards import GameFinished, console_flag
+from tangy_bt.nodes.sensing import BuildWorldState, SensorToBlackboard
+from tangy_bt.nodes.stochastic_selector import DistributionFn, StochasticSelector
+
+Decider = Callable[[Sequence[py_trees.behaviour.Behaviour]], py_trees.behaviour.Behaviour]
+
+
+def _hold(name: str, flag: str) -> py_trees.behaviour.Behaviour:
+    return py_trees.composites.Sequence(name, memory=False, children=[
+        console_flag(f"{name}?", flag), py_trees.behaviours.Running("Hold still"),
+    ])
+
+
+def behavior_leaves(activity: Activity) -> list[py_trees.behaviour.Behaviour]:
+    return [ExecuteBehavior(name) for name in activity.schema.behaviors]
+
+
+def create_root(activity: Activity, decide: Decider) -> py_trees.behaviour.Behaviour:
+    """The whole tree; ``decide(children)`` builds the node that picks among the behaviors."""
+    sense = py_trees.composites.Sequence(
+        "Sense", memory=False, children=[SensorToBlackboard(p) for p in activity.percepts]
+    )
+    keep_going = py_trees.decorators.SuccessIsRunning(
+        name="Keep facilitating", child=decide(behavior_leaves(activity))
+    )
+    act = py_trees.composites.Selector("Act", memory=False, children=[
+        _hold("Emergency stop", "estop"),
+        GameFinished(),
+        _hold("Paused", "paused"),
+        keep_going,
+    ])
+    return py_trees.composites.Sequence(
+        f"Tangy: {activity.name}", memory=False, children=[sense, BuildWorldState(activity), act]
+    )
+
+
+def create_facilitation_root(
+    activity: Activity, *, policy: DistributionFn, rng: np.random.Generator
+) -> py_trees.behaviour.Behaviour:
+    """The tree that runs a game on its own, every decision sampled from ``policy``."""
+    return create_root(
+        activity,
+        lambda children: StochasticSelector("Facilitate (learned policy)", policy=policy, rng=rng, children=children),
+    )
