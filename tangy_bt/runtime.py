@@ -90,14 +90,18 @@ class Session:
         if tip is not None and tip.status == py_trees.common.Status.RUNNING:
             self.clock.advance()
 
+    def _why_unfinished(self) -> tuple[str, str]:
+        if self.timed_out:
+            return "timeout", f"stopped after {self.settings.max_minutes:g} minutes: {self.game.outcome}"
+        if self.root.status == py_trees.common.Status.FAILURE:
+            return "stalled", f"the robot found no behavior to carry out: {self.game.outcome}"
+        return "stopped", f"stopped by the facilitator: {self.game.outcome}"  # Ctrl-C ends tick_tock
+
     def run(self) -> bool:
         """Tick until the activity ends or time runs out; True when the game succeeded."""
         period = REALTIME_TICK_MS if self.settings.realtime else 0
         self.tree.tick_tock(period_ms=period, stop_on_terminal_state=True, post_tick_handler=self._after_tick)
-        if self.timed_out:
-            self.events.emit(self.clock.now(), "end", outcome="timeout", message=(
-                f"stopped after {self.settings.max_minutes:g} minutes: {self.game.outcome}"))
-        elif self.root.status == py_trees.common.Status.FAILURE:
-            self.events.emit(self.clock.now(), "end", outcome="stalled",
-                             message=f"the robot found no behavior to carry out: {self.game.outcome}")
+        if not self.game.finished:
+            outcome, message = self._why_unfinished()
+            self.events.emit(self.clock.now(), "end", outcome=outcome, message=message)
         return self.game.succeeded

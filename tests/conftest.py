@@ -1,0 +1,32 @@
+"""Shared fixtures. The py_trees blackboard is process-global: every test starts clean."""
+
+from __future__ import annotations
+
+import py_trees
+import pytest
+
+from tangy_bt.plugins import load_plugins
+from tangy_bt.runtime import default_policy
+
+
+@pytest.fixture(autouse=True)
+def clean_blackboard():
+    py_trees.blackboard.Blackboard.clear()
+    yield
+    py_trees.blackboard.Blackboard.clear()
+
+
+@pytest.fixture(scope="session")
+def registry():
+    return load_plugins()
+
+
+@pytest.fixture(scope="session")
+def bingo(registry):
+    return registry.activity("bingo")
+
+
+@pytest.fixture(scope="session")
+def table3_policy(bingo):
+    """The default policy: trained once, shared (training takes a third of a second)."""
+    return default_policy(bingo)

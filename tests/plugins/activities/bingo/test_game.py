@@ -1,0 +1,65 @@
+"""Behavior preconditions: facts about a behavior, not choices between behaviors."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tangy_bt.activity import NotApplicable
+from tangy_bt.clock import SimClock
+from tangy_bt.events import EventLog
+from tangy_bt.sim.room import SimRoom
+from tangy_bt.world import RobotState, UserState, WorldState
+
+
+@pytest.fixture
+def game(bingo):
+    room = SimRoom(SimClock(), 3)
+    return bingo.new_game(room=room, players=3, rng=np.random.default_rng(0), events=EventLog(), options={})
+
+
+def world(game, *, at=None, card=None, details=None, help_for=()):
+    users = tuple(
+        UserState(r.id, r.name, card if r.id == at else None, 1.0 if r.id in help_for else None, r.position,
+                  (details or {}) if r.id == at else {})
+        for r in game.residents)
+    position = game.room.approach_point(at) if at else (0.0, 0.0)
+    return WorldState(0.0, RobotState("navigate_to_player", position, at), users)
+
+
+def test_celebrating_needs_a_winning_card_in_view(game):
+    with pytest.raises(NotApplicable):
+        game.bind("celebrate", world(game, at="p1", card="missing_numbers", details={"missing": ["B-1"]}))
+    command = game.bind("celebrate", world(game, at="p1", card="bingo"))
+    assert command.user == "p1" and command.speech == "Congratulations, you won Bingo!"
+
+
+def test_goodbye_waits_for_a_win(game):
+    with pytest.raises(NotApplicable, match="nobody has won"):
+        game.bind("say_goodbye", world(game))
+
+
+def test_the_missing_numbers_are_said_and_shown(game):
+    command = game.bind("ask_mark_missing", world(game, at="p2", card="missing_numbers",
+                                                  details={"missing": ["B-1", "G-50"], "wrong": []}))
+    assert command.speech.endswith("Can you place markers on the following spots? B-1, G-50")
+    assert command.tablet == "B-1, G-50"
+
+
+def test_navigating_to_a_player_goes_to_the_longest_waiting_one(game):
+    w = world(game, help_for=("p3",))
+    command = game.bind("navigate_to_player", w)
+    assert command.user == "p3" and command.target == game.room.approach_point("p3")
+    with pytest.raises(NotApplicable):
+        game.bind("navigate_to_player", world(game))
+
+
+def test_calling_draws_each_ball_once(game):
+    numbers = [game.bind("call_number", world(game)).details["value"] for _ in range(75)]
+    assert sorted(numbers) == list(range(1, 76))
+    with pytest.raises(NotApplicable, match="all 75"):
+        game.bind("call_number", world(game))
+
+
+def test_group_behaviors_address_everyone_even_at_a_seat(game):
+    assert game.bind("call_number", world(game, at="p1")).user is None

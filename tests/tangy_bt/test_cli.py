@@ -1,0 +1,100 @@
+"""The command line as a facilitator meets it: subprocesses, exit codes, one-line errors."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def tangy(*args: str, cwd=None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "tangy_bt.cli", *args], capture_output=True, text=True,
+                          timeout=300, cwd=cwd)
+
+
+@pytest.mark.parametrize("args, says", [
+    (["run", "bingo", "--players", "0"], "players must be from 1 to 12, not 0"),
+    (["run", "bingo", "--players", "lots"], "players must be a whole number"),
+    (["run", "bingo", "--pattern", "zigzag"], "unknown pattern 'zigzag'; choose one of: line, four_corners, x, blackout"),
+    (["run", "bingo", "--policy", "/nonexistent/policy.json"], "cannot read policy file /nonexistent/policy.json"),
+    (["run", "trivia"], "no activity named 'trivia'; installed activities: bingo"),
+    (["run", "bingo", "--driver", "speech=loud"], "no executor driver 'loud' for speech; available: sim"),
+])
+def test_bad_input_is_one_line_exit_2_and_no_traceback(args, says):
+    result = tangy(*args)
+    assert result.returncode == 2
+    assert result.stdout == ""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and says in lines[0]
+    assert "Traceback" not in result.stderr
+
+
+def test_an_unreadable_policy_file_is_one_line_exit_2(tmp_path):
+    garbage = tmp_path / "policy.json"
+    garbage.write_bytes(b"\x80\x04\x95 not a policy")
+    result = tangy("run", "bingo", "--policy", str(garbage))
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"tangy: error: {garbage} is not a tangy policy file (not JSON; pickles are never loaded)"
+
+
+def test_a_game_writes_its_transcript_and_json_lines_events(tmp_path):
+    events_file = tmp_path / "game.jsonl"
+    result = tangy("run", "bingo", "--seed", "5", "--players", "4", "--events", str(events_file), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert 'Tangy to everyone: "Hi! My name is Tangy.' in result.stdout
+    assert "The next number is: " in result.stdout
+    events = [json.loads(line) for line in events_file.read_text().splitlines()]
+    types = {e["type"] for e in events}
+    assert {"behavior", "call", "help", "card", "win", "end"} <= types
+    for e in events:
+        assert isinstance(e["t"], (int, float))
+        if e["type"] == "behavior":
+            assert set(e["state"]) == {"robot_behavior", "robot_location", "help", "card"}
+            assert sum(e["probabilities"].values()) == pytest.approx(1.0)
+            assert e["probabilities"][e["name"]] > 0
+        if e["type"] == "call":
+            assert e["number"][0] in "BINGO" and e["number"][1] == "-"
+        if e["type"] == "card":
+            assert e["user"] and e["state"] in {"occluded", "bingo", "incorrectly_marked", "missing_numbers", "correct"}
+    assert events[-1]["type"] == "end" and events[-1]["outcome"] == "win"
+    assert [e["t"] for e in events] == sorted(e["t"] for e in events)
+
+
+def test_schema_json_lists_features_values_and_behaviors():
+    result = tangy("schema", "bingo", "--json")
+    schema = json.loads(result.stdout)
+    features = {f["name"]: f["values"] for f in schema["features"]}
+    assert features["robot_location"] == ["front", "at_user"]
+    assert features["help"] == ["requested", "not_requested"]
+    assert features["card"] == ["occluded", "bingo", "incorrectly_marked", "missing_numbers", "correct"]
+    assert features["robot_behavior"][0] == "none"
+    assert set(schema["behaviors"]) == {
+        "greet", "tell_joke", "call_number", "encourage", "ask_remove_markers", "ask_mark_missing",
+        "celebrate", "ask_show_card", "navigate_to_player", "navigate_to_front", "say_goodbye"}
+
+
+def test_tree_prints_the_tree_and_writes_dot(tmp_path):
+    dot = tmp_path / "tree.dot"
+    result = tangy("tree", "bingo", "--dot", str(dot))
+    assert result.returncode == 0
+    assert "Facilitate (learned policy)" in result.stdout and "Emergency stop" in result.stdout
+    text = dot.read_text()
+    assert text.startswith("digraph") and "say_goodbye" in text
+
+
+def test_a_trained_policy_file_plays_the_same_game_as_the_default(tmp_path):
+    policy = tmp_path / "bingo.policy.json"
+    trained = tangy("train", "bingo", "--out", str(policy))
+    assert trained.returncode == 0, trained.stderr
+    with_file = tangy("run", "bingo", "--seed", "9", "--policy", str(policy))
+    default = tangy("run", "bingo", "--seed", "9")
+    assert with_file.returncode == default.returncode == 0
+    assert with_file.stdout == default.stdout
+
+
+def test_help_lists_the_commands():
+    result = tangy("--help")
+    for command in ("run", "plugins", "schema", "tree", "train"):
+        assert command in result.stdout
