@@ -42,7 +42,11 @@ def main() -> None:
     for seed in range(args.games):
         session = Session(bingo, policy, registry, SessionSettings(seed=seed))
         count = [0]
-        session.tree.add_post_tick_handler(lambda tree: count.__setitem__(0, count[0] + 1))
+
+        def counted(tree, count=count):
+            count[0] += 1
+
+        session.tree.add_post_tick_handler(counted)
         start = time.perf_counter()
         assert session.run(), f"seed {seed} did not finish"
         walls.append(time.perf_counter() - start)

@@ -16,7 +16,7 @@ import py_trees
 from tangy_bt import __version__, policy_file
 from tangy_bt.demonstrations import read_csv
 from tangy_bt.errors import TangyError
-from tangy_bt.events import JsonLinesSink, TranscriptSink
+from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
 from tangy_bt.plugins import PluginRegistry, load_plugins
 from tangy_bt.policy import train
 from tangy_bt.runtime import Session, SessionSettings, load_policy
@@ -64,7 +64,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--players", type=_players, default=6, help="residents at the tables (1-12, default 6)")
     run.add_argument("--seed", type=int, default=0, help="seed for residents, cards and the robot's draws")
     run.add_argument("--pattern", help="winning pattern (bingo: line, four_corners, x, blackout; default line)")
-    run.add_argument("--policy", type=Path, help="a policy file from 'tangy train' (default: learn from the built-in demonstrations)")
+    run.add_argument("--policy", type=Path,
+                     help="a policy file from 'tangy train' (default: learn from the built-in demonstrations)")
     run.add_argument("--events", type=Path, help="write every behavior and game event to this JSON Lines file")
     run.add_argument("--realtime", action="store_true", help="run on the wall clock instead of simulated time")
     run.add_argument("--max-minutes", type=float, default=180.0, help="give up after this much game time (default 180)")
@@ -95,7 +96,7 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     options = {"pattern": args.pattern} if args.pattern is not None else {}
     activity.resolve_options(options)  # a bad pattern is refused before anything is trained
     policy = load_policy(activity, args.policy)
-    sinks = [] if args.quiet else [TranscriptSink(sys.stdout)]
+    sinks: list[Sink] = [] if args.quiet else [TranscriptSink(sys.stdout)]
     jsonl = None
     if args.events is not None:
         try:
@@ -114,7 +115,8 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     end = session.events.of_type("end")
     message = end[-1]["message"] if end else session.game.outcome
     if succeeded:
-        print(f"Game over: {message}.")
+        if args.quiet:  # otherwise the transcript's last line already said it
+            print(f"Game over: {message}.")
         return 0
     print(f"tangy: the game did not end with a celebrated win: {message}", file=sys.stderr)
     return EXIT_GAME_FAILED

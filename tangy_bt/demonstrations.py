@@ -93,7 +93,9 @@ def read_csv(path: Path, schema: Schema) -> Demonstrations:
     allowed = {*needed, "count", *INFORMATIVE_COLUMNS}
     extra = [c for c in rows[0] if c not in allowed]
     if extra:
-        raise TangyError(f"{path}: unknown column(s) {', '.join(extra)}; features are {', '.join(schema.feature_names)}")
+        raise TangyError(
+            f"{path}: unknown column(s) {', '.join(extra)}; features are {', '.join(schema.feature_names)}"
+        )
     pairs = []
     for line, row in enumerate(rows, start=2):
         try:

@@ -66,7 +66,10 @@ def load(path: Path, schema: Schema) -> ActivityPolicy:
     if not isinstance(document, dict) or document.get("format") != FORMAT:
         raise PolicyError(f"{path} is not a tangy policy file")
     if document.get("format_version") != FORMAT_VERSION:
-        raise PolicyError(f"{path} has policy format version {document.get('format_version')!r}; this tangy_bt reads {FORMAT_VERSION}")
+        raise PolicyError(
+            f"{path} has policy format version {document.get('format_version')!r}; "
+            f"this tangy_bt reads {FORMAT_VERSION}"
+        )
     activity = _field(document, "activity", str, path)
     if activity != schema.activity:
         raise PolicyError(f"{path} is a policy for {activity!r}, not {schema.activity!r}")

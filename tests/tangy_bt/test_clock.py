@@ -26,3 +26,18 @@ def test_an_idle_sim_clock_still_moves_on():
     clock = SimClock(idle_step=0.5)
     clock.advance()
     assert clock.now() == 0.5
+
+
+def test_the_wall_clock_runs_what_has_come_due_and_nothing_early():
+    import time
+
+    from tangy_bt.clock import WallClock
+
+    clock, ran = WallClock(), []
+    clock.call_later(0.05, lambda: ran.append("soon"))
+    clock.call_later(60.0, lambda: ran.append("later"))
+    clock.advance()
+    assert ran == []
+    time.sleep(0.08)
+    clock.advance()
+    assert ran == ["soon"] and 0.05 <= clock.now() < 60.0

@@ -39,7 +39,7 @@ def test_after_a_call_the_policy_mixes_calling_encouraging_and_joking(table3_pol
 
 def test_every_state_gets_a_distribution_over_all_behaviors(table3_policy, bingo):
     states = list(bingo.schema.all_states())
-    for state, dist in zip(states, table3_policy.distributions(states)):
+    for dist in table3_policy.distributions(states):
         assert list(dist) == list(bingo.schema.behaviors)
         assert sum(dist.values()) == pytest.approx(1.0)
 

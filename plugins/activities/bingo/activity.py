@@ -25,8 +25,10 @@ SCHEMA = Schema(
     version=1,
     features=(
         Feature("robot_behavior", ("none", *BEHAVIORS), "the behavior the robot is executing or last executed"),
-        Feature("robot_location", ("front", "at_user"), "at the front of the room, or at the seat of the player it is helping"),
-        Feature("help", ("requested", "not_requested"), "whether a player (at the front: any player) is asking for help"),
+        Feature("robot_location", ("front", "at_user"),
+                "at the front of the room, or at the seat of the player it is helping"),
+        Feature("help", ("requested", "not_requested"),
+                "whether a player (at the front: any player) is asking for help"),
         Feature("card", CARD_STATES, "the card of the player the robot is at, as seen; occluded when not visible"),
     ),
     behaviors=BEHAVIORS,

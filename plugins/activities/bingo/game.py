@@ -85,7 +85,8 @@ class BingoGame(Game):
                 resident = self.resident(user.id)
                 self.events.emit(world.t, "help", user=user.id, name=user.name, seat=resident.seat)
             if user.activity_state is not None:
-                seen = (user.activity_state, tuple(user.details.get("wrong", ())), tuple(user.details.get("missing", ())))
+                details = user.details
+                seen = (user.activity_state, tuple(details.get("wrong", ())), tuple(details.get("missing", ())))
                 if self._cards_seen.get(user.id) != seen:
                     self.events.emit(world.t, "card", user=user.id, name=user.name, state=seen[0],
                                      wrong=list(seen[1]), missing=list(seen[2]))

@@ -20,19 +20,18 @@ class Pattern:
         return any(group <= covered for group in self.groups)
 
 
-def _lines() -> tuple[frozenset[Cell], ...]:
-    rows = [frozenset((r, c) for c in range(5)) for r in range(5)]
-    cols = [frozenset((r, c) for r in range(5)) for c in range(5)]
-    diagonals = [frozenset((i, i) for i in range(5)), frozenset((i, 4 - i) for i in range(5))]
-    return tuple(rows + cols + diagonals)
+ROWS = [frozenset((r, c) for c in range(5)) for r in range(5)]
+COLUMNS = [frozenset((r, c) for r in range(5)) for c in range(5)]
+DIAGONALS = [frozenset((i, i) for i in range(5)), frozenset((i, 4 - i) for i in range(5))]
 
 
 PATTERNS: dict[str, Pattern] = {
     p.name: p
     for p in (
-        Pattern("line", "any full row, column or diagonal", _lines()),
-        Pattern("four_corners", "the four corner squares", (frozenset({(0, 0), (0, 4), (4, 0), (4, 4)}),)),
-        Pattern("x", "both diagonals", (frozenset((i, i) for i in range(5)) | frozenset((i, 4 - i) for i in range(5)),)),
+        Pattern("line", "any full row, column or diagonal", tuple(ROWS + COLUMNS + DIAGONALS)),
+        Pattern("four_corners", "the four corner squares",
+                (frozenset({(0, 0), (0, 4), (4, 0), (4, 4)}),)),
+        Pattern("x", "both diagonals", (DIAGONALS[0] | DIAGONALS[1],)),
         Pattern("blackout", "every square on the card", (frozenset((r, c) for r in range(5) for c in range(5)),)),
     )
 }
