@@ -14,7 +14,7 @@ import numpy as np
 import py_trees
 
 from tangy_bt import __version__, policy_file
-from tangy_bt.demonstrations import read_csv
+from tangy_bt.demonstrations import read_file
 from tangy_bt.errors import TangyError
 from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
 from tangy_bt.plugins import PluginRegistry, load_plugins
@@ -167,7 +167,7 @@ def cmd_tree(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
 def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
     activity = registry.activity(args.activity)
-    demos = activity.default_demonstrations() if args.demos is None else read_csv(args.demos, activity.schema)
+    demos = activity.default_demonstrations() if args.demos is None else read_file(args.demos, activity.schema)
     policy = train(demos, seed=args.seed)
     try:
         policy_file.save(policy, args.out)

@@ -6,7 +6,6 @@ demonstrations always give the same forest for a seed however they were stored o
 
 from __future__ import annotations
 
-import csv
 import hashlib
 import json
 from collections import Counter
@@ -14,11 +13,9 @@ from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from tangy_bt.errors import SchemaError, TangyError
+from tangy_bt import demo_files
+from tangy_bt.errors import SchemaError
 from tangy_bt.world import Schema
-
-#: Columns a demonstrations file may carry besides the features, ``behavior`` and ``count``.
-INFORMATIVE_COLUMNS = ("table_row", "teacher", "session", "t")
 
 
 @dataclass(frozen=True)
@@ -76,32 +73,7 @@ class Demonstrations:
         return [{"state": s, "behavior": b, "count": n} for s, b, n in self.canonical()]
 
 
-def read_csv(path: Path, schema: Schema) -> Demonstrations:
-    """Read a CSV of pairs; a bad row is refused with its line, column and the allowed values."""
-    try:
-        handle = open(path, newline="", encoding="utf-8")
-    except OSError as exc:
-        raise TangyError(f"cannot read demonstrations {path}: {exc.strerror}") from None
-    with handle:
-        rows = list(csv.DictReader(line for line in handle if not line.startswith("#")))
-    if not rows:
-        raise TangyError(f"{path} holds no demonstrations")
-    needed = [*schema.feature_names, "behavior"]
-    missing = [c for c in needed if c not in rows[0]]
-    if missing:
-        raise TangyError(f"{path}: missing column(s) {', '.join(missing)}")
-    allowed = {*needed, "count", *INFORMATIVE_COLUMNS}
-    extra = [c for c in rows[0] if c not in allowed]
-    if extra:
-        raise TangyError(
-            f"{path}: unknown column(s) {', '.join(extra)}; features are {', '.join(schema.feature_names)}"
-        )
-    pairs = []
-    for line, row in enumerate(rows, start=2):
-        try:
-            state = {name: row[name] for name in schema.feature_names}
-            count = int(row.get("count") or 1)
-            pairs.append((schema.validate(state), schema.check_behavior(row["behavior"]), count))
-        except (SchemaError, ValueError) as exc:
-            raise TangyError(f"{path}, line {line}: {exc}") from None
-    return Demonstrations.from_pairs(schema, pairs)
+def read_file(path: Path, schema: Schema) -> Demonstrations:
+    """Demonstrations from a .csv or .jsonl file (see :mod:`tangy_bt.demo_files`)."""
+    rows = demo_files.read(path, schema)
+    return Demonstrations.from_pairs(schema, [(r.state, r.behavior, r.count) for r in rows])

@@ -9,7 +9,7 @@ import numpy as np
 
 from tangy_bt.activity import Activity, Option
 from tangy_bt.behavior import BehaviorSpec
-from tangy_bt.demonstrations import Demonstrations, read_csv
+from tangy_bt.demonstrations import Demonstrations, read_file
 from tangy_bt.events import EventLog
 from tangy_bt.sim.room import SimRoom
 from tangy_bt.world import Feature, Schema, WorldState
@@ -70,7 +70,7 @@ class BingoActivity(Activity):
         """The five caregivers' pooled demonstrations, Table 3 (see data/README.md)."""
         data = resources.files("tangy_plugins.activities.bingo") / "data" / "table3.csv"
         with resources.as_file(data) as path:
-            return read_csv(path, SCHEMA)
+            return read_file(path, SCHEMA)
 
     def new_game(self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
                  options: Mapping[str, str]) -> BingoGame:

@@ -1,0 +1,130 @@
+"""Demonstration files: CSV and JSON Lines, one (world state, behavior) pair per row.
+
+Columns are the schema's feature names (``tangy schema``), then ``behavior``, ``teacher``,
+``session`` and ``t``; an optional ``count`` repeats a row (the paper's Table 3 is a file of
+counts) and ``table_row`` is a note that is ignored. Every row is checked before anything is
+used, and a bad row is refused with its line, its column and the values the column allows.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from tangy_bt.errors import SchemaError, TangyError
+from tangy_bt.world import Schema
+
+META_COLUMNS = ("behavior", "teacher", "session", "t")
+OPTIONAL_COLUMNS = ("count", "table_row")
+
+
+@dataclass(frozen=True)
+class Row:
+    """One pair as read from a file (``count`` copies of it)."""
+
+    state: dict[str, str]
+    behavior: str
+    teacher: str
+    session: str
+    t: float
+    count: int = 1
+
+
+def columns(schema: Schema) -> list[str]:
+    return [*schema.feature_names, *META_COLUMNS]
+
+
+def _records(path: Path) -> Iterator[tuple[int, dict[str, Any]]]:
+    """(line number, record) pairs from a .csv or .jsonl file."""
+    try:
+        handle = open(path, newline="", encoding="utf-8")
+    except OSError as exc:
+        raise TangyError(f"cannot read demonstrations {path}: {exc.strerror}") from None
+    with handle:
+        if path.suffix == ".jsonl":
+            for number, line in enumerate(handle, start=1):
+                if line.strip():
+                    try:
+                        record = json.loads(line)
+                    except json.JSONDecodeError as exc:
+                        raise TangyError(f"{path}, line {number}: not JSON ({exc.msg})") from None
+                    if not isinstance(record, dict):
+                        raise TangyError(f"{path}, line {number}: expected a JSON object")
+                    yield number, record
+            return
+        numbered = ((n, line) for n, line in enumerate(handle, start=1) if not line.startswith("#"))
+        first = next(numbered, None)
+        if first is None:
+            return
+        header_line, header = first
+        names = next(csv.reader([header]))
+        for number, line in numbered:
+            if not line.strip():
+                continue
+            values = next(csv.reader([line]))
+            if len(values) != len(names):
+                raise TangyError(f"{path}, line {number}: {len(values)} values for {len(names)} columns")
+            yield number, dict(zip(names, values))
+
+
+def _row(schema: Schema, record: dict[str, Any], where: str) -> Row:
+    known = {*schema.feature_names, *META_COLUMNS, *OPTIONAL_COLUMNS}
+    for column in record:
+        if column not in known:
+            raise TangyError(f"{where}: unknown column '{column}'; columns are: {', '.join(columns(schema))}")
+    for column in (*schema.feature_names, "behavior"):
+        if record.get(column) in (None, ""):
+            raise TangyError(f"{where}, column '{column}': missing")
+    state = {}
+    for feature in schema.features:
+        try:
+            state[feature.name] = feature.check(record[feature.name])
+        except SchemaError as exc:
+            raise TangyError(f"{where}, column '{feature.name}': {exc}") from None
+    try:
+        behavior = schema.check_behavior(record["behavior"])
+    except SchemaError as exc:
+        raise TangyError(f"{where}, column 'behavior': {exc}") from None
+    try:
+        t = float(record.get("t") or 0.0)
+        count = int(record.get("count") or 1)
+    except (TypeError, ValueError):
+        raise TangyError(f"{where}: 't' must be a number of seconds and 'count' a whole number") from None
+    if count < 1:
+        raise TangyError(f"{where}, column 'count': must be at least 1")
+    return Row(state, behavior, str(record.get("teacher") or "unknown"), str(record.get("session") or ""), t, count)
+
+
+def read(path: Path, schema: Schema) -> list[Row]:
+    """Every row of a .csv or .jsonl file, all checked, or an error naming the first bad one."""
+    path = Path(path)
+    if path.suffix not in (".csv", ".jsonl"):
+        raise TangyError(f"{path}: demonstrations are read from .csv or .jsonl files")
+    rows = [_row(schema, record, f"{path}, line {number}") for number, record in _records(path)]
+    if not rows:
+        raise TangyError(f"{path} holds no demonstrations")
+    return rows
+
+
+def write(path: Path, schema: Schema, rows: Iterable[Row]) -> int:
+    """Write rows as .csv or .jsonl (one line per pair); returns how many pairs were written."""
+    path = Path(path)
+    names = columns(schema)
+    written = 0
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle) if path.suffix == ".csv" else None
+        if writer is not None:
+            writer.writerow(names)
+        for row in rows:
+            values = [*(row.state[f] for f in schema.feature_names), row.behavior, row.teacher, row.session, row.t]
+            for _ in range(row.count):
+                if writer is not None:
+                    writer.writerow(values)
+                else:
+                    handle.write(json.dumps(dict(zip(names, values))) + "\n")
+                written += 1
+    return written
