@@ -127,6 +127,10 @@ class Activity(abc.ABC):
         """Encode W as the schema's feature values: what the policy decides on."""
 
     @abc.abstractmethod
+    def safe_behavior(self, state: Mapping[str, str]) -> str:
+        """What to do in a state the teachers did not demonstrate enough (see tangy_bt.unsure)."""
+
+    @abc.abstractmethod
     def default_demonstrations(self) -> Demonstrations:
         """The demonstrations a fresh install learns from."""
 

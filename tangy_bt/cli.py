@@ -13,13 +13,14 @@ from typing import NoReturn
 import numpy as np
 import py_trees
 
-from tangy_bt import __version__, policy_file
-from tangy_bt.demonstrations import read_file
+from tangy_bt import __version__, inspect_policy, policy_file
 from tangy_bt.errors import TangyError
 from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
 from tangy_bt.plugins import PluginRegistry, load_plugins
-from tangy_bt.policy import train
+from tangy_bt.policy import ActivityPolicy
+from tangy_bt.store import load_demonstrations
 from tangy_bt.runtime import Session, SessionSettings, load_policy
+from tangy_bt.unsure import DEFAULT_MIN_SUPPORT
 from tangy_trees.activity_tree import create_facilitation_root
 
 EXIT_USAGE = 2
@@ -71,6 +72,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--max-minutes", type=float, default=180.0, help="give up after this much game time (default 180)")
     run.add_argument("--driver", type=_driver, action="append", default=[], metavar="SLOT=NAME",
                      help="use a named driver for a modality or percept (see 'tangy plugins')")
+    run.add_argument("--min-support", type=int, default=DEFAULT_MIN_SUPPORT, metavar="N",
+                     help="in a state demonstrated fewer than N times, take the safe behavior instead of "
+                          f"the forest's guess (default {DEFAULT_MIN_SUPPORT}; 0 trusts the forest everywhere)")
     run.add_argument("--quiet", action="store_true", help="print only the outcome, not the transcript")
 
     sub.add_parser("plugins", help="list loaded activities, behavior executors and sensors, and where they came from")
@@ -83,9 +87,24 @@ def build_parser() -> argparse.ArgumentParser:
     tree.add_argument("activity")
     tree.add_argument("--dot", type=Path, metavar="FILE", help="also write the tree as Graphviz DOT to FILE")
 
+    policy_cmd = sub.add_parser("policy", help="show what a policy file learned, or ask it about one state")
+    policy_sub = policy_cmd.add_subparsers(dest="policy_command", required=True, parser_class=OneLineParser,
+                                           metavar="ACTION")
+    show = policy_sub.add_parser("show", help="every demonstrated state with its support and distribution")
+    show.add_argument("policy", type=Path)
+    show.add_argument("--tree", type=int, metavar="K", help="draw decision tree K of the forest instead")
+    show.add_argument("--dot", type=Path, metavar="FILE", help="with --tree: also write that tree as DOT")
+    query = policy_sub.add_parser("query", help="the distribution and support for one state")
+    query.add_argument("policy", type=Path)
+    query.add_argument("--state", nargs="+", required=True, metavar="FEATURE=VALUE")
+    query.add_argument("--json", action="store_true", help="as JSON")
+
     train_cmd = sub.add_parser("train", help="learn a policy file from demonstrations")
     train_cmd.add_argument("activity")
-    train_cmd.add_argument("--demos", type=Path, help="a CSV of demonstrations (default: the built-in ones)")
+    train_cmd.add_argument("--demos", type=Path,
+                           help="a store (.db) or a .csv / .jsonl file of demonstrations (default: the built-in ones)")
+    train_cmd.add_argument("--teacher", action="append", metavar="NAME",
+                           help="learn only from this teacher's demonstrations (repeat to pool several)")
     train_cmd.add_argument("--out", type=Path, required=True, help="where to write the policy file")
     train_cmd.add_argument("--seed", type=int, default=0, help="the forest's seed (default 0)")
     return parser
@@ -105,7 +124,8 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
             raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
         sinks.append(jsonl)
     settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
-                               max_minutes=args.max_minutes, drivers=dict(args.driver))
+                               max_minutes=args.max_minutes, drivers=dict(args.driver),
+                               min_support=max(0, args.min_support))
     try:
         session = Session(activity, policy, registry, settings, sinks)
         succeeded = session.run()
@@ -157,18 +177,68 @@ def cmd_tree(args: argparse.Namespace, registry: PluginRegistry) -> int:
                                     rng=np.random.default_rng(0))
     print(py_trees.display.unicode_tree(root))
     if args.dot is not None:
-        try:
-            args.dot.write_text(py_trees.display.dot_tree(root).to_string(), encoding="utf-8")
-        except OSError as exc:
-            raise TangyError(f"cannot write {args.dot}: {exc.strerror}") from None
+        _write(args.dot, py_trees.display.dot_tree(root).to_string())
         print(f"DOT written to {args.dot}")
     return 0
 
 
+def _policy_from_file(path: Path, registry: PluginRegistry) -> ActivityPolicy:
+    return policy_file.load(path, registry.activity(policy_file.activity_of(path)).schema)
+
+
+def cmd_policy(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    policy = _policy_from_file(args.policy, registry)
+    if args.policy_command == "query":
+        state = inspect_policy.parse_state(args.state, policy)
+        answer = {"probabilities": policy.distribution(state), "support": policy.support(state)}
+        if args.json:
+            print(json.dumps(answer, indent=2))
+        else:
+            print(f"support {answer['support']}: {inspect_policy.format_distribution(answer['probabilities'])}")
+        return 0
+    if args.tree is not None:
+        print(inspect_policy.tree_text(policy, args.tree))
+        if args.dot is not None:
+            _write(args.dot, inspect_policy.tree_dot(policy, args.tree))
+            print(f"DOT written to {args.dot}")
+        return 0
+    names = policy.schema.feature_names
+    print(f"{policy.schema.activity} policy: {len(policy.demonstrations_)} demonstrations, "
+          f"{policy.n_estimators} trees, seed {policy.random_state}")
+    for state, support, distribution in inspect_policy.demonstrated_states(policy):
+        situation = ", ".join(f"{n}={state[n]}" for n in names)
+        print(f"  [{support:3d}] {situation}\n        -> {inspect_policy.format_distribution(distribution)}")
+    return 0
+
+
+def _write(path: Path, text: str) -> None:
+    try:
+        path.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise TangyError(f"cannot write {path}: {exc.strerror}") from None
+
+
+def _progress_bar():  # noqa: ANN202 - a Progress callback, or None when nobody watches
+    if not sys.stderr.isatty():
+        return None
+
+    def show(done: int, total: int) -> None:
+        filled = 30 * done // total
+        print(f"\rtraining [{'#' * filled}{'.' * (30 - filled)}] {done}/{total} trees", end="", file=sys.stderr,
+              flush=True)
+
+    return show
+
+
 def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
     activity = registry.activity(args.activity)
-    demos = activity.default_demonstrations() if args.demos is None else read_file(args.demos, activity.schema)
-    policy = train(demos, seed=args.seed)
+    if args.demos is None:
+        demos = activity.default_demonstrations()
+    else:
+        demos = load_demonstrations(args.demos, activity.schema, teachers=args.teacher)
+    policy = ActivityPolicy(activity.schema, random_state=args.seed).fit(demos, progress=_progress_bar())
+    if sys.stderr.isatty():
+        print(file=sys.stderr)
     try:
         policy_file.save(policy, args.out)
     except OSError as exc:
@@ -192,6 +262,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return cmd_schema(args, registry)
         if args.command == "tree":
             return cmd_tree(args, registry)
+        if args.command == "policy":
+            return cmd_policy(args, registry)
         return cmd_train(args, registry)
     except TangyError as exc:
         print(f"tangy: error: {exc}", file=sys.stderr)
@@ -199,6 +271,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("tangy: stopped", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader (e.g. head) went away: not an error worth a word
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except Exception as exc:  # a bug, not the user's doing: still no traceback on their screen
         if os.environ.get(DEBUG_ENV):
             raise

@@ -53,8 +53,7 @@ def _field(document: dict[str, Any], name: str, kind: type, path: Path) -> Any:
     return value
 
 
-def load(path: Path, schema: Schema) -> ActivityPolicy:
-    """Read and rebuild a policy for ``schema``'s activity, or raise :class:`PolicyError`."""
+def _read(path: Path) -> dict[str, Any]:
     try:
         raw = Path(path).read_bytes()
     except OSError as exc:
@@ -65,6 +64,17 @@ def load(path: Path, schema: Schema) -> ActivityPolicy:
         raise PolicyError(f"{path} is not a tangy policy file (not JSON; pickles are never loaded)") from None
     if not isinstance(document, dict) or document.get("format") != FORMAT:
         raise PolicyError(f"{path} is not a tangy policy file")
+    return document
+
+
+def activity_of(path: Path) -> str:
+    """The activity a policy file is for, read without rebuilding anything."""
+    return str(_field(_read(path), "activity", str, path))
+
+
+def load(path: Path, schema: Schema) -> ActivityPolicy:
+    """Read and rebuild a policy for ``schema``'s activity, or raise :class:`PolicyError`."""
+    document = _read(path)
     if document.get("format_version") != FORMAT_VERSION:
         raise PolicyError(
             f"{path} has policy format version {document.get('format_version')!r}; "

@@ -23,6 +23,7 @@ from tangy_bt.policy import ActivityPolicy, train
 from tangy_bt.robot import Robot
 from tangy_bt.safety import CONTROL_RATE_HZ, SafetyLimits
 from tangy_bt.sim.room import SimRoom
+from tangy_bt.unsure import DEFAULT_MIN_SUPPORT, AskCaregiver, SupportGuard
 from tangy_trees.activity_tree import create_facilitation_root
 
 REALTIME_TICK_MS = int(1000 / CONTROL_RATE_HZ)
@@ -46,6 +47,9 @@ class SessionSettings:
     max_minutes: float = 180.0
     drivers: Mapping[str, str] = field(default_factory=dict)
     limits: SafetyLimits = field(default_factory=SafetyLimits)
+    #: States demonstrated fewer times than this get the safe behavior (0: always trust the forest).
+    min_support: int = DEFAULT_MIN_SUPPORT
+    ask: AskCaregiver | None = None
 
 
 class Session:
@@ -68,8 +72,8 @@ class Session:
         self.robot = Robot.from_registry(registry, clock=self.clock, env=self.room, percepts=activity.percepts,
                                          limits=settings.limits, choose=settings.drivers)
         py_trees.blackboard.Blackboard.clear()
-        self.root = create_facilitation_root(activity, policy=policy.distribution,
-                                             rng=np.random.default_rng(selector_seed))
+        self.guard = SupportGuard(policy, activity, min_support=settings.min_support, ask=settings.ask)
+        self.root = create_facilitation_root(activity, policy=self.guard, rng=np.random.default_rng(selector_seed))
         self.tree = py_trees.trees.BehaviourTree(self.root)
         self.tree.setup(robot=self.robot, game=self.game, events=self.events)
         self.timed_out = False

@@ -73,8 +73,8 @@ class Schema:
 
     def validate(self, state: Mapping[str, object]) -> dict[str, str]:
         """Return the state in schema order, or raise naming the first feature that is wrong."""
-        for name in state:
-            self.feature(name)
+        for name, value in state.items():
+            self.feature(name).check(value)
         missing = [name for name in self.feature_names if name not in state]
         if missing:
             raise SchemaError(f"world state for {self.activity} lacks feature(s): {', '.join(missing)}")

@@ -51,7 +51,7 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
         self.events.emit(
             self.robot.clock.now(), "behavior", name=self.name,
             state=decision["state"], probabilities=decision["probabilities"],
-            redrawn_after=decision.get("excluded", []),
+            redrawn_after=decision.get("excluded", []), source=decision.get("source", "teacher"),
             speech=command.speech, to=command.user_name, gesture=command.gesture.name if command.gesture else None,
             tablet=command.tablet,
             destination=_destination(command),

@@ -103,7 +103,8 @@ class StochasticSelector(py_trees.composites.Composite):
 
     def _draw(self) -> py_trees.behaviour.Behaviour | None:
         state = self.blackboard.get(self.state_key)
-        distribution = self._checked(self.policy(state))
+        answer = self.policy(state)
+        distribution = self._checked(answer)
         options = [c for c in self.children if c.name not in self._excluded and distribution.get(c.name, 0.0) > 0]
         if not options:
             return None
@@ -113,7 +114,7 @@ class StochasticSelector(py_trees.composites.Composite):
         chosen = options[index]
         self.blackboard.set(DECISION, {
             "behavior": chosen.name, "state": dict(state), "probabilities": dict(distribution),
-            "excluded": sorted(self._excluded),
+            "excluded": sorted(self._excluded), "source": getattr(answer, "source", "policy"),
         })
         return chosen
 

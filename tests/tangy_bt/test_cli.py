@@ -98,3 +98,20 @@ def test_help_lists_the_commands():
     result = tangy("--help")
     for command in ("run", "plugins", "schema", "tree", "train"):
         assert command in result.stdout
+
+
+def test_policy_show_query_and_tree(tmp_path):
+    policy = tmp_path / "p.json"
+    assert tangy("train", "bingo", "--out", str(policy)).returncode == 0
+    shown = tangy("policy", "show", str(policy))
+    assert "[250] robot_behavior=call_number, robot_location=front, help=not_requested, card=occluded" in shown.stdout
+    query = tangy("policy", "query", str(policy), "--state", "robot_behavior=navigate_to_player",
+                  "robot_location=at_user", "help=requested", "card=bingo", "--json")
+    answer = json.loads(query.stdout)
+    assert answer["support"] == 5 and answer["probabilities"]["celebrate"] >= 0.9
+    dot = tmp_path / "tree.dot"
+    tree = tangy("policy", "show", str(policy), "--tree", "7", "--dot", str(dot))
+    assert "class: " in tree.stdout and "<= 0.50" in tree.stdout
+    assert dot.read_text().startswith("digraph Tree")
+    bad = tangy("policy", "show", str(policy), "--tree", "100")
+    assert bad.returncode == 2 and "trees 0 to 99" in bad.stderr

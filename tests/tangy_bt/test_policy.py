@@ -65,3 +65,22 @@ def test_support_counts_demonstrations_in_exactly_that_state(table3_policy):
 def test_an_untrained_policy_says_so(bingo):
     with pytest.raises(PolicyError, match="not been trained"):
         ActivityPolicy(bingo.schema).distribution(AFTER_A_CALL)
+
+
+def test_the_compiled_policy_matches_single_state_predict_proba_in_every_state(table3_policy, bingo):
+    worst = 0.0
+    for state in bingo.schema.all_states():
+        raw = table3_policy.forest_.predict_proba(bingo.schema.encode([state]))[0]
+        fast = table3_policy.distribution(state)
+        for behavior, p in zip(table3_policy.forest_.classes_, raw):
+            worst = max(worst, abs(fast[behavior] - p))
+    assert worst <= 1e-12
+
+
+def test_growing_the_forest_in_chunks_for_a_progress_display_changes_nothing(bingo, table3_policy):
+    seen = []
+    chunked = ActivityPolicy(bingo.schema, random_state=0).fit(
+        bingo.default_demonstrations(), progress=lambda done, total: seen.append((done, total)))
+    states = list(bingo.schema.all_states())
+    assert chunked.distributions(states) == table3_policy.distributions(states)
+    assert seen[-1] == (100, 100) and len(seen) > 5

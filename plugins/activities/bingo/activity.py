@@ -66,6 +66,10 @@ class BingoActivity(Activity):
             "card": "occluded",
         }
 
+    def safe_behavior(self, state: Mapping[str, str]) -> str:
+        """Untaught situation: back to the front; at the front, carry on calling numbers."""
+        return "navigate_to_front" if state["robot_location"] == "at_user" else "call_number"
+
     def default_demonstrations(self) -> Demonstrations:
         """The five caregivers' pooled demonstrations, Table 3 (see data/README.md)."""
         data = resources.files("tangy_plugins.activities.bingo") / "data" / "table3.csv"
