@@ -105,6 +105,13 @@ class Game(abc.ABC):
     def interrupted(self, command: Command) -> None:
         """The robot was stopped during ``command`` (emergency stop, pause)."""
 
+    #: Scenarios a teacher can stage, by name, with what each does.
+    scenarios: Mapping[str, str] = {}
+
+    def stage(self, scenario: str, user: str | None = None) -> None:
+        """Set up a teaching scenario (a player presses help, hides the card, ...)."""
+        raise TangyError(f"this activity has no scenario {scenario!r} to stage")
+
 
 class Activity(abc.ABC):
     """A group activity the robot can be taught and can facilitate."""
@@ -137,9 +144,13 @@ class Activity(abc.ABC):
     @abc.abstractmethod
     def new_game(
         self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
-        options: Mapping[str, str],
+        options: Mapping[str, str], staged: bool = False,
     ) -> Game:
-        """Seat simulated participants in ``room`` and start a game."""
+        """Seat simulated participants in ``room`` and start a game.
+
+        ``staged`` participants do nothing on their own: a teacher sets up each scenario with
+        :meth:`Game.stage`, as the caregivers did in the paper's teaching sessions.
+        """
 
     def option(self, name: str) -> Option:
         for option in self.options:

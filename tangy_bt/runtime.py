@@ -7,22 +7,20 @@ so every game is played by the same policy.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 import py_trees
 
 from tangy_bt import policy_file
-from tangy_bt.activity import Activity, Game
-from tangy_bt.clock import Clock, SimClock, WallClock
-from tangy_bt.events import EventLog, Sink
+from tangy_bt.activity import Activity
+from tangy_bt.errors import TangyError
+from tangy_bt.events import Sink
+from tangy_bt.nodes.stochastic_selector import DistributionFn
 from tangy_bt.plugins import PluginRegistry
 from tangy_bt.policy import ActivityPolicy, train
-from tangy_bt.robot import Robot
-from tangy_bt.safety import CONTROL_RATE_HZ, SafetyLimits
-from tangy_bt.sim.room import SimRoom
+from tangy_bt.safety import CONTROL_RATE_HZ
+from tangy_bt.simulation import Simulation, WorldSettings
 from tangy_bt.unsure import DEFAULT_MIN_SUPPORT, AskCaregiver, SupportGuard
 from tangy_trees.activity_tree import create_facilitation_root
 
@@ -39,60 +37,44 @@ def load_policy(activity: Activity, path: Path | None) -> ActivityPolicy:
 
 
 @dataclass
-class SessionSettings:
-    players: int = 6
-    seed: int = 0
-    options: Mapping[str, str | None] = field(default_factory=dict)
-    realtime: bool = False
+class SessionSettings(WorldSettings):
     max_minutes: float = 180.0
-    drivers: Mapping[str, str] = field(default_factory=dict)
-    limits: SafetyLimits = field(default_factory=SafetyLimits)
     #: States demonstrated fewer times than this get the safe behavior (0: always trust the forest).
     min_support: int = DEFAULT_MIN_SUPPORT
     ask: AskCaregiver | None = None
 
 
 class Session:
-    """Everything one game needs, built and wired; :meth:`run` plays it to the end."""
+    """A facilitated game, built and wired; :meth:`run` plays it to the end.
+
+    ``decide`` replaces the guarded forest as the source of distributions (a scripted teacher,
+    an exploring policy); by default the forest decides, guarded by :class:`SupportGuard`.
+    """
 
     def __init__(self, activity: Activity, policy: ActivityPolicy, registry: PluginRegistry,
-                 settings: SessionSettings, sinks: list[Sink] | None = None) -> None:
-        activity.check_players(settings.players)
-        options = activity.resolve_options(settings.options)
+                 settings: SessionSettings, sinks: list[Sink] | None = None,
+                 decide: DistributionFn | None = None) -> None:
+        if settings.limits.speed_factor != 1.0 or settings.staged:
+            raise TangyError("faster motion and staged players are for teaching only, never with residents")
         self.activity = activity
         self.policy = policy
         self.settings = settings
-        game_seed, selector_seed = np.random.SeedSequence(settings.seed).spawn(2)
-        self.clock: Clock = WallClock() if settings.realtime else SimClock()
-        self.events = EventLog(sinks)
-        self.room = SimRoom(self.clock, settings.players)
-        self.game: Game = activity.new_game(room=self.room, players=settings.players,
-                                            rng=np.random.default_rng(game_seed), events=self.events,
-                                            options=options)
-        self.robot = Robot.from_registry(registry, clock=self.clock, env=self.room, percepts=activity.percepts,
-                                         limits=settings.limits, choose=settings.drivers)
-        py_trees.blackboard.Blackboard.clear()
+        self.sim = Simulation(activity, registry, settings, sinks)
+        self.clock, self.events, self.room = self.sim.clock, self.sim.events, self.sim.room
+        self.game, self.robot = self.sim.game, self.sim.robot
         self.guard = SupportGuard(policy, activity, min_support=settings.min_support, ask=settings.ask)
-        self.root = create_facilitation_root(activity, policy=self.guard, rng=np.random.default_rng(selector_seed))
-        self.tree = py_trees.trees.BehaviourTree(self.root)
-        self.tree.setup(robot=self.robot, game=self.game, events=self.events)
+        self.root = create_facilitation_root(activity, policy=decide or self.guard, rng=self.sim.decider_rng)
+        self.tree = self.sim.tree(self.root)
         self.timed_out = False
 
     def _after_tick(self, tree: py_trees.trees.BehaviourTree) -> None:
-        """Let time pass only while the tree waits on something running.
-
-        When a behavior has just finished, the next decision is taken at the same instant: a
-        resident's reaction seconds later must not slip in between a behavior and the next.
-        """
         if self.root.status != py_trees.common.Status.RUNNING:
             return
         if self.clock.now() > self.settings.max_minutes * 60:
             self.timed_out = True
             tree.interrupt()
             return
-        tip = self.root.tip()
-        if tip is not None and tip.status == py_trees.common.Status.RUNNING:
-            self.clock.advance()
+        self.sim.advance_if_waiting(self.root)
 
     def _why_unfinished(self) -> tuple[str, str]:
         if self.timed_out:

@@ -17,6 +17,14 @@ class SimGesture(TimedExecutor):
         return sum(self.robot.limits.joint_move_time(a, b) for a, b in zip(poses, poses[1:]))
 
 
+class NoGesture(TimedExecutor):
+    """Arms stay still: for demonstrations where only the choice of behavior matters."""
+
+    def duration(self, command: Command) -> float:
+        return 0.0
+
+
 @hookimpl
 def tangy_register_executors(register: Any) -> None:
     register(modality="gesture", name="sim", factory=SimGesture)
+    register(modality="gesture", name="none", factory=NoGesture)

@@ -77,8 +77,8 @@ class BingoActivity(Activity):
             return read_file(path, SCHEMA)
 
     def new_game(self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
-                 options: Mapping[str, str]) -> BingoGame:
+                 options: Mapping[str, str], staged: bool = False) -> BingoGame:
         chosen = self.resolve_options(options)
         return BingoGame(room=room, players=self.check_players(players), rng=rng, events=events,
                          pattern=PATTERNS[chosen["pattern"]],
-                         behaviors={b.name: b for b in self.behaviors()})
+                         behaviors={b.name: b for b in self.behaviors()}, staged=staged)

@@ -14,6 +14,7 @@ import numpy as np
 
 from tangy_bt.activity import Game, NotApplicable
 from tangy_bt.behavior import BehaviorSpec, Command, join_labels
+from tangy_bt.errors import TangyError
 from tangy_bt.events import EventLog
 from tangy_bt.sim.room import FRONT, SimRoom
 from tangy_bt.world import WorldState
@@ -33,7 +34,7 @@ NEEDS_CARD: dict[str, Callable[[str | None, Mapping[str, Any]], bool]] = {
 
 class BingoGame(Game):
     def __init__(self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
-                 pattern: Pattern, behaviors: Mapping[str, BehaviorSpec]) -> None:
+                 pattern: Pattern, behaviors: Mapping[str, BehaviorSpec], staged: bool = False) -> None:
         self.room = room
         self.events = events
         self.pattern = pattern
@@ -44,7 +45,7 @@ class BingoGame(Game):
         self.goodbye_said = False
         self.residents = [
             BingoResident(index=i, position=room.seats[i], card=BingoCard.generate(f"card-{i + 1}", rng),
-                          profile=ResidentProfile.draw(rng), rng=rng, game=self)
+                          profile=ResidentProfile.draw(rng), rng=rng, game=self, autonomous=not staged)
             for i in range(players)
         ]
         for resident in self.residents:
@@ -100,6 +101,62 @@ class BingoGame(Game):
             if resident.id == user_id:
                 return resident
         raise KeyError(user_id)
+
+    # teaching -------------------------------------------------------------------------
+    scenarios = {
+        "press_help": "the player presses the help button and holds the card up",
+        "clear_help": "the player's question is answered: help light off, card down",
+        "mark_called": "the player marks every called number on the card",
+        "mark_uncalled": "the player marks a number that has not been called",
+        "miss_called": "the player takes the marker off a called number",
+        "hide_card": "the player holds the card out of the robot's view",
+        "show_card": "the player holds the card where the robot can see it",
+        "get_bingo": "the player completes the pattern (its numbers count as called)",
+    }
+
+    def stage(self, scenario: str, user: str | None = None) -> None:
+        if scenario not in self.scenarios:
+            raise TangyError(f"no Bingo scenario {scenario!r}; scenarios: {', '.join(self.scenarios)}")
+        ids = [r.id for r in self.residents]
+        if user not in ids:
+            raise TangyError(f"scenario {scenario} needs a player: one of {', '.join(ids)}")
+        resident = self.resident(user)
+        called = set(self.called)
+        if scenario == "press_help":
+            resident.card_hidden = False
+            self.room.press_help(resident.id)
+        elif scenario == "clear_help":
+            resident.done_with_help()
+        elif scenario == "mark_called":
+            resident.marked |= resident.card.numbers & called
+        elif scenario == "mark_uncalled":
+            uncalled = sorted(resident.card.numbers - called - resident.marked)
+            if not uncalled:
+                raise TangyError(f"{resident.name}'s card has no uncalled number left to mark")
+            resident.marked.add(uncalled[0])
+        elif scenario == "miss_called":
+            marked_called = sorted(resident.marked & called)
+            if not marked_called:
+                raise TangyError(f"{resident.name} has no marked called number to take off: call and mark some first")
+            resident.marked.discard(marked_called[-1])
+        elif scenario in ("hide_card", "show_card"):
+            resident.card_hidden = scenario == "hide_card"
+        else:
+            self._stage_bingo(resident)
+
+    def _stage_bingo(self, resident: BingoResident) -> None:
+        """Complete the group of cells closest to done; its numbers count as called."""
+        called = set(self.called)
+        group = min(self.pattern.groups, key=lambda g: sum(
+            1 for (r, c) in g if resident.card.grid[r][c] not in called and (r, c) != (2, 2)))
+        for r, c in group:
+            number = resident.card.grid[r][c]
+            if (r, c) == (2, 2):
+                continue
+            if number not in called:
+                self._balls.remove(number)
+                self.called.append(number)
+            resident.marked.add(number)
 
     # behaviors -------------------------------------------------------------------------
     def bind(self, behavior: str, world: WorldState) -> Command:

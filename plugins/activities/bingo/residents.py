@@ -46,7 +46,7 @@ class ResidentProfile:
 
 class BingoResident(Participant):
     def __init__(self, *, index: int, position: Position, card: BingoCard, profile: ResidentProfile,
-                 rng: np.random.Generator, game: BingoGame) -> None:
+                 rng: np.random.Generator, game: BingoGame, autonomous: bool = True) -> None:
         self.id = f"p{index + 1}"
         self.name = NAMES[index % len(NAMES)] if index < len(NAMES) else f"Player {index + 1}"
         self.seat = index + 1
@@ -56,6 +56,7 @@ class BingoResident(Participant):
         self.marked: set[int] = set()
         self.missed: set[int] = set()  # called numbers this resident knows they did not mark
         self.card_hidden = False
+        self.autonomous = autonomous  # False while a teacher stages what this resident does
         self._rng = rng
         self._game = game
 
@@ -80,6 +81,8 @@ class BingoResident(Participant):
         self._game.room.clock.call_later(self._rng.uniform(*REACTION_SECONDS), callback)
 
     def hear(self, number: int) -> None:
+        if not self.autonomous:
+            return
         if number in self.card.numbers:
             if self._rng.random() >= self.profile.miss_rate:
                 self._later(lambda: self.mark(number))
@@ -94,7 +97,7 @@ class BingoResident(Participant):
 
     def mark(self, number: int) -> None:
         self.marked.add(number)
-        if self.believes_bingo():
+        if self.autonomous and self.believes_bingo():
             self.ask_for_help()  # "I think I have Bingo!"
 
     def believes_bingo(self) -> bool:
@@ -122,7 +125,7 @@ class BingoResident(Participant):
 
     def encouraged(self) -> None:
         """Checks the card again, unless already waiting for the robot to check it."""
-        if not self.requesting_help and self._rng.random() < self.profile.recheck_rate:
+        if self.autonomous and not self.requesting_help and self._rng.random() < self.profile.recheck_rate:
             for number in self.reading().missing:
                 self.mark(number)
 
@@ -130,5 +133,5 @@ class BingoResident(Participant):
         """The question is answered: card back on the table, help light off."""
         self._game.room.clear_help(self.id)
         self.card_hidden = False
-        if self.believes_bingo():
+        if self.autonomous and self.believes_bingo():
             self._later(self.ask_for_help)
