@@ -190,11 +190,11 @@ def cmd_policy(args: argparse.Namespace, registry: PluginRegistry) -> int:
     policy = _policy_from_file(args.policy, registry)
     if args.policy_command == "query":
         state = inspect_policy.parse_state(args.state, policy)
-        answer = {"probabilities": policy.distribution(state), "support": policy.support(state)}
+        probabilities, support = policy.distribution(state), policy.support(state)
         if args.json:
-            print(json.dumps(answer, indent=2))
+            print(json.dumps({"probabilities": probabilities, "support": support}, indent=2))
         else:
-            print(f"support {answer['support']}: {inspect_policy.format_distribution(answer['probabilities'])}")
+            print(f"support {support}: {inspect_policy.format_distribution(probabilities)}")
         return 0
     if args.tree is not None:
         print(inspect_policy.tree_text(policy, args.tree))

@@ -7,7 +7,7 @@ distribution to sample from, never as an argmax (Sect. 3.1.2, 6.2).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 from sklearn.ensemble import RandomForestClassifier
@@ -90,7 +90,7 @@ class ActivityPolicy:
             self._memo[key] = cached
         return dict(cached)
 
-    def distributions(self, states: list[Mapping[str, str]]) -> list[dict[str, float]]:
+    def distributions(self, states: Sequence[Mapping[str, str]]) -> list[dict[str, float]]:
         """Ω_B for many states in one forest call (no memo): what ``distribution`` is built on."""
         self._check_fitted()
         proba = self.forest_.predict_proba(self.schema.encode(states))

@@ -118,7 +118,7 @@ class BingoGame(Game):
         if scenario not in self.scenarios:
             raise TangyError(f"no Bingo scenario {scenario!r}; scenarios: {', '.join(self.scenarios)}")
         ids = [r.id for r in self.residents]
-        if user not in ids:
+        if user is None or user not in ids:
             raise TangyError(f"scenario {scenario} needs a player: one of {', '.join(ids)}")
         resident = self.resident(user)
         called = set(self.called)
