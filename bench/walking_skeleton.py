@@ -1,4 +1,4 @@
-"""Wall time of simulated Bingo games and the latency of one policy query.
+"""Wall time of simulated Bingo games, and one policy query: forest vs the compiled table.
 
 Run: python bench/walking_skeleton.py [--games N]
 Prints medians (the machine is shared and noisy; compare ratios measured in one run).
@@ -37,6 +37,11 @@ def main() -> None:
     forest_s = timed(lambda: policy.forest_.predict_proba(bingo.schema.encode([STATE])), 50)
     policy.distribution(STATE)
     memo_s = timed(lambda: policy.distribution(STATE), 2000)
+    worst = 0.0
+    for state in bingo.schema.all_states():
+        raw = policy.forest_.predict_proba(bingo.schema.encode([state]))[0]
+        fast = policy.distribution(state)
+        worst = max(worst, *(abs(fast[b] - p) for b, p in zip(policy.forest_.classes_, raw)))
 
     walls, sims, ticks, behaviors = [], [], [], []
     for seed in range(args.games):
@@ -57,8 +62,9 @@ def main() -> None:
     med = statistics.median
     print(f"policy training (Table 3, 400 pairs, 100 trees): median {med(train_s) * 1e3:.0f} ms")
     print(f"one policy query, forest predict_proba:            median {med(forest_s) * 1e3:.2f} ms")
-    print(f"one policy query, as the tree asks (memoised):      median {med(memo_s) * 1e6:.2f} us"
-          f"  ({med(forest_s) / med(memo_s):.0f}x faster)")
+    print(f"one policy query, compiled table the tree ticks with: median {med(memo_s) * 1e6:.2f} us"
+          f"  ({med(forest_s) / med(memo_s):.0f}x faster; max |difference| over all "
+          f"{len(list(bingo.schema.all_states()))} states {worst:.1e})")
     print(f"one simulated game (6 players, line), {args.games} seeds:  median wall {med(walls) * 1e3:.0f} ms, "
           f"median game time {med(sims) / 60:.1f} min, {med(sims) / med(walls):.0f}x faster than real time")
     print(f"  median ticks per game {med(ticks):.0f}, behaviors per game {med(behaviors):.0f}, "

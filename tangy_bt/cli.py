@@ -13,16 +13,18 @@ from typing import NoReturn
 import numpy as np
 import py_trees
 
-from tangy_bt import __version__, inspect_policy, policy_file
+from tangy_bt import __version__, cli_teaching, inspect_policy, policy_file
 from tangy_bt.errors import TangyError
 from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
 from tangy_bt.plugins import PluginRegistry, load_plugins
 from tangy_bt.policy import ActivityPolicy
-from tangy_bt.store import load_demonstrations
 from tangy_bt.runtime import Session, SessionSettings, load_policy
 from tangy_bt.unsure import DEFAULT_MIN_SUPPORT
 from tangy_trees.activity_tree import create_facilitation_root
 
+TEACHING_COMMANDS = {
+    "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
+}
 EXIT_USAGE = 2
 EXIT_GAME_FAILED = 1
 EXIT_INTERNAL = 3
@@ -107,6 +109,7 @@ def build_parser() -> argparse.ArgumentParser:
                            help="learn only from this teacher's demonstrations (repeat to pool several)")
     train_cmd.add_argument("--out", type=Path, required=True, help="where to write the policy file")
     train_cmd.add_argument("--seed", type=int, default=0, help="the forest's seed (default 0)")
+    cli_teaching.add_parsers(sub, OneLineParser)
     return parser
 
 
@@ -232,10 +235,7 @@ def _progress_bar():  # noqa: ANN202 - a Progress callback, or None when nobody 
 
 def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
     activity = registry.activity(args.activity)
-    if args.demos is None:
-        demos = activity.default_demonstrations()
-    else:
-        demos = load_demonstrations(args.demos, activity.schema, teachers=args.teacher)
+    demos = cli_teaching.demonstrations_arg(activity, args.demos, args.teacher)
     policy = ActivityPolicy(activity.schema, random_state=args.seed).fit(demos, progress=_progress_bar())
     if sys.stderr.isatty():
         print(file=sys.stderr)
@@ -264,6 +264,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return cmd_tree(args, registry)
         if args.command == "policy":
             return cmd_policy(args, registry)
+        if args.command in TEACHING_COMMANDS:
+            return TEACHING_COMMANDS[args.command](args, registry)
         return cmd_train(args, registry)
     except TangyError as exc:
         print(f"tangy: error: {exc}", file=sys.stderr)

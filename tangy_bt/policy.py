@@ -83,12 +83,20 @@ class ActivityPolicy:
         schemas fill the same table as states are met.
         """
         self._check_fitted()
-        key = self.schema.key(state)
+        key = self._key(state)
         cached = self._memo.get(key)
         if cached is None:
             cached = self.distributions([state])[0]
             self._memo[key] = cached
         return dict(cached)
+
+    def _key(self, state: Mapping[str, str]) -> tuple[str, ...]:
+        """The state's table key; a state not already in the table is validated first."""
+        if len(state) == len(self.schema.features):
+            key = tuple(state.get(name, "") for name in self.schema.feature_names)
+            if key in self._memo:
+                return key
+        return self.schema.key(state)
 
     def distributions(self, states: Sequence[Mapping[str, str]]) -> list[dict[str, float]]:
         """Ω_B for many states in one forest call (no memo): what ``distribution`` is built on."""
@@ -105,7 +113,7 @@ class ActivityPolicy:
     def support(self, state: Mapping[str, str]) -> int:
         """How many demonstrations were recorded in exactly this state."""
         self._check_fitted()
-        return self._support.get(self.schema.key(state), 0)
+        return self._support.get(self._key(state), 0)
 
 
 def _combinations(schema: Schema) -> int:

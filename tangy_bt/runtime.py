@@ -51,7 +51,7 @@ class Session:
     an exploring policy); by default the forest decides, guarded by :class:`SupportGuard`.
     """
 
-    def __init__(self, activity: Activity, policy: ActivityPolicy, registry: PluginRegistry,
+    def __init__(self, activity: Activity, policy: ActivityPolicy | None, registry: PluginRegistry,
                  settings: SessionSettings, sinks: list[Sink] | None = None,
                  decide: DistributionFn | None = None) -> None:
         if settings.limits.speed_factor != 1.0 or settings.staged:
@@ -62,8 +62,11 @@ class Session:
         self.sim = Simulation(activity, registry, settings, sinks)
         self.clock, self.events, self.room = self.sim.clock, self.sim.events, self.sim.room
         self.game, self.robot = self.sim.game, self.sim.robot
-        self.guard = SupportGuard(policy, activity, min_support=settings.min_support, ask=settings.ask)
-        self.root = create_facilitation_root(activity, policy=decide or self.guard, rng=self.sim.decider_rng)
+        if decide is None:
+            if policy is None:
+                raise ValueError("a session needs a policy or a decide function")
+            decide = SupportGuard(policy, activity, min_support=settings.min_support, ask=settings.ask)
+        self.root = create_facilitation_root(activity, policy=decide, rng=self.sim.decider_rng)
         self.tree = self.sim.tree(self.root)
         self.timed_out = False
 

@@ -84,3 +84,15 @@ def test_growing_the_forest_in_chunks_for_a_progress_display_changes_nothing(bin
     states = list(bingo.schema.all_states())
     assert chunked.distributions(states) == table3_policy.distributions(states)
     assert seen[-1] == (100, 100) and len(seen) > 5
+
+
+@pytest.mark.parametrize("bad", [
+    {**AFTER_A_CALL, "card": "soggy"},
+    {"robot_behavior": "call_number", "robot_location": "front", "help": "not_requested"},
+    {**AFTER_A_CALL, "mood": "happy"},
+])
+def test_the_compiled_table_still_refuses_a_bad_state(table3_policy, bad):
+    from tangy_bt.errors import SchemaError
+
+    with pytest.raises(SchemaError):
+        table3_policy.distribution(bad)
