@@ -9,6 +9,7 @@ training data's hash, and anything that does not match is refused with one clear
 
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 from typing import Any
@@ -24,6 +25,17 @@ from tangy_bt.world import Schema
 
 FORMAT = "tangy_bt.policy"
 FORMAT_VERSION = 1
+FIELDS = {"format", "format_version", "activity", "schema", "estimator", "training_hash", "answers_hash",
+          "demonstrations", "versions"}
+MAX_PAIRS = 1_000_000  # far beyond any facility's teaching, far below exhausting memory
+MAX_TREES = 10_000
+
+
+def answers_digest(policy: ActivityPolicy) -> str:
+    """SHA-256 of the policy's answers in every state: shows whether a rebuild came out the same."""
+    states = list(policy.schema.all_states())
+    rounded = [[round(p, 12) for p in d.values()] for d in policy.distributions(states)]
+    return hashlib.sha256(json.dumps(rounded).encode()).hexdigest()
 
 
 def save(policy: ActivityPolicy, path: Path) -> None:
@@ -40,6 +52,7 @@ def save(policy: ActivityPolicy, path: Path) -> None:
             "random_state": policy.random_state,
         },
         "training_hash": demos.digest(),
+        "answers_hash": answers_digest(policy),
         "demonstrations": demos.to_records(),
         "versions": {"tangy_bt": __version__, "scikit-learn": sklearn.__version__, "numpy": numpy.__version__},
     }
@@ -75,6 +88,10 @@ def activity_of(path: Path) -> str:
 def load(path: Path, schema: Schema) -> ActivityPolicy:
     """Read and rebuild a policy for ``schema``'s activity, or raise :class:`PolicyError`."""
     document = _read(path)
+    unexpected = sorted(set(document) - FIELDS)
+    if unexpected:
+        raise PolicyError(f"policy file {path} has unexpected field(s) {', '.join(unexpected)}: "
+                          "a tangy policy holds demonstrations, never trees or code")
     if document.get("format_version") != FORMAT_VERSION:
         raise PolicyError(
             f"{path} has policy format version {document.get('format_version')!r}; "
@@ -94,9 +111,12 @@ def load(path: Path, schema: Schema) -> ActivityPolicy:
     estimator = _field(document, "estimator", dict, path)
     n_estimators = estimator.get("n_estimators")
     seed = estimator.get("random_state")
-    if not (isinstance(n_estimators, int) and 1 <= n_estimators <= 10_000 and isinstance(seed, int)):
+    if not (isinstance(n_estimators, int) and 1 <= n_estimators <= MAX_TREES and isinstance(seed, int)):
         raise PolicyError(f"policy file {path} is damaged: bad forest settings")
     records = _field(document, "demonstrations", list, path)
+    if sum(r.get("count", 0) if isinstance(r, dict) and isinstance(r.get("count"), int) else 0
+           for r in records) > MAX_PAIRS:
+        raise PolicyError(f"policy file {path} claims more than {MAX_PAIRS} demonstrations; refused")
     try:
         demos = Demonstrations.from_pairs(
             schema, [(r["state"], r["behavior"], int(r["count"])) for r in records]
@@ -105,4 +125,9 @@ def load(path: Path, schema: Schema) -> ActivityPolicy:
         raise PolicyError(f"policy file {path} is damaged: {exc}") from None
     if demos.digest() != document.get("training_hash"):
         raise PolicyError(f"policy file {path} is damaged: its training data does not match its hash")
-    return ActivityPolicy(schema, n_estimators=n_estimators, random_state=seed).fit(demos)
+    policy = ActivityPolicy(schema, n_estimators=n_estimators, random_state=seed).fit(demos)
+    if answers_digest(policy) != document.get("answers_hash"):
+        trained_with = dict(document.get("versions") or {}).get("scikit-learn", "unknown")
+        raise PolicyError(f"{path} rebuilds to a different forest here (trained with scikit-learn {trained_with}, "
+                          f"this is {sklearn.__version__}): retrain it with 'tangy train'")
+    return policy

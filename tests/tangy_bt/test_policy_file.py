@@ -78,3 +78,27 @@ def test_a_policy_for_another_schema_version_is_refused(saved, bingo):
 def test_a_missing_file_is_named(tmp_path, bingo):
     with pytest.raises(PolicyError, match="cannot read policy file .*nope"):
         policy_file.load(tmp_path / "nope", bingo.schema)
+
+
+def test_a_file_carrying_tree_arrays_is_refused(saved, bingo):
+    document = json.loads(saved.read_text())
+    document["estimators"] = [{"children_left": [5, -1], "children_right": [99, -1], "feature": [400, -2]}]
+    saved.write_text(json.dumps(document))
+    with pytest.raises(PolicyError, match="unexpected field.*estimators.*never trees or code"):
+        policy_file.load(saved, bingo.schema)
+
+
+def test_a_file_claiming_a_billion_pairs_is_refused_before_training(saved, bingo):
+    document = json.loads(saved.read_text())
+    document["demonstrations"][0]["count"] = 10**9
+    saved.write_text(json.dumps(document))
+    with pytest.raises(PolicyError, match="more than 1000000 demonstrations"):
+        policy_file.load(saved, bingo.schema)
+
+
+def test_a_rebuild_that_answers_differently_is_refused(saved, bingo):
+    document = json.loads(saved.read_text())
+    document["answers_hash"] = "0" * 64
+    saved.write_text(json.dumps(document))
+    with pytest.raises(PolicyError, match="rebuilds to a different forest here"):
+        policy_file.load(saved, bingo.schema)

@@ -119,3 +119,35 @@ def test_facilitation_refuses_teaching_speed(bingo, registry, table3_policy):
 
     with pytest.raises(TangyError, match="teaching only"):
         Session(bingo, table3_policy, registry, SessionSettings(limits=SafetyLimits(speed_factor=2.0)))
+
+
+def test_incremental_teaching_fills_a_gap_without_replaying_the_game(bingo, registry, store, table3_policy):
+    """Table 3 never shows what to do when someone asks for help just as the robot is back at
+    the front. Stage exactly that twice on top of the caregivers' data, and retrain."""
+    from importlib import resources
+
+    from tangy_bt.policy import train
+
+    store.import_file(bingo.schema, resources.files("tangy_plugins.activities.bingo") / "data" / "table3.csv")
+    gap = {"robot_behavior": "navigate_to_front", "robot_location": "front", "help": "requested", "card": "occluded"}
+    assert table3_policy.support(gap) == 0
+    teaching = TeachingSession(bingo, registry, store, teacher="ann", settings=TeachingSettings(players=3))
+    teaching.command("greet")
+    teaching.command("call_number")
+
+    def help_episode(player):
+        teaching.stage("press_help", player)
+        state = teaching.state()
+        teaching.command("navigate_to_player")
+        teaching.command("encourage")
+        teaching.stage("clear_help", player)
+        teaching.command("navigate_to_front")
+        return state
+
+    help_episode("p1")  # now back at the front, just as in the gap
+    assert help_episode("p2") == gap
+    assert help_episode("p3") == gap
+    retrained = train(store.demonstrations(bingo.schema), seed=0)
+    assert retrained.support(gap) == 2
+    assert retrained.distribution(gap)["navigate_to_player"] >= 0.9
+    assert len(store.pairs("bingo", teachers=["paper_caregivers"])) == 400
