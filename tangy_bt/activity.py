@@ -10,6 +10,7 @@ from __future__ import annotations
 import abc
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -151,6 +152,10 @@ class Activity(abc.ABC):
         ``staged`` participants do nothing on their own: a teacher sets up each scenario with
         :meth:`Game.stage`, as the caregivers did in the paper's teaching sessions.
         """
+
+    def scripted_teacher(self) -> Path | None:
+        """A teacher model file the activity ships for ``tangy teach --auto`` (None: none)."""
+        return None
 
     def option(self, name: str) -> Option:
         for option in self.options:

@@ -30,7 +30,8 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     teach.add_argument("--speed", type=float, default=1.0, help="move faster while teaching (1 to 3)")
     teach.add_argument("--skip-motion", action="store_true", help="do not play arm gestures while teaching")
     teach.add_argument("--auto", action="store_true", help="let a scripted teacher demonstrate whole games")
-    teach.add_argument("--teacher", type=Path, help="with --auto: the teacher model file (JSON)")
+    teach.add_argument("--teacher", type=Path,
+                       help="with --auto: a teacher model file (JSON), or 'scripted' for the activity's own")
     teach.add_argument("--games", type=int, default=5, help="with --auto: how many games (default 5)")
 
     demos = sub.add_parser("demos", help="import, export, list, undo or relabel stored demonstrations")
@@ -69,6 +70,16 @@ def demonstrations_arg(activity: Activity, path: Path | None, teachers: list[str
     return load_demonstrations(path, activity.schema, teachers=teachers)
 
 
+def _teacher_model_path(activity: Activity, given: Path) -> Path:
+    """A teacher model file, or ``scripted``: the one the activity ships."""
+    if str(given) == "scripted" and not given.exists():
+        shipped = activity.scripted_teacher()
+        if shipped is None:
+            raise TangyError(f"{activity.title} ships no scripted teacher; give a teacher model file")
+        return shipped
+    return given
+
+
 def _situation(state: dict[str, str]) -> str:
     return ", ".join(f"{k}={v}" for k, v in state.items())
 
@@ -85,12 +96,13 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
         if args.auto:
             if args.teacher is None:
                 raise TangyError("--auto needs --teacher FILE, a teacher model")
-            model = TeacherModel.load(args.teacher, activity.schema)
+            model = TeacherModel.load(_teacher_model_path(activity, args.teacher), activity.schema)
             stored = demonstrate_games(
                 activity, registry, store, model, games=args.games, seed=args.seed, players=args.players or 6,
                 teacher=args.teacher_id,
                 on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr))
-            print(f"{model.name} demonstrated {args.games} games: {stored} pairs stored in {args.store}")
+            games = "1 game" if args.games == 1 else f"{args.games} games"
+            print(f"{model.name} demonstrated {games}: {stored} pairs stored in {args.store}")
             return 0
         settings = TeachingSettings(players=args.players or 4, seed=args.seed, speed_factor=args.speed,
                                     skip_motion=args.skip_motion)

@@ -33,8 +33,7 @@ def test_teaching_at_the_prompt_saves_pairs_and_survives_mistakes(tmp_path):
 
 def test_auto_teach_then_pool_and_see_disagreements_then_train(tmp_path):
     db = tmp_path / "home.db"
-    auto = tangy("teach", "bingo", "--auto", "--teacher", str(DATA / "scripted_teacher.json"), "--games", "2",
-                 "--store", str(db))
+    auto = tangy("teach", "bingo", "--auto", "--teacher", "scripted", "--games", "2", "--store", str(db))
     assert auto.returncode == 0, auto.stderr
     assert tangy("demos", "import", "bingo", str(DATA / "table3.csv"), "--store", str(db)).returncode == 0
     disagree = tangy("demos", "disagreements", "bingo", "--store", str(db))

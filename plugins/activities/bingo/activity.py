@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 
@@ -69,6 +70,9 @@ class BingoActivity(Activity):
     def safe_behavior(self, state: Mapping[str, str]) -> str:
         """Untaught situation: back to the front; at the front, carry on calling numbers."""
         return "navigate_to_front" if state["robot_location"] == "at_user" else "call_number"
+
+    def scripted_teacher(self) -> Path:
+        return Path(str(resources.files("tangy_plugins.activities.bingo") / "data" / "scripted_teacher.json"))
 
     def default_demonstrations(self) -> Demonstrations:
         """The five caregivers' pooled demonstrations, Table 3 (see data/README.md)."""
