@@ -8,12 +8,18 @@ changes in one place and a test can watch every control step go through it.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from tangy_bt.world import Position
 
-#: Control rate of the simulated drivers (Hz).
+#: Control rate of the simulated base (Hz).
 CONTROL_RATE_HZ = 10.0
+#: Control rate of the arms (Hz): a gesture trajectory is sampled and checked at this rate.
+ARM_CONTROL_RATE_HZ = 30.0
+#: Acceleration and jerk limits of the arm joints (deg/s², deg/s³), for smooth starts and stops.
+JOINT_ACCELERATION = 60.0
+JOINT_JERK = 400.0
 
 
 class SafetyViolation(RuntimeError):
@@ -54,6 +60,12 @@ class SafetyLimits:
         speed = math.hypot(after[0] - before[0], after[1] - before[1]) / dt
         if speed > self.max_base_speed + 1e-9:
             raise SafetyViolation(f"base speed {speed:.3f} m/s exceeds {self.max_base_speed} m/s")
+
+    def check_joint_step(self, before: Sequence[float], after: Sequence[float], dt: float) -> None:
+        """Refuse an arm or neck step faster than the joint speed limit (angles in radians)."""
+        fastest = math.degrees(max(abs(b - a) for a, b in zip(before, after))) / dt
+        if fastest > self.max_joint_speed + 1e-6:
+            raise SafetyViolation(f"joint speed {fastest:.2f} deg/s exceeds {self.max_joint_speed} deg/s")
 
     def joint_move_time(self, start: tuple[float, ...], end: tuple[float, ...]) -> float:
         """Shortest time (s) to move every joint from start to end without exceeding the limit."""

@@ -1,4 +1,6 @@
-"""Simulated arms: a gesture lasts as long as its key poses take within the joint speed limit."""
+"""Timing-only arms: a gesture lasts as long as its key poses take at the joint speed limit,
+with nothing moving (``--driver gesture=timed``); and no arms at all (``gesture=none``) for
+demonstrations where only the choice of behavior matters."""
 
 from __future__ import annotations
 
@@ -26,5 +28,5 @@ class NoGesture(TimedExecutor):
 
 @hookimpl
 def tangy_register_executors(register: Any) -> None:
-    register(modality="gesture", name="sim", factory=SimGesture)
+    register(modality="gesture", name="timed", factory=SimGesture)
     register(modality="gesture", name="none", factory=NoGesture)

@@ -23,10 +23,10 @@ GIGGLE = Gesture("hand to mouth and giggle", (
     {"right_shoulder_pitch": 60, "right_elbow": 110},
 ))
 CELEBRATE = Gesture("both arms up, swaying", (
-    {"left_shoulder_pitch": 160, "right_shoulder_pitch": 160},
-    {"left_shoulder_pitch": 160, "right_shoulder_pitch": 160, "left_shoulder_roll": 15, "right_shoulder_roll": -15},
-    {"left_shoulder_pitch": 160, "right_shoulder_pitch": 160, "left_shoulder_roll": -15, "right_shoulder_roll": 15},
-    {"left_shoulder_pitch": 160, "right_shoulder_pitch": 160},
+    {"left_shoulder_pitch": 160, "right_shoulder_pitch": 160, "left_shoulder_roll": 20, "right_shoulder_roll": 20},
+    {"left_shoulder_pitch": 160, "right_shoulder_pitch": 160, "left_shoulder_roll": 35, "right_shoulder_roll": 5},
+    {"left_shoulder_pitch": 160, "right_shoulder_pitch": 160, "left_shoulder_roll": 5, "right_shoulder_roll": 35},
+    {"left_shoulder_pitch": 160, "right_shoulder_pitch": 160, "left_shoulder_roll": 20, "right_shoulder_roll": 20},
 ))
 
 DEFAULT_BEHAVIORS: tuple[BehaviorSpec, ...] = (

@@ -1,0 +1,71 @@
+"""Arm gestures on Tangy's pybullet body: each gesture becomes a trajectory that ruckig has
+time-parameterised within the joint speed limit and that was checked for joint limits and
+self-collision at every control step; the driver is busy for its duration.
+
+Trajectories depend only on the gesture and the limits, so they are planned once per process.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+import numpy as np
+
+from tangy_bt.behavior import ARM_JOINTS, Command, Gesture
+from tangy_bt.hookspecs import hookimpl
+from tangy_bt.motion.body import Body
+from tangy_bt.motion.learn import gesture_trajectory
+from tangy_bt.motion.smoothing import JointTrajectory
+from tangy_bt.safety import SafetyLimits
+
+_PLANNED: dict[tuple[str, SafetyLimits], JointTrajectory] = {}
+
+
+def planned(gesture: Gesture, limits: SafetyLimits, body: Body) -> JointTrajectory:
+    key = (json.dumps([gesture.name, gesture.keyframes], sort_keys=True), limits)
+    if key not in _PLANNED:
+        _PLANNED[key] = gesture_trajectory(gesture, body, limits)
+    return _PLANNED[key]
+
+
+class BodyGesture:
+    def __init__(self, robot: Any) -> None:
+        self.robot = robot
+        self.body = Body()
+        self.trajectory: JointTrajectory | None = None
+        self.started_at = 0.0
+        self._entry: Any = None
+
+    def start(self, command: Command) -> None:
+        self.cancel()
+        if command.gesture is None:
+            return
+        self.trajectory = planned(command.gesture, self.robot.limits, self.body)
+        self.started_at = self.robot.clock.now()
+        self._entry = self.robot.clock.call_later(self.trajectory.duration, self._done)
+
+    def _done(self) -> None:
+        if self.trajectory is not None:
+            self.body.set_arms(self.trajectory.positions[-1])
+        self.trajectory = None
+
+    def pose(self) -> np.ndarray:
+        """The arms' pose now (what a camera would see)."""
+        if self.trajectory is None:
+            return np.zeros(len(ARM_JOINTS))
+        step = int((self.robot.clock.now() - self.started_at) / self.trajectory.dt)
+        return self.trajectory.positions[min(step, len(self.trajectory.positions) - 1)]
+
+    def busy(self) -> bool:
+        return self.trajectory is not None
+
+    def cancel(self) -> None:
+        """Stop where the arms are (the next gesture starts from rest in this model)."""
+        self.robot.clock.cancel(self._entry)
+        self.trajectory = None
+
+
+@hookimpl
+def tangy_register_executors(register: Any) -> None:
+    register(modality="gesture", name="sim", factory=BodyGesture)

@@ -1,0 +1,99 @@
+"""Skeleton clips: timed 3-D positions of the joints retargeting needs, whatever the source.
+
+A clip has ``hips``, ``neck``, and per side ``shoulder``, ``elbow`` and ``wrist`` positions per
+frame (NaN where a joint was not seen). Sources: BVH files, our own JSON format, and (later) a
+live camera. Our JSON format::
+
+    {"fps": 30, "joints": {"neck": [[x, y, z], ...], "left_shoulder": [...], ...}}
+
+with one [x, y, z] (or null) per frame for each of the eight joint names in :data:`JOINTS`.
+Axes, units and handedness are the source's: retargeting only uses directions in the
+demonstrator's own body frame.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from tangy_bt.errors import TangyError
+from tangy_bt.motion.bvh import BvhClip, read_bvh
+
+JOINTS = ("hips", "neck", "left_shoulder", "left_elbow", "left_wrist", "right_shoulder", "right_elbow", "right_wrist")
+
+#: BVH naming schemes: (hips, neck, shoulder, elbow, wrist) with {side} for Left / Right.
+#: cgspeed's CMU conversion calls the upper arm "Shoulder" (its clavicle is "Collar");
+#: MotionBuilder-style files call the clavicle "Shoulder" and the upper arm "Arm".
+BVH_NAMES = (
+    ("{side}Collar", ("Hips", "Neck", "{side}Shoulder", "{side}Elbow", "{side}Wrist")),
+    ("{side}ForeArm", ("Hips", "Neck", "{side}Arm", "{side}ForeArm", "{side}Hand")),
+)
+
+
+@dataclass
+class SkeletonClip:
+    fps: float
+    positions: dict[str, np.ndarray]  # joint -> frames x 3
+
+    @property
+    def frames(self) -> int:
+        return len(self.positions["neck"])
+
+    def scaled(self, factor: float) -> SkeletonClip:
+        return SkeletonClip(self.fps, {k: v * factor for k, v in self.positions.items()})
+
+
+def from_bvh(clip: BvhClip, fps: float | None = None) -> SkeletonClip:
+    names = {j.name for j in clip.joints}
+    world = clip.positions()
+    for marker, scheme in BVH_NAMES:
+        if marker.format(side="Right") in names:
+            hips, neck, shoulder, elbow, wrist = scheme
+            picked = {"hips": hips, "neck": neck}
+            for side in ("left", "right"):
+                for joint, pattern in (("shoulder", shoulder), ("elbow", elbow), ("wrist", wrist)):
+                    picked[f"{side}_{joint}"] = pattern.format(side=side.capitalize())
+            try:
+                positions = {k: world[:, clip.index(v)] for k, v in picked.items()}
+            except KeyError as missing:
+                raise TangyError(f"the BVH skeleton has no joint {missing}") from None
+            return SkeletonClip(fps or 1.0 / clip.frame_time, positions)
+    raise TangyError("the BVH skeleton's arm joints are not named in a way tangy knows "
+                     "(LeftArm/LeftForeArm/LeftHand or LeftShoulder/LeftElbow/LeftWrist)")
+
+
+def read_json(path: Path) -> SkeletonClip:
+    try:
+        document = json.loads(Path(path).read_text(encoding="utf-8"))
+        fps = float(document["fps"])
+        raw = document["joints"]
+        positions = {}
+        for joint in JOINTS:
+            rows = [[np.nan] * 3 if p is None else [float(v) for v in p] for p in raw[joint]]
+            positions[joint] = np.array(rows, dtype=float).reshape(-1, 3)
+    except OSError as exc:
+        raise TangyError(f"cannot read {path}: {exc.strerror}") from None
+    except (ValueError, KeyError, TypeError) as exc:
+        raise TangyError(f"{path} is not a skeleton clip: {exc!r} (see tangy_bt.motion.skeleton)") from None
+    lengths = {len(v) for v in positions.values()}
+    if len(lengths) != 1 or fps <= 0:
+        raise TangyError(f"{path}: every joint needs the same number of frames, and fps must be positive")
+    return SkeletonClip(fps, positions)
+
+
+def write_json(clip: SkeletonClip, path: Path) -> None:
+    joints = {k: [None if np.isnan(p).any() else [float(x) for x in p] for p in v] for k, v in clip.positions.items()}
+    Path(path).write_text(json.dumps({"fps": clip.fps, "joints": joints}), encoding="utf-8")
+
+
+def read_clip(path: Path, fps: float | None = None) -> SkeletonClip:
+    """A clip from a .bvh or .json file; ``fps`` overrides a header that has it wrong."""
+    path = Path(path)
+    if path.suffix.lower() == ".bvh":
+        return from_bvh(read_bvh(path), fps)
+    if path.suffix.lower() == ".json":
+        return read_json(path)
+    raise TangyError(f"{path}: skeleton clips are read from .bvh or .json files")

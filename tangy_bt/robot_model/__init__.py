@@ -1,0 +1,1 @@
+"""Tangy\x27s robot description (URDF), shipped as package data."""
