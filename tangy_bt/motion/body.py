@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Sequence
+from typing import Union
 from dataclasses import dataclass
 from importlib import resources
 
@@ -25,6 +26,12 @@ ARM_LINKS = {"right": ("right_upper_arm", "right_forearm"), "left": ("left_upper
 BODY_LINKS = ("base", "torso", "tablet", "head")
 #: Closer than this (m) counts as touching: the arm covers would rub.
 COLLISION_MARGIN = 0.005
+#: Planning keeps this much clearance, so that a pose between two checked ones never touches.
+PLANNING_MARGIN = 0.009
+
+
+#: Arm angles in radians, in ARM_JOINTS order.
+Pose = Union[Sequence[float], np.ndarray]
 
 
 def urdf_path() -> str:
@@ -68,18 +75,18 @@ class Body:
         except Exception:
             pass
 
-    def set_arms(self, q: Sequence[float]) -> None:
+    def set_arms(self, q: Pose) -> None:
         for name, value in zip(ARM_JOINTS, q):
             pybullet.resetJointState(self.robot, self.joint_index[name], float(value), physicsClientId=self.client)
 
-    def within_limits(self, q: Sequence[float], tolerance: float = 1e-9) -> bool:
-        q = np.asarray(q)
-        return bool(np.all(q >= self.arm_lower - tolerance) and np.all(q <= self.arm_upper + tolerance))
+    def within_limits(self, q: Pose, tolerance: float = 1e-9) -> bool:
+        angles = np.asarray(q)
+        return bool(np.all(angles >= self.arm_lower - tolerance) and np.all(angles <= self.arm_upper + tolerance))
 
-    def clip(self, q: Sequence[float]) -> np.ndarray:
+    def clip(self, q: Pose) -> np.ndarray:
         return np.clip(np.asarray(q, dtype=float), self.arm_lower, self.arm_upper)
 
-    def clearances(self, q: Sequence[float]) -> np.ndarray:
+    def clearances(self, q: Pose) -> np.ndarray:
         """Distance (m) of every arm link from the body and the other arm, in pose q."""
         self.set_arms(q)
         out = []
@@ -90,8 +97,8 @@ class Body:
             out.append(min((pt[8] for pt in points), default=0.05))
         return np.array(out)
 
-    def collides(self, q: Sequence[float]) -> bool:
-        return bool(self.clearances(q).min() < COLLISION_MARGIN)
+    def collides(self, q: Pose, margin: float = COLLISION_MARGIN) -> bool:
+        return bool(self.clearances(q).min() < margin)
 
     def link_position(self, link: str) -> np.ndarray:
         state = pybullet.getLinkState(self.robot, self.link_index[link], computeForwardKinematics=True,

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import minimize
 
-from tangy_bt.motion.body import COLLISION_MARGIN, Body
+from tangy_bt.motion.body import COLLISION_MARGIN, PLANNING_MARGIN, Body
 
 PENALTY = 1e4
 
@@ -15,9 +15,9 @@ PENALTY = 1e4
 def nearest_free(body: Body, wanted: np.ndarray, start: np.ndarray) -> np.ndarray:
     """``wanted`` if it is free, else the closest free pose (``start`` if none is found)."""
     wanted = body.clip(wanted)
-    if not body.collides(wanted):
+    if not body.collides(wanted, PLANNING_MARGIN):
         return wanted
-    goal = 2 * COLLISION_MARGIN
+    goal = PLANNING_MARGIN + COLLISION_MARGIN
 
     def cost(q: np.ndarray) -> float:
         shortfall = np.clip(goal - body.clearances(q), 0, None)
@@ -26,8 +26,8 @@ def nearest_free(body: Body, wanted: np.ndarray, start: np.ndarray) -> np.ndarra
     bounds = list(zip(body.arm_lower, body.arm_upper))
     for origin in (start, wanted):
         result = minimize(cost, body.clip(origin), method="L-BFGS-B", bounds=bounds,
-                          options={"maxiter": 60, "eps": 1e-4})
-        if not body.collides(result.x):
+                          options={"maxiter": 30, "eps": 1e-4})
+        if not body.collides(result.x, PLANNING_MARGIN):
             return body.clip(result.x)
     return body.clip(start)
 

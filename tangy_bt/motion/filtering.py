@@ -43,7 +43,7 @@ def one_euro(track: np.ndarray, fps: float, *, min_cutoff: float = 1.5, beta: fl
     for i in range(1, len(track)):
         raw_derivative = (track[i] - out[i - 1]) / dt
         derivative = a_d * raw_derivative + (1 - a_d) * derivative
-        cutoff = min_cutoff + beta * np.linalg.norm(derivative)
+        cutoff = min_cutoff + beta * float(np.linalg.norm(derivative))
         a = _alpha(cutoff, dt)
         out[i] = a * track[i] + (1 - a) * out[i - 1]
     return out

@@ -3,10 +3,12 @@
 The open-source ruckig has no intermediate waypoints, so the path is reduced to key poses
 (Ramer-Douglas-Peucker in joint space) and a state-to-state segment is computed between each
 pair: each segment starts and ends at rest and is time-optimal under the velocity (15 deg/s),
-acceleration and jerk limits, with all joints synchronised. The result is sampled at the arm
-control rate, and every sample is checked against the safety limits, the joint limits and
-self-collision; a sample that collides becomes a key pose of its own (repaired) and the
-segments are computed again.
+acceleration and jerk limits, with the joints phase-synchronised so that the arm moves along
+the straight joint-space line between the two poses. Those lines are checked for
+self-collision before planning: one that passes through the body goes round through the
+nearest free pose of its middle, or, failing that, the key pose is left out; the way back to
+rest retraces the path taken if need be, which is known to be free. The result is sampled at
+the arm control rate and every sample is checked again: speed, joint limits, collisions.
 """
 
 from __future__ import annotations
@@ -15,16 +17,17 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from ruckig import InputParameter, Result, Ruckig, Trajectory
+from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
 
 from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.errors import TangyError
-from tangy_bt.motion.body import Body
+from tangy_bt.motion.body import PLANNING_MARGIN, Body
 from tangy_bt.motion.collision import nearest_free
 from tangy_bt.safety import ARM_CONTROL_RATE_HZ, JOINT_ACCELERATION, JOINT_JERK, SafetyLimits
 
 KEY_TOLERANCE = math.radians(8.0)
-MAX_REPAIRS = 40
+CHECK_STEP = math.radians(2.0)  # collision checks along a segment, at most this far apart
+DETOUR_DEPTH = 3
 
 
 @dataclass(frozen=True)
@@ -61,14 +64,13 @@ def key_poses(path: np.ndarray, tolerance: float = KEY_TOLERANCE) -> list[int]:
     return sorted(keep)
 
 
-def _segments(keys: list[np.ndarray], limits: SafetyLimits, dt: float) -> tuple[np.ndarray, list[int]]:
-    """Samples every dt through the keys, and for each sample the segment it belongs to."""
+def _segments(keys: list[np.ndarray], limits: SafetyLimits, dt: float) -> np.ndarray:
+    """Samples every dt through the keys, each segment rest to rest along a straight line."""
     dofs = len(keys[0])
     otg = Ruckig(dofs)
     samples = [keys[0]]
-    segment_of = [0]
     vmax = math.radians(limits.max_joint_speed)
-    for segment, (start, end) in enumerate(zip(keys, keys[1:])):
+    for start, end in zip(keys, keys[1:]):
         if np.allclose(start, end):
             continue
         inp = InputParameter(dofs)
@@ -78,14 +80,44 @@ def _segments(keys: list[np.ndarray], limits: SafetyLimits, dt: float) -> tuple[
         inp.max_velocity = [vmax] * dofs
         inp.max_acceleration = [math.radians(JOINT_ACCELERATION) * limits.speed_factor] * dofs
         inp.max_jerk = [math.radians(JOINT_JERK) * limits.speed_factor] * dofs
+        inp.synchronization = Synchronization.Phase
         trajectory = Trajectory(dofs)
         if otg.calculate(inp, trajectory) not in (Result.Working, Result.Finished):
             raise TangyError("ruckig could not plan a segment of the gesture")
         steps = max(1, math.ceil(trajectory.duration / dt - 1e-9))
         for k in range(1, steps + 1):
             samples.append(np.array(trajectory.at_time(min(k * dt, trajectory.duration))[0]))
-            segment_of.append(segment)
-    return np.array(samples), segment_of
+    return np.array(samples)
+
+
+def segment_is_free(body: Body, a: np.ndarray, b: np.ndarray) -> bool:
+    steps = max(1, math.ceil(float(np.max(np.abs(b - a))) / CHECK_STEP))
+    return not any(body.collides(a + (b - a) * k / steps, PLANNING_MARGIN) for k in range(1, steps + 1))
+
+
+def _detour(body: Body, a: np.ndarray, b: np.ndarray, depth: int) -> list[np.ndarray] | None:
+    """Free poses leading from a to b (b included), or None."""
+    if segment_is_free(body, a, b):
+        return [b]
+    if depth == 0:
+        return None
+    middle = nearest_free(body, (a + b) / 2, a)
+    first = _detour(body, a, middle, depth - 1)
+    second = _detour(body, middle, b, depth - 1) if first is not None else None
+    return None if first is None or second is None else first + second
+
+
+def free_path(body: Body, keys: list[np.ndarray]) -> list[np.ndarray]:
+    """Key poses whose straight segments are all collision-free, from keys[0] to keys[-1]."""
+    path = [keys[0]]
+    for key in keys[1:-1]:
+        if body.collides(key, PLANNING_MARGIN):
+            continue
+        way = _detour(body, path[-1], key, DETOUR_DEPTH)
+        if way is not None:
+            path += way
+    way = _detour(body, path[-1], keys[-1], DETOUR_DEPTH)
+    return path + way if way is not None else path + path[-2::-1]
 
 
 def first_unsafe_step(trajectory: JointTrajectory, body: Body, limits: SafetyLimits) -> int | None:
@@ -102,18 +134,11 @@ def first_unsafe_step(trajectory: JointTrajectory, body: Body, limits: SafetyLim
 
 def time_parameterise(keys: list[np.ndarray], body: Body, limits: SafetyLimits | None = None,
                       rate: float = ARM_CONTROL_RATE_HZ) -> JointTrajectory:
-    """A checked trajectory through key poses, starting and ending at rest."""
+    """A checked trajectory through key poses (the first and last must be free, e.g. rest)."""
     limits = limits or SafetyLimits()
-    dt = 1.0 / rate
     keys = [body.clip(k) for k in keys]
-    for _ in range(MAX_REPAIRS):
-        samples, segment_of = _segments(keys, limits, dt)
-        trajectory = JointTrajectory(dt, samples)
-        bad = first_unsafe_step(trajectory, body, limits)
-        if bad is None:
-            return trajectory
-        # the segment's interpolation passes through the body: go round via the nearest free pose
-        fixed = nearest_free(body, samples[bad], samples[max(0, bad - 1)])
-        where = segment_of[bad] + 1
-        keys = [*keys[:where], fixed, *keys[where:]]
-    raise TangyError("could not find a collision-free way through the gesture's poses")
+    trajectory = JointTrajectory(1.0 / rate, _segments(free_path(body, keys), limits, 1.0 / rate))
+    bad = first_unsafe_step(trajectory, body, limits)
+    if bad is not None:
+        raise TangyError(f"step {bad} of the planned gesture is unsafe")  # a bug, never a guess
+    return trajectory

@@ -60,7 +60,7 @@
   </link>
   <joint name="right_shoulder_pitch" type="revolute">
     <parent link="torso"/><child link="right_shoulder_pitch_link"/>
-    <origin xyz="-0.225 0.24 0"/><axis xyz="-1 0 0"/>
+    <origin xyz="-0.235 0.24 0"/><axis xyz="-1 0 0"/>
     <limit lower="-0.8" upper="3.05" effort="10" velocity="0.2618"/>
   </joint>
   <joint name="right_shoulder_roll" type="revolute">
@@ -95,7 +95,7 @@
   </link>
   <joint name="left_shoulder_pitch" type="revolute">
     <parent link="torso"/><child link="left_shoulder_pitch_link"/>
-    <origin xyz="0.225 0.24 0"/><axis xyz="-1 0 0"/>
+    <origin xyz="0.235 0.24 0"/><axis xyz="-1 0 0"/>
     <limit lower="-0.8" upper="3.05" effort="10" velocity="0.2618"/>
   </joint>
   <joint name="left_shoulder_roll" type="revolute">
