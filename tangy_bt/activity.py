@@ -145,12 +145,13 @@ class Activity(abc.ABC):
     @abc.abstractmethod
     def new_game(
         self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
-        options: Mapping[str, str], staged: bool = False,
+        options: Mapping[str, str], staged: bool = False, behaviors: Mapping[str, BehaviorSpec] | None = None,
     ) -> Game:
         """Seat simulated participants in ``room`` and start a game.
 
         ``staged`` participants do nothing on their own: a teacher sets up each scenario with
-        :meth:`Game.stage`, as the caregivers did in the paper's teaching sessions.
+        :meth:`Game.stage`, as the caregivers did in the paper's teaching sessions. ``behaviors``
+        (a facility's customised ones) replace :meth:`behaviors`.
         """
 
     def scripted_teacher(self) -> Path | None:

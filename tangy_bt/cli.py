@@ -13,7 +13,8 @@ from typing import NoReturn
 import numpy as np
 import py_trees
 
-from tangy_bt import __version__, cli_teaching, inspect_policy, policy_file
+from tangy_bt import __version__, cli_behaviors, cli_teaching, inspect_policy, policy_file
+from tangy_bt.behavior_library import default_facility
 from tangy_bt.errors import TangyError
 from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
 from tangy_bt.plugins import PluginRegistry, load_plugins
@@ -24,6 +25,7 @@ from tangy_trees.activity_tree import create_facilitation_root
 
 TEACHING_COMMANDS = {
     "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
+    "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
 }
 EXIT_USAGE = 2
 EXIT_GAME_FAILED = 1
@@ -77,6 +79,9 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--min-support", type=int, default=DEFAULT_MIN_SUPPORT, metavar="N",
                      help="in a state demonstrated fewer than N times, take the safe behavior instead of "
                           f"the forest's guess (default {DEFAULT_MIN_SUPPORT}; 0 trusts the forest everywhere)")
+    run.add_argument("--facility", type=Path,
+                     help="the facility folder whose customised behaviors to use (default $TANGY_FACILITY "
+                          "or ~/.local/share/tangy_bt/facility)")
     run.add_argument("--quiet", action="store_true", help="print only the outcome, not the transcript")
 
     sub.add_parser("plugins", help="list loaded activities, behavior executors and sensors, and where they came from")
@@ -110,6 +115,7 @@ def build_parser() -> argparse.ArgumentParser:
     train_cmd.add_argument("--out", type=Path, required=True, help="where to write the policy file")
     train_cmd.add_argument("--seed", type=int, default=0, help="the forest's seed (default 0)")
     cli_teaching.add_parsers(sub, OneLineParser)
+    cli_behaviors.add_parsers(sub, OneLineParser)
     return parser
 
 
@@ -128,7 +134,7 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
         sinks.append(jsonl)
     settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
                                max_minutes=args.max_minutes, drivers=dict(args.driver),
-                               min_support=max(0, args.min_support))
+                               min_support=max(0, args.min_support), facility=args.facility or default_facility())
     try:
         session = Session(activity, policy, registry, settings, sinks)
         succeeded = session.run()

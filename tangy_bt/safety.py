@@ -46,6 +46,11 @@ class SafetyLimits:
     def max_joint_speed(self) -> float:
         return self.joint_speed * self.speed_factor
 
+    @property
+    def planning_joint_speed(self) -> float:
+        """What planners aim for: a hair under the limit, so rounding never shows a violation."""
+        return self.max_joint_speed * 0.999
+
     def base_step(self, position: Position, target: Position, dt: float) -> Position:
         """The next base position towards ``target`` within one control step of ``dt`` s."""
         dx, dy = target[0] - position[0], target[1] - position[1]

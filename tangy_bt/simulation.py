@@ -7,11 +7,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import py_trees
 
 from tangy_bt.activity import Activity, Game
+from tangy_bt.behavior import BehaviorSpec
+from tangy_bt.behavior_library import BehaviorLibrary
 from tangy_bt.clock import Clock, SimClock, WallClock
 from tangy_bt.events import EventLog, Sink
 from tangy_bt.plugins import PluginRegistry
@@ -30,6 +33,8 @@ class WorldSettings:
     limits: SafetyLimits = field(default_factory=SafetyLimits)
     #: Participants act only when a teacher stages something (teaching), not on their own.
     staged: bool = False
+    #: The facility whose customised behaviors to use (None: the activity's defaults).
+    facility: Path | None = None
 
 
 class Simulation:
@@ -46,10 +51,15 @@ class Simulation:
         self.room = SimRoom(self.clock, settings.players)
         self.game: Game = activity.new_game(room=self.room, players=settings.players,
                                             rng=np.random.default_rng(game_seed), events=self.events,
-                                            options=options, staged=settings.staged)
+                                            options=options, staged=settings.staged,
+                                            behaviors=self._behaviors(activity, settings.facility))
         self.robot = Robot.from_registry(registry, clock=self.clock, env=self.room, percepts=activity.percepts,
                                          limits=settings.limits, choose=settings.drivers)
         self.decider_rng = np.random.default_rng(decider_seed)
+
+    @staticmethod
+    def _behaviors(activity: Activity, facility: Path | None) -> dict[str, BehaviorSpec] | None:
+        return None if facility is None else BehaviorLibrary(activity, facility).behaviors()
 
     def tree(self, root: py_trees.behaviour.Behaviour) -> py_trees.trees.BehaviourTree:
         """A tree over this world, set up with its robot, game and event log."""

@@ -30,3 +30,9 @@ def bingo(registry):
 def table3_policy(bingo):
     """The default policy: trained once, shared (training takes a third of a second)."""
     return default_policy(bingo)
+
+
+@pytest.fixture(autouse=True)
+def own_facility(tmp_path_factory, monkeypatch):
+    """No test reads or writes the developer's own facility folder."""
+    monkeypatch.setenv("TANGY_FACILITY", str(tmp_path_factory.mktemp("facility")))

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Sequence
-from typing import Union
 from dataclasses import dataclass
 from importlib import resources
 
@@ -31,7 +30,7 @@ PLANNING_MARGIN = 0.009
 
 
 #: Arm angles in radians, in ARM_JOINTS order.
-Pose = Union[Sequence[float], np.ndarray]
+Pose = Sequence[float] | np.ndarray
 
 
 def urdf_path() -> str:

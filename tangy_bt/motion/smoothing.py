@@ -43,7 +43,7 @@ class JointTrajectory:
 
     def to_json(self) -> dict[str, object]:
         return {"joints": list(ARM_JOINTS), "dt": self.dt,
-                "positions": [[round(float(v), 6) for v in row] for row in self.positions]}
+                "positions": [[float(v) for v in row] for row in self.positions]}
 
 
 def key_poses(path: np.ndarray, tolerance: float = KEY_TOLERANCE) -> list[int]:
@@ -69,7 +69,7 @@ def _segments(keys: list[np.ndarray], limits: SafetyLimits, dt: float) -> np.nda
     dofs = len(keys[0])
     otg = Ruckig(dofs)
     samples = [keys[0]]
-    vmax = math.radians(limits.max_joint_speed)
+    vmax = math.radians(limits.planning_joint_speed)
     for start, end in zip(keys, keys[1:]):
         if np.allclose(start, end):
             continue

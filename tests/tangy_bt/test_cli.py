@@ -115,3 +115,29 @@ def test_policy_show_query_and_tree(tmp_path):
     assert dot.read_text().startswith("digraph Tree")
     bad = tangy("policy", "show", str(policy), "--tree", "100")
     assert bad.returncode == 2 and "trees 0 to 99" in bad.stderr
+
+
+def test_behavior_show_json_gives_the_trajectory_at_the_control_rate():
+    import math
+
+    result = tangy("behavior", "show", "celebrate", "--json")
+    shown = json.loads(result.stdout)
+    trajectory = shown["trajectory"]
+    assert trajectory["dt"] == pytest.approx(1 / 30)
+    assert len(trajectory["joints"]) == 8 and "right_elbow" in trajectory["joints"]
+    positions = trajectory["positions"]
+    for before, after in zip(positions, positions[1:]):
+        assert max(abs(b - a) for a, b in zip(before, after)) / trajectory["dt"] <= math.radians(15) + 1e-5
+
+
+def test_gesture_learn_then_the_behavior_shows_it(tmp_path):
+    from pathlib import Path
+
+    clip = Path(__file__).resolve().parents[3] / "shared" / "data" / "mocap" / "111_37.bvh"
+    learned = tangy("gesture", "learn", str(clip), "--behavior", "greet", "--facility", str(tmp_path))
+    assert learned.returncode == 0, learned.stderr
+    assert "within 15 deg/s" in learned.stdout
+    listing = tangy("behavior", "list", "--facility", str(tmp_path))
+    assert "* greet" in listing.stdout
+    bad = tangy("gesture", "learn", str(tmp_path / "missing.bvh"), "--behavior", "greet")
+    assert bad.returncode == 2 and "cannot read" in bad.stderr

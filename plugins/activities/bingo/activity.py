@@ -81,8 +81,9 @@ class BingoActivity(Activity):
             return read_file(path, SCHEMA)
 
     def new_game(self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
-                 options: Mapping[str, str], staged: bool = False) -> BingoGame:
+                 options: Mapping[str, str], staged: bool = False,
+                 behaviors: Mapping[str, BehaviorSpec] | None = None) -> BingoGame:
         chosen = self.resolve_options(options)
         return BingoGame(room=room, players=self.check_players(players), rng=rng, events=events,
                          pattern=PATTERNS[chosen["pattern"]],
-                         behaviors={b.name: b for b in self.behaviors()}, staged=staged)
+                         behaviors=behaviors or {b.name: b for b in self.behaviors()}, staged=staged)
