@@ -6,9 +6,14 @@ import argparse
 import json
 from pathlib import Path
 
+import numpy as np
+
+from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.behavior_editor import BehaviorEditor
 from tangy_bt.behavior_library import FACILITY_ENV, BehaviorLibrary
+from tangy_bt.motion import preview
 from tangy_bt.motion.body import Body
+from tangy_bt.motion.smoothing import JointTrajectory
 from tangy_bt.motion.learn import gesture_trajectory
 from tangy_bt.motion.skeleton import read_clip
 from tangy_bt.plugins import PluginRegistry
@@ -27,6 +32,9 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     speech.add_argument("text")
     reset = actions.add_parser("reset", help="back to the default speech and gesture")
     reset.add_argument("name")
+    preview = actions.add_parser("preview", help="render the robot performing the behavior, as a GIF")
+    preview.add_argument("name")
+    preview.add_argument("--out", type=Path, required=True, help="the .gif to write")
 
     gesture = sub.add_parser("gesture", help="teach a behavior's gesture from a recorded demonstration")
     gesture_actions = gesture.add_subparsers(dest="gesture_command", required=True, parser_class=parser_class,
@@ -37,7 +45,7 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     learn.add_argument("--start", type=float, default=0.0, help="use the recording from this second")
     learn.add_argument("--end", type=float, help="... up to this second")
     learn.add_argument("--fps", type=float, help="the recording's real frame rate, if its header is wrong")
-    for parser in (listing, show, speech, reset, learn):
+    for parser in (listing, show, speech, reset, preview, learn):
         parser.add_argument("--activity", default="bingo")
         parser.add_argument("--facility", type=Path,
                             help=f"the facility folder (default ${FACILITY_ENV} or ~/.local/share/tangy_bt/facility)")
@@ -64,11 +72,17 @@ def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
         print(f"{args.name} is back to its default: {library.reset(args.name).speech or '(no speech)'}")
         return 0
     spec = library.get(args.name)
-    trajectory = None
-    if spec.gesture is not None:
-        body = Body()
-        trajectory = gesture_trajectory(spec.gesture, body)
+    body = Body()
+    trajectory = gesture_trajectory(spec.gesture, body) if spec.gesture is not None else None
+    if action == "preview":
+        if trajectory is None:
+            trajectory = JointTrajectory(0.1, np.zeros((20, len(ARM_JOINTS))))  # it only speaks: arms at rest
+        images = preview.frames(body, trajectory)
+        preview.write_gif(images, args.out)
+        print(f"{args.name}: {len(images)} frames ({trajectory.duration:.1f} s) written to {args.out}")
         body.close()
+        return 0
+    body.close()
     if args.json:
         print(json.dumps({
             "name": spec.name, "label": spec.label, "speech": spec.speech, "tablet": spec.tablet,

@@ -141,3 +141,17 @@ def test_gesture_learn_then_the_behavior_shows_it(tmp_path):
     assert "* greet" in listing.stdout
     bad = tangy("gesture", "learn", str(tmp_path / "missing.bvh"), "--behavior", "greet")
     assert bad.returncode == 2 and "cannot read" in bad.stderr
+
+
+def test_behavior_preview_writes_an_animated_gif_of_the_gesture(tmp_path):
+    from PIL import Image, ImageChops
+
+    out = tmp_path / "celebrate.gif"
+    result = tangy("behavior", "preview", "celebrate", "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    gif = Image.open(out)
+    assert gif.n_frames > 100
+    first = gif.convert("RGB")
+    gif.seek(gif.n_frames // 2)
+    middle = gif.convert("RGB")
+    assert ImageChops.difference(first, middle).getbbox() is not None, "the arms move"

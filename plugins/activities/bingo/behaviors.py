@@ -9,10 +9,10 @@ from __future__ import annotations
 from tangy_bt.behavior import BehaviorSpec, Gesture
 
 WAVE = Gesture("wave", (
-    {"right_shoulder_roll": 80, "right_elbow": 60},
-    {"right_shoulder_roll": 80, "right_elbow": 30},
-    {"right_shoulder_roll": 80, "right_elbow": 60},
-    {"right_shoulder_roll": 80, "right_elbow": 30},
+    {"right_shoulder_roll": 80, "right_shoulder_yaw": -85, "right_elbow": 70},
+    {"right_shoulder_roll": 80, "right_shoulder_yaw": -85, "right_elbow": 35},
+    {"right_shoulder_roll": 80, "right_shoulder_yaw": -85, "right_elbow": 70},
+    {"right_shoulder_roll": 80, "right_shoulder_yaw": -85, "right_elbow": 35},
 ))
 POINT_TO_TABLET = Gesture("point to tablet", (
     {"right_shoulder_pitch": 40, "right_shoulder_yaw": -30, "right_elbow": 50},
