@@ -152,7 +152,8 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
 
 def cmd_plugins(registry: PluginRegistry) -> int:
-    sections = (("activity", "Activities"), ("executor", "Behavior executors"), ("sensor", "Sensors"))
+    sections = (("activity", "Activities"), ("executor", "Behavior executors"), ("sensor", "Sensors"),
+                ("skeleton", "Skeleton sources"))
     for kind, title in sections:
         print(f"{title}:")
         for p in registry.of_kind(kind):

@@ -15,7 +15,6 @@ from tangy_bt.motion import preview
 from tangy_bt.motion.body import Body
 from tangy_bt.motion.smoothing import JointTrajectory
 from tangy_bt.motion.learn import gesture_trajectory
-from tangy_bt.motion.skeleton import read_clip
 from tangy_bt.plugins import PluginRegistry
 
 
@@ -105,7 +104,8 @@ def cmd_gesture(args: argparse.Namespace, registry: PluginRegistry) -> int:
     editor = BehaviorEditor(_library(args, registry))
     editor.select(args.behavior)
     editor.choose(speech=False, gesture=True)
-    trajectory = editor.demonstrate(read_clip(args.file, args.fps), start=args.start, end=args.end)
+    clip = registry.skeleton_reader(args.file)(args.file, args.fps)
+    trajectory = editor.demonstrate(clip, start=args.start, end=args.end)
     saved = editor.save()
     assert saved.gesture is not None
     print(f"{args.behavior} learned its gesture from {args.file.name}: {len(saved.gesture.keyframes)} key poses, "

@@ -54,3 +54,14 @@ def tangy_register_sensors(register: Callable[..., None]) -> None:
     ``user_view``, ``console``) and ``factory(robot)`` returns an object with ``read()``
     (see :class:`tangy_bt.robot.Sensor`).
     """
+
+
+@hookspec
+def tangy_register_skeleton_sources(register: Callable[..., None]) -> None:
+    """Provide skeleton sources: where demonstrated gestures come from.
+
+    Call ``register(name=..., suffixes=(".bvh",), reader=...)`` for recorded files, where
+    ``reader(path, fps)`` returns a :class:`tangy_bt.motion.skeleton.SkeletonClip` (``fps``
+    overrides a wrong header, or is None). A live source (a camera) registers with no suffixes
+    and a ``reader(path, fps)`` that records from the device ``path`` names.
+    """

@@ -11,6 +11,7 @@ import importlib.metadata
 import os
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import pluggy
@@ -74,6 +75,16 @@ class PluginRegistry:
         known = ", ".join(self.activity_names) or "none"
         raise PluginError(f"no activity named {name!r}; installed activities: {known}")
 
+    def skeleton_reader(self, path: Path) -> Callable[..., Any]:
+        """The reader registered for the file's suffix."""
+        suffix = path.suffix.lower()
+        for p in self.of_kind("skeleton"):
+            if suffix in p.slot.split(","):
+                return p.value
+        known = ", ".join(p.slot for p in self.of_kind("skeleton") if p.slot != "live") or "none"
+        raise PluginError(f"{path.name}: no skeleton source reads {suffix or 'files without a suffix'}; "
+                          f"readable: {known}")
+
     def driver(self, kind: str, slot: str, name: str | None = None) -> Provided:
         """The driver for ``slot``: the one named, else the simulated one, else the only one."""
         candidates = [p for p in self.of_kind(kind) if p.slot == slot]
@@ -131,11 +142,15 @@ class _Collector:
     def sensor(self, *, percept: str, name: str, factory: Callable[..., Any]) -> None:
         self.items.append(Provided("sensor", percept, name, factory, self.origin))
 
+    def skeleton_source(self, *, name: str, suffixes: tuple[str, ...], reader: Callable[..., Any]) -> None:
+        self.items.append(Provided("skeleton", ",".join(suffixes) or "live", name, reader, self.origin))
+
 
 _HOOKS: dict[str, str] = {
     "tangy_register_activities": "activity",
     "tangy_register_executors": "executor",
     "tangy_register_sensors": "sensor",
+    "tangy_register_skeleton_sources": "skeleton_source",
 }
 
 

@@ -1,18 +1,21 @@
 """Skeleton clips: timed 3-D positions of the joints retargeting needs, whatever the source.
 
 A clip has ``hips``, ``neck``, and per side ``shoulder``, ``elbow`` and ``wrist`` positions per
-frame (NaN where a joint was not seen). Sources: BVH files, our own JSON format, and (later) a
-live camera. Our JSON format::
+frame (NaN where a joint was not seen). Sources are plugins (``tangy_register_skeleton_sources``);
+the built-in ones read BVH files and our own two formats. JSON::
 
     {"fps": 30, "joints": {"neck": [[x, y, z], ...], "left_shoulder": [...], ...}}
 
-with one [x, y, z] (or null) per frame for each of the eight joint names in :data:`JOINTS`.
+with one [x, y, z] (or null) per frame for each of the eight joint names in :data:`JOINTS`; and
+CSV, one row per frame, a ``t`` column (seconds) then ``<joint>_x, <joint>_y, <joint>_z`` for
+each joint (empty cells where a joint was not seen).
 Axes, units and handedness are the source's: retargeting only uses directions in the
 demonstrator's own body frame.
 """
 
 from __future__ import annotations
 
+import csv
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -89,11 +92,42 @@ def write_json(clip: SkeletonClip, path: Path) -> None:
     Path(path).write_text(json.dumps({"fps": clip.fps, "joints": joints}), encoding="utf-8")
 
 
+def read_csv(path: Path) -> SkeletonClip:
+    columns = ["t", *(f"{j}_{axis}" for j in JOINTS for axis in "xyz")]
+    try:
+        with open(path, newline="", encoding="utf-8") as handle:
+            rows = list(csv.DictReader(handle))
+    except OSError as exc:
+        raise TangyError(f"cannot read {path}: {exc.strerror}") from None
+    if not rows or any(c not in rows[0] for c in columns):
+        missing = [c for c in columns if not rows or c not in rows[0]]
+        raise TangyError(f"{path}: missing column(s) {', '.join(missing[:4])}{'...' if len(missing) > 4 else ''}")
+    try:
+        times = np.array([float(r["t"]) for r in rows])
+        values = np.array([[float(r[c]) if r[c].strip() else np.nan for c in columns[1:]] for r in rows])
+    except ValueError as exc:
+        raise TangyError(f"{path}: {exc}") from None
+    steps = np.diff(times)
+    if len(times) < 2 or np.any(steps <= 0):
+        raise TangyError(f"{path}: 't' must increase from row to row")
+    positions = {j: values[:, 3 * i:3 * i + 3] for i, j in enumerate(JOINTS)}
+    return SkeletonClip(1.0 / float(np.median(steps)), positions)
+
+
+def write_csv(clip: SkeletonClip, path: Path) -> None:
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["t", *(f"{j}_{axis}" for j in JOINTS for axis in "xyz")])
+        for i in range(clip.frames):
+            cells = ["" if np.isnan(v) else f"{v:.6f}" for j in JOINTS for v in clip.positions[j][i]]
+            writer.writerow([f"{i / clip.fps:.6f}", *cells])
+
+
 def read_clip(path: Path, fps: float | None = None) -> SkeletonClip:
-    """A clip from a .bvh or .json file; ``fps`` overrides a header that has it wrong."""
+    """A clip from a .bvh, .json or .csv file; ``fps`` overrides a header that has it wrong."""
     path = Path(path)
-    if path.suffix.lower() == ".bvh":
-        return from_bvh(read_bvh(path), fps)
-    if path.suffix.lower() == ".json":
-        return read_json(path)
-    raise TangyError(f"{path}: skeleton clips are read from .bvh or .json files")
+    readers = {".bvh": lambda: from_bvh(read_bvh(path), fps), ".json": lambda: read_json(path),
+               ".csv": lambda: read_csv(path)}
+    if path.suffix.lower() not in readers:
+        raise TangyError(f"{path}: skeleton clips are read from .bvh, .json or .csv files")
+    return readers[path.suffix.lower()]()
