@@ -23,7 +23,7 @@ from tangy_bt.plugins import load_plugins
 from tangy_bt.runtime import Session, SessionSettings, default_policy
 from tangy_bt.safety import ARM_CONTROL_RATE_HZ
 
-MOCAP = Path(__file__).resolve().parents[2] / "shared" / "data" / "mocap"
+MOCAP = Path(__file__).resolve().parents[1] / "tests" / "data" / "mocap"
 
 
 def median_time(fn, repeat: int = 3) -> float:

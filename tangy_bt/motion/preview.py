@@ -1,16 +1,15 @@
 """A preview of a behavior as an animated GIF: Tangy's body rendered by pybullet's CPU renderer,
-so a caregiver sees the gesture before the residents do. Needs Pillow (``pip install
-'tangy-bt[preview]'``) to write the GIF."""
+so a caregiver sees the gesture before the residents do (Pillow writes the GIF)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 import numpy as np
-import pybullet
+from PIL import Image
 
 from tangy_bt.errors import TangyError
-from tangy_bt.motion.body import Body
+from tangy_bt.motion.body import Body, pybullet
 from tangy_bt.motion.smoothing import JointTrajectory
 
 WIDTH, HEIGHT = 320, 360
@@ -38,10 +37,6 @@ def frames(body: Body, trajectory: JointTrajectory, fps: float = FRAMES_PER_SECO
 
 
 def write_gif(images: list[np.ndarray], path: Path, fps: float = FRAMES_PER_SECOND) -> None:
-    try:
-        from PIL import Image
-    except ImportError:
-        raise TangyError("writing a preview needs Pillow: pip install 'tangy-bt[preview]'") from None
     pictures = [Image.fromarray(image) for image in images]
     try:
         pictures[0].save(path, save_all=True, append_images=pictures[1:], duration=int(1000 / fps), loop=0)

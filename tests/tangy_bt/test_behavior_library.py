@@ -13,7 +13,7 @@ from tangy_bt.behavior_library import BehaviorLibrary
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.skeleton import read_clip
 
-WAVE_CLIP = Path(__file__).resolve().parents[3] / "shared" / "data" / "mocap" / "wave_hello.bvh"
+WAVE_CLIP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap" / "wave_hello.bvh"
 
 
 def test_changes_are_files_of_only_what_changed_and_reset_removes_them(bingo, tmp_path):

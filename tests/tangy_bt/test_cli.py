@@ -133,7 +133,7 @@ def test_behavior_show_json_gives_the_trajectory_at_the_control_rate():
 def test_gesture_learn_then_the_behavior_shows_it(tmp_path):
     from pathlib import Path
 
-    clip = Path(__file__).resolve().parents[3] / "shared" / "data" / "mocap" / "111_37.bvh"
+    clip = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap" / "111_37.bvh"
     learned = tangy("gesture", "learn", str(clip), "--behavior", "greet", "--facility", str(tmp_path))
     assert learned.returncode == 0, learned.stderr
     assert "within 15 deg/s" in learned.stdout

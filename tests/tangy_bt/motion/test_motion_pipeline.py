@@ -19,7 +19,7 @@ from tangy_bt.motion.skeleton import JOINTS, SkeletonClip, read_clip
 from tangy_bt.motion.smoothing import JointTrajectory
 from tangy_plugins.activities.bingo.behaviors import CELEBRATE, GIGGLE, POINT_TO_TABLET, WAVE
 
-MOCAP = Path(__file__).resolve().parents[4] / "shared" / "data" / "mocap"
+MOCAP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap"
 CLIPS = sorted(MOCAP.glob("*.bvh"))
 LIMIT = math.radians(15.0)
 

@@ -12,7 +12,7 @@ from tangy_bt.motion.bvh import read_bvh
 from tangy_bt.motion.filtering import clean, fill_gaps
 from tangy_bt.motion.skeleton import read_clip, write_csv, write_json
 
-MOCAP = Path(__file__).resolve().parents[4] / "shared" / "data" / "mocap"
+MOCAP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap"
 # frames and frame time as the mocap README lists them
 CLIPS = {"wave_hello": (839, 0.008342), "dab": (339, 0.0333333), "jumping": (654, 0.008342),
          "jumping_jacks": (125, 0.03333), "141_16": (299, 0.008333), "111_37": (324, 0.008333)}
