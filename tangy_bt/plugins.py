@@ -76,14 +76,14 @@ class PluginRegistry:
         raise PluginError(f"no activity named {name!r}; installed activities: {known}")
 
     def skeleton_reader(self, path: Path) -> Callable[..., Any]:
-        """The reader registered for the file's suffix."""
-        suffix = path.suffix.lower()
+        """The reader registered for the file's suffix; ``camera:N`` is a live source."""
+        suffix = "live" if str(path).startswith("camera:") else path.suffix.lower()
         for p in self.of_kind("skeleton"):
             if suffix in p.slot.split(","):
                 return p.value
         known = ", ".join(p.slot for p in self.of_kind("skeleton") if p.slot != "live") or "none"
         raise PluginError(f"{path.name}: no skeleton source reads {suffix or 'files without a suffix'}; "
-                          f"readable: {known}")
+                          f"readable: {known} (videos and cameras: pip install 'tangy-bt[camera]')")
 
     def driver(self, kind: str, slot: str, name: str | None = None) -> Provided:
         """The driver for ``slot``: the one named, else the simulated one, else the only one."""

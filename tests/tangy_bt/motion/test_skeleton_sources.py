@@ -73,5 +73,30 @@ def test_bad_files_are_one_clear_error(tmp_path):
 
 def test_the_registry_picks_a_reader_by_suffix(registry, tmp_path):
     assert registry.skeleton_reader(Path("a.BVH")) is read_clip
-    with pytest.raises(PluginError, match="no skeleton source reads .mp4; readable: .bvh,.json,.csv"):
-        registry.skeleton_reader(tmp_path / "video.mp4")
+    with pytest.raises(PluginError, match=r"no skeleton source reads .xyz; readable: .bvh,.json,.csv"):
+        registry.skeleton_reader(tmp_path / "motion.xyz")
+
+
+def test_a_camera_recording_becomes_a_clip_and_retargets(tmp_path):
+    """Only with the optional camera extra (mediapipe 0.10.14, which ships its pose models)."""
+    mediapipe_skeleton = pytest.importorskip("tangy_plugins.sensors.mediapipe_skeleton")
+    pytest.importorskip("mediapipe")
+    cv2 = pytest.importorskip("cv2")
+    skimage_data = pytest.importorskip("skimage.data")
+
+    person = cv2.cvtColor(skimage_data.astronaut(), cv2.COLOR_RGB2BGR)  # a real photo of a person
+    video = tmp_path / "teacher.avi"
+    writer = cv2.VideoWriter(str(video), cv2.VideoWriter_fourcc(*"MJPG"), 10, (person.shape[1], person.shape[0]))
+    for _ in range(8):
+        writer.write(person)
+    writer.release()
+    clip = mediapipe_skeleton.read_video(video)
+    assert clip.frames == 8 and clip.fps == pytest.approx(10)
+    for joint in ("hips", "neck", "left_shoulder", "right_shoulder", "right_elbow"):
+        assert (~np.isnan(clip.positions[joint]).any(axis=1)).sum() >= 6, joint
+    width = np.nanmedian(np.linalg.norm(clip.positions["left_shoulder"] - clip.positions["right_shoulder"], axis=1))
+    assert 0.2 < width < 0.5, "world landmarks are metres: shoulders about a third of a metre apart"
+    # the photo is a bust: the left hand is out of the picture, so it is a gap, and learning says so
+    assert np.isnan(clip.positions["left_wrist"]).all()
+    with pytest.raises(TangyError, match="never shows the left"):
+        clean(clip)
