@@ -73,7 +73,7 @@ def test_bad_files_are_one_clear_error(tmp_path):
 
 def test_the_registry_picks_a_reader_by_suffix(registry, tmp_path):
     assert registry.skeleton_reader(Path("a.BVH")) is read_clip
-    with pytest.raises(PluginError, match=r"no skeleton source reads .xyz; readable: .bvh,.json,.csv"):
+    with pytest.raises(PluginError, match=r"no skeleton source reads .xyz; readable: .*\.bvh,\.json,\.csv"):
         registry.skeleton_reader(tmp_path / "motion.xyz")
 
 
