@@ -20,6 +20,7 @@ from py_trees.common import Access, Status
 
 from tangy_bt.errors import PolicyError
 from tangy_bt.nodes import DECISION, STATE
+from tangy_bt.nodes.choosing import start_fresh
 
 Distribution = Mapping[str, float]
 DistributionFn = Callable[[Mapping[str, str]], Distribution]
@@ -55,10 +56,7 @@ class StochasticSelector(py_trees.composites.Composite):
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING:
-            for child in self.children:
-                if child.status != Status.INVALID:
-                    child.stop(Status.INVALID)
-            self.current_child = None
+            start_fresh(self)
             self._excluded = set()
             self.initialise()
         if not self.children:

@@ -14,6 +14,7 @@ from py_trees.common import Access, Status
 
 from tangy_bt.errors import TangyError
 from tangy_bt.nodes import DECISION, STATE
+from tangy_bt.nodes.choosing import start_fresh
 
 
 class TeleoperatedSelector(py_trees.composites.Composite):
@@ -35,10 +36,7 @@ class TeleoperatedSelector(py_trees.composites.Composite):
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING:
-            for child in self.children:
-                if child.status != Status.INVALID:
-                    child.stop(Status.INVALID)
-            self.current_child = None
+            start_fresh(self)
             self.initialise()
         if self.current_child is None:
             if self.pending is None:
