@@ -13,7 +13,7 @@ from typing import NoReturn
 import numpy as np
 import py_trees
 
-from tangy_bt import __version__, cli_behaviors, cli_teaching, inspect_policy, policy_file
+from tangy_bt import __version__, cli_behaviors, cli_cards, cli_teaching, inspect_policy, policy_file
 from tangy_bt.behavior_library import default_facility
 from tangy_bt.errors import TangyError
 from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
@@ -25,7 +25,7 @@ from tangy_trees.activity_tree import create_facilitation_root
 
 TEACHING_COMMANDS = {
     "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
-    "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
+    "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture, "cards": cli_cards.cmd_cards,
 }
 EXIT_USAGE = 2
 EXIT_GAME_FAILED = 1
@@ -116,6 +116,7 @@ def build_parser() -> argparse.ArgumentParser:
     train_cmd.add_argument("--seed", type=int, default=0, help="the forest's seed (default 0)")
     cli_teaching.add_parsers(sub, OneLineParser)
     cli_behaviors.add_parsers(sub, OneLineParser)
+    cli_cards.add_parsers(sub, OneLineParser)
     return parser
 
 

@@ -155,3 +155,23 @@ def test_behavior_preview_writes_an_animated_gif_of_the_gesture(tmp_path):
     gif.seek(gif.n_frames // 2)
     middle = gif.convert("RGB")
     assert ImageChops.difference(first, middle).getbbox() is not None, "the arms move"
+
+
+def test_cards_make_and_read(tmp_path):
+    players = tmp_path / "players.csv"
+    players.write_text("name,seat\nMargaret,1\nHarold,2\n")
+    made = tangy("cards", "make", "--players", str(players), "--out", str(tmp_path / "cards"))
+    assert made.returncode == 0, made.stderr
+    registry = json.loads((tmp_path / "cards" / "registry.json").read_text())
+    assert [c["player"] for c in registry["cards"]] == ["Margaret", "Harold"]
+    assert (tmp_path / "cards" / "card-1.png").exists()
+    card = registry["cards"][1]
+    called = [n for n in card["numbers"][0] if n]
+    # the printed card itself, photographed straight on, with nothing marked yet
+    read = tangy("cards", "read", str(tmp_path / "cards" / "card-1.png"), "--registry",
+                 str(tmp_path / "cards" / "registry.json"), "--called", ",".join(map(str, called)), "--json")
+    shown = json.loads(read.stdout)
+    assert shown["card_id"] == 1 and shown["player"] == "Harold"
+    assert shown["state"] == "missing_numbers" and len(shown["missing"]) == len(called)
+    bad = tangy("cards", "read", str(tmp_path / "nope.png"), "--registry", str(tmp_path / "cards" / "registry.json"))
+    assert bad.returncode == 2 and bad.stderr.strip() == f"tangy: error: cannot read {tmp_path / 'nope.png'}: no such file"

@@ -1,0 +1,186 @@
+"""The Bingo card reader (paper Sect. 4.4.2, with ArUco standing in for SURF-matched symbols).
+
+image → ArUco markers → which card (and so which player) → homography from every detected
+marker corner to the card's layout → rectified card → the printed grid checked where the
+registry says it is → red circular markers (colour blobs) → each matched to the nearest cell →
+marked numbers → compared with the called numbers and the pattern → the card's state.
+
+A card it cannot read with confidence — too few markers, the grid not where it should be, a
+cell covered by something that is neither paper, ink nor a marker (a hand) — is ``occluded``:
+the robot then asks to see the card, never guesses. Anything that is not a colour image is
+``occluded`` too, never an exception.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+
+from tangy_bt.errors import TangyError
+from tangy_plugins.activities.bingo.card import BingoCard, CardReading, read_card
+from tangy_plugins.activities.bingo.numbers import labels
+from tangy_plugins.activities.bingo.patterns import Pattern
+from tangy_plugins.activities.bingo.printed_cards import (
+    CELL, GRID_LEFT, GRID_TOP, HEIGHT, WIDTH, dictionary, marker_corners,
+)
+
+MIN_MARKERS = 2
+SCALE = 0.5  # the card is rectified at half its print resolution: plenty for markers, 4x faster
+GRID_DARK = 0.6  # share of grid-line samples that must be ink
+FOREIGN_LIMIT = 0.2  # share of a cell that may be neither paper, ink nor marker
+MARKER_SHARE = 0.12  # a marked cell is at least this red; a neighbour's marker spills at most ~6 %
+
+
+@dataclass(frozen=True)
+class RegisteredCard:
+    card_id: int
+    player: str
+    seat: int
+    card: BingoCard
+    cells: list[list[tuple[int, ...]]]  # (x0, y0, x1, y1) in the printed card's pixels
+
+
+@dataclass(frozen=True)
+class Registry:
+    cards: dict[int, RegisteredCard]
+
+    @classmethod
+    def load(cls, path: Path) -> Registry:
+        try:
+            document = json.loads(Path(path).read_text(encoding="utf-8"))
+            cards = {}
+            for c in document["cards"]:
+                grid = tuple(tuple(int(n) for n in row) for row in c["numbers"])
+                cells = [[tuple(int(v) for v in box) for box in row] for row in c["cells"]]
+                cards[int(c["card_id"])] = RegisteredCard(int(c["card_id"]), str(c["player"]), int(c["seat"]),
+                                                          BingoCard(f"card-{c['card_id']}", grid), cells)
+        except OSError as exc:
+            raise TangyError(f"cannot read card registry {path}: {exc.strerror}") from None
+        except (ValueError, KeyError, TypeError) as exc:
+            raise TangyError(f"{path} is not a card registry ({exc!r})") from None
+        return cls(cards)
+
+
+@dataclass(frozen=True)
+class CardView:
+    """What the reader made of one image."""
+
+    state: str
+    card_id: int | None = None
+    player: str | None = None
+    marked: tuple[int, ...] = ()
+    reading: CardReading | None = None
+    why: str = ""
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        reading = self.reading
+        return {"card_id": self.card_id, "player": self.player, "state": self.state,
+                "marked": labels(self.marked), "wrong": labels(reading.wrong) if reading else [],
+                "missing": labels(reading.missing) if reading else [], "why": self.why}
+
+
+class CardReader:
+    def __init__(self, registry: Registry) -> None:
+        self.registry = registry
+        parameters = cv2.aruco.DetectorParameters()
+        parameters.cornerRefinementMethod = cv2.aruco.CORNER_REFINE_SUBPIX
+        self.detector = cv2.aruco.ArucoDetector(dictionary(), parameters)
+
+    def read(self, image: Any, called: set[int], pattern: Pattern) -> CardView:
+        if not isinstance(image, np.ndarray) or image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
+            return CardView("occluded", why="not a colour image")
+        if min(image.shape[:2]) < 64:
+            return CardView("occluded", why="image too small")
+        card_view = self._rectify(image)
+        if isinstance(card_view, str):
+            return CardView("occluded", why=card_view)
+        registered, view = card_view
+        marked = self._marked(view, registered)
+        if isinstance(marked, str):
+            return CardView("occluded", registered.card_id, registered.player, why=marked)
+        reading = read_card(registered.card, marked, called, pattern)
+        return CardView(reading.state, registered.card_id, registered.player, tuple(sorted(marked)), reading)
+
+    def _rectify(self, image: np.ndarray) -> tuple[RegisteredCard, tuple[np.ndarray, np.ndarray]] | str:
+        corners, ids, _ = self.detector.detectMarkers(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY))
+        if ids is None or len(ids) == 0:
+            return "no card marker in view"
+        by_card: dict[int, list[tuple[int, np.ndarray]]] = {}
+        for marker_id, found in zip(ids.flatten(), corners):
+            by_card.setdefault(int(marker_id) // 4, []).append((int(marker_id) % 4, found.reshape(4, 2)))
+        card_id, seen = max(by_card.items(), key=lambda kv: len({c for c, _ in kv[1]}))
+        if len({c for c, _ in seen}) < MIN_MARKERS:
+            return "too few card markers in view"
+        registered = self.registry.cards.get(card_id)
+        if registered is None:
+            return f"card {card_id} is not in the registry"
+        source = np.concatenate([found for _, found in seen]).astype(np.float32)
+        target = np.concatenate([marker_corners(corner) for corner, _ in seen]) * SCALE
+        homography, inliers = cv2.findHomography(source, target, cv2.RANSAC, 6.0)
+        if homography is None or inliers.sum() < 6:
+            return "the card's markers do not agree on where it is"
+        flat = cv2.warpPerspective(image, homography, (int(WIDTH * SCALE), int(HEIGHT * SCALE)),
+                                   flags=cv2.INTER_AREA, borderValue=(128, 128, 128))
+        hsv = cv2.cvtColor(flat, cv2.COLOR_BGR2HSV)
+        lightness = _even_light(hsv[:, :, 2])
+        if not self._grid_in_place(lightness):
+            return "the grid is not where the card's layout puts it"
+        return registered, (hsv, lightness)
+
+    @staticmethod
+    def _grid_in_place(lightness: np.ndarray) -> bool:
+        """The printed grid lines are dark where the layout says (within a few pixels)."""
+        samples = []
+        along = (np.linspace(GRID_TOP + 20, GRID_TOP + 5 * CELL - 20, 40) * SCALE).astype(int)
+        across = along - int(GRID_TOP * SCALE) + int(GRID_LEFT * SCALE)
+        for k in range(6):
+            x, y = int((GRID_LEFT + k * CELL) * SCALE), int((GRID_TOP + k * CELL) * SCALE)
+            samples += [lightness[along, x - 3:x + 4].min(axis=1), lightness[y - 3:y + 4, across].min(axis=0)]
+        return float(np.mean(np.concatenate(samples) < 0.6)) >= GRID_DARK
+
+    @staticmethod
+    def _marked(view: tuple[np.ndarray, np.ndarray], registered: RegisteredCard) -> set[int] | str:
+        hsv, lightness = view
+        h, s = hsv[:, :, 0], hsv[:, :, 1]
+        red_pixels = (((h <= 10) | (h >= 165)) & (s >= 110) & (hsv[:, :, 2] >= 50)).astype(np.uint8)
+        red = cv2.morphologyEx(red_pixels, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+        paper = (lightness >= 0.75) & (s <= 70)
+        ink = lightness <= 0.55
+        foreign = ~(paper | ink | red.astype(bool))
+        marked = set()
+        for r, row in enumerate(registered.cells):
+            for c, box in enumerate(row):
+                x0, y0, x1, y1 = (int(v * SCALE) for v in box)
+                number = registered.card.grid[r][c]
+                if foreign[y0:y1, x0:x1].mean() > FOREIGN_LIMIT:
+                    return f"something covers the cell of {number or 'FREE'}"
+                # a marker belongs to the cell it mostly covers, even off-centre or over a line
+                if number and red[y0:y1, x0:x1].mean() >= MARKER_SHARE:
+                    marked.add(number)
+        return marked
+
+
+def _even_light(value: np.ndarray) -> np.ndarray:
+    """Brightness relative to the paper around it (0-1), so a shadow or a lamp does not change
+    what counts as paper, ink or marker."""
+    paper = cv2.dilate(value, np.ones((21, 21), np.uint8))
+    paper = cv2.GaussianBlur(paper.astype(np.float32), (0, 0), 12)
+    return value.astype(np.float32) / np.maximum(paper, 1.0)
+
+
+def load_image(path: Path) -> np.ndarray | None:
+    """The image in a file, or None when it is missing or not an image (the reader: occluded)."""
+    try:
+        data = np.fromfile(path, dtype=np.uint8)
+    except OSError:
+        return None
+    image = cv2.imdecode(data, cv2.IMREAD_UNCHANGED) if data.size else None
+    if image is not None and image.ndim == 3 and image.shape[2] == 4:
+        image = cv2.cvtColor(image, cv2.COLOR_BGRA2BGR)
+    return image
