@@ -107,8 +107,22 @@ class CardReader:
         reading = read_card(registered.card, marked, called, pattern)
         return CardView(reading.state, registered.card_id, registered.player, tuple(sorted(marked)), reading)
 
+    def _markers(self, gray: np.ndarray) -> tuple[list[np.ndarray], np.ndarray | None]:
+        """Markers found on a half-size image (4x less work), corners refined at full size."""
+        small = cv2.resize(gray, (gray.shape[1] // 2, gray.shape[0] // 2), interpolation=cv2.INTER_AREA)
+        corners, ids, _ = self.detector.detectMarkers(small)
+        if ids is None or len(ids) == 0:
+            corners, ids, _ = self.detector.detectMarkers(gray)  # small or far cards
+            return list(corners), ids
+        criteria = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 20, 0.05)
+        refined = []
+        for found in corners:
+            points = (found.reshape(-1, 1, 2) * 2.0).astype(np.float32)
+            refined.append(cv2.cornerSubPix(gray, points, (5, 5), (-1, -1), criteria).reshape(1, 4, 2))
+        return refined, ids
+
     def _rectify(self, image: np.ndarray) -> tuple[RegisteredCard, tuple[np.ndarray, np.ndarray]] | str:
-        corners, ids, _ = self.detector.detectMarkers(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY))
+        corners, ids = self._markers(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY))
         if ids is None or len(ids) == 0:
             return "no card marker in view"
         by_card: dict[int, list[tuple[int, np.ndarray]]] = {}
@@ -169,8 +183,9 @@ class CardReader:
 def _even_light(value: np.ndarray) -> np.ndarray:
     """Brightness relative to the paper around it (0-1), so a shadow or a lamp does not change
     what counts as paper, ink or marker."""
-    paper = cv2.dilate(value, np.ones((21, 21), np.uint8))
-    paper = cv2.GaussianBlur(paper.astype(np.float32), (0, 0), 12)
+    small = cv2.resize(value, (value.shape[1] // 4, value.shape[0] // 4), interpolation=cv2.INTER_AREA)
+    paper = cv2.GaussianBlur(cv2.dilate(small, np.ones((7, 7), np.uint8)).astype(np.float32), (0, 0), 3)
+    paper = cv2.resize(paper, (value.shape[1], value.shape[0]), interpolation=cv2.INTER_LINEAR)
     return value.astype(np.float32) / np.maximum(paper, 1.0)
 
 
