@@ -82,6 +82,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--facility", type=Path,
                      help="the facility folder whose customised behaviors to use (default $TANGY_FACILITY "
                           "or ~/.local/share/tangy_bt/facility)")
+    run.add_argument("--vision", action="store_true",
+                     help="perceive cards and help requests with the real detectors on rendered camera frames")
     run.add_argument("--quiet", action="store_true", help="print only the outcome, not the transcript")
 
     sub.add_parser("plugins", help="list loaded activities, behavior executors and sensors, and where they came from")
@@ -133,8 +135,9 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
         except OSError as exc:
             raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
         sinks.append(jsonl)
+    drivers = {**({"user_view": "vision", "help_requests": "vision"} if args.vision else {}), **dict(args.driver)}
     settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
-                               max_minutes=args.max_minutes, drivers=dict(args.driver),
+                               max_minutes=args.max_minutes, drivers=drivers,
                                min_support=max(0, args.min_support), facility=args.facility or default_facility())
     try:
         session = Session(activity, policy, registry, settings, sinks)

@@ -49,6 +49,7 @@ class Robot:
         self.sensors: dict[str, Sensor] = {}
         self.driver_names: dict[str, str] = {}
         self.behavior: str | None = None
+        self.behaviors_started = 0  # lets a camera driver know a new moment has come
         self._beat_until = 0.0
 
     @classmethod
@@ -81,6 +82,7 @@ class Robot:
         return robot
 
     def start(self, command: Command) -> None:
+        self.behaviors_started += 1
         if command.sets_robot_state:
             self.behavior = command.behavior
         self._beat_until = self.clock.now() + MIN_BEHAVIOR_SECONDS

@@ -175,3 +175,9 @@ def test_cards_make_and_read(tmp_path):
     assert shown["state"] == "missing_numbers" and len(shown["missing"]) == len(called)
     bad = tangy("cards", "read", str(tmp_path / "nope.png"), "--registry", str(tmp_path / "cards" / "registry.json"))
     assert bad.returncode == 2 and bad.stderr.strip() == f"tangy: error: cannot read {tmp_path / 'nope.png'}: no such file"
+
+
+def test_run_with_vision_plays_a_whole_game():
+    result = tangy("run", "bingo", "--vision", "--seed", "3", "--quiet")
+    assert result.returncode == 0, result.stderr
+    assert "the win was celebrated and goodbye said" in result.stdout

@@ -62,12 +62,21 @@ class BingoResident(Participant):
 
     # what the robot can see -------------------------------------------------------------
     @property
+    def game(self) -> BingoGame:
+        return self._game
+
+    @property
+    def holds_card_up(self) -> bool:
+        """Where the robot's camera can see it: while asking for help, unless hiding it."""
+        return self.requesting_help and not self.card_hidden
+
+    @property
     def requesting_help(self) -> bool:
         return self.id in self._game.room.help_since
 
     def visible_state(self) -> tuple[str, Mapping[str, Any]] | None:
         """A resident holds the card up only while asking for help, and not if hiding it."""
-        if not self.requesting_help or self.card_hidden:
+        if not self.holds_card_up:
             return None
         reading = self.reading()
         return reading.state, reading.details()
