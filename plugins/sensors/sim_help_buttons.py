@@ -1,4 +1,5 @@
-"""Simulated assistance-request devices: which players' help buttons are lit, and since when."""
+"""Plain help buttons, for setups without the IR camera: the state of each seat's digital
+input (here, the simulated room's), and since when it has been pressed."""
 
 from __future__ import annotations
 
