@@ -9,7 +9,7 @@ from __future__ import annotations
 import hashlib
 import json
 from collections import Counter
-from collections.abc import Iterable, Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -73,7 +73,8 @@ class Demonstrations:
         return [{"state": s, "behavior": b, "count": n} for s, b, n in self.canonical()]
 
 
-def read_file(path: Path, schema: Schema) -> Demonstrations:
-    """Demonstrations from a .csv or .jsonl file (see :mod:`tangy_bt.demo_files`)."""
-    rows = demo_files.read(path, schema)
+def read_file(path: Path, schema: Schema, teachers: Sequence[str] | None = None) -> Demonstrations:
+    """Demonstrations from a .csv or .jsonl file (see :mod:`tangy_bt.demo_files`), optionally
+    only those of some teachers."""
+    rows = [r for r in demo_files.read(path, schema) if not teachers or r.teacher in teachers]
     return Demonstrations.from_pairs(schema, [(r.state, r.behavior, r.count) for r in rows])

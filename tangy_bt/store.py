@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tangy_bt import demo_files
-from tangy_bt.demonstrations import Demonstrations
+from tangy_bt.demonstrations import Demonstrations, read_file
 from tangy_bt.errors import TangyError
 from tangy_bt.world import Schema
 
@@ -193,5 +193,4 @@ def load_demonstrations(path: Path, schema: Schema, *, teachers: Sequence[str] |
             who = f" by {', '.join(teachers)}" if teachers else ""
             raise TangyError(f"{path} holds no {schema.activity} demonstrations{who}")
         return demos
-    rows = [r for r in demo_files.read(path, schema) if not teachers or r.teacher in teachers]
-    return Demonstrations.from_pairs(schema, [(r.state, r.behavior, r.count) for r in rows])
+    return read_file(path, schema, teachers)

@@ -10,9 +10,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-import numpy as np
-
-from tangy_bt.behavior import ARM_JOINTS, Command, Gesture
+from tangy_bt.behavior import Command, Gesture
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.motion.body import Body
 from tangy_bt.motion.learn import gesture_trajectory
@@ -34,7 +32,6 @@ class BodyGesture:
         self.robot = robot
         self.body = Body()
         self.trajectory: JointTrajectory | None = None
-        self.started_at = 0.0
         self._entry: Any = None
 
     def start(self, command: Command) -> None:
@@ -42,26 +39,16 @@ class BodyGesture:
         if command.gesture is None:
             return
         self.trajectory = planned(command.gesture, self.robot.limits, self.body)
-        self.started_at = self.robot.clock.now()
         self._entry = self.robot.clock.call_later(self.trajectory.duration, self._done)
 
     def _done(self) -> None:
-        if self.trajectory is not None:
-            self.body.set_arms(self.trajectory.positions[-1])
         self.trajectory = None
-
-    def pose(self) -> np.ndarray:
-        """The arms' pose now (what a camera would see)."""
-        if self.trajectory is None:
-            return np.zeros(len(ARM_JOINTS))
-        step = int((self.robot.clock.now() - self.started_at) / self.trajectory.dt)
-        return self.trajectory.positions[min(step, len(self.trajectory.positions) - 1)]
 
     def busy(self) -> bool:
         return self.trajectory is not None
 
     def cancel(self) -> None:
-        """Stop where the arms are (the next gesture starts from rest in this model)."""
+        """Stop (in this model every gesture starts from rest)."""
         self.robot.clock.cancel(self._entry)
         self.trajectory = None
 
