@@ -53,11 +53,13 @@ class BehaviorEditor:
             raise TangyError("choose to change the speech, the gesture, or both")
         self.change_speech, self.change_gesture = speech, gesture
 
-    def demonstrate(self, clip: SkeletonClip, *, start: float = 0.0, end: float | None = None) -> JointTrajectory:
+    def demonstrate(self, clip: SkeletonClip, *, start: float = 0.0, end: float | None = None,
+                    label: str | None = None) -> JointTrajectory:
         """Step 3: the teacher performs the gesture; returns what the arms would do."""
         if not self.change_gesture or self.name is None:
             raise TangyError("choose to change the gesture before demonstrating one")
-        self.gesture, trajectory = learn_gesture(clip, self.name, body=self.body, start=start, end=end)
+        self.gesture, trajectory = learn_gesture(clip, label or f"demonstrated {self.name}", body=self.body,
+                                                 start=start, end=end)
         return trajectory
 
     def enter_speech(self, text: str) -> None:

@@ -105,7 +105,7 @@ def cmd_gesture(args: argparse.Namespace, registry: PluginRegistry) -> int:
     editor.select(args.behavior)
     editor.choose(speech=False, gesture=True)
     clip = registry.skeleton_reader(args.file)(args.file, args.fps)
-    trajectory = editor.demonstrate(clip, start=args.start, end=args.end)
+    trajectory = editor.demonstrate(clip, start=args.start, end=args.end, label=f"learned from {args.file.name}")
     saved = editor.save()
     assert saved.gesture is not None
     print(f"{args.behavior} learned its gesture from {args.file.name}: {len(saved.gesture.keyframes)} key poses, "
