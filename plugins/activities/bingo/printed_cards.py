@@ -77,7 +77,7 @@ def render(card: BingoCard, index: int, player: str) -> np.ndarray:
         for column in range(5):
             number = card.grid[row][column]
             centre = (GRID_LEFT + column * CELL + CELL // 2, GRID_TOP + row * CELL + CELL // 2)
-            _centred(image, "FREE" if number == FREE else str(number), centre, 1.8 if number == FREE else 3.2, 9)
+            _centred(image, "FREE" if number == FREE else str(number), centre, 1.8 if number == FREE else 3.5, 10)
     _centred(image, player[:18], (WIDTH // 2, HEIGHT - MARGIN - MARKER // 2), 2.2, 5)
     return image
 
