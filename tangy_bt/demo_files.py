@@ -60,7 +60,7 @@ def _records(path: Path) -> Iterator[tuple[int, dict[str, Any]]]:
         first = next(numbered, None)
         if first is None:
             return
-        header_line, header = first
+        _, header = first
         names = next(csv.reader([header]))
         for number, line in numbered:
             if not line.strip():

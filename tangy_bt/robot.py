@@ -47,7 +47,6 @@ class Robot:
         self.name = name
         self.executors: dict[str, Executor] = {}
         self.sensors: dict[str, Sensor] = {}
-        self.driver_names: dict[str, str] = {}
         self.behavior: str | None = None
         self.behaviors_started = 0  # lets a camera driver know a new moment has come
         self._beat_until = 0.0
@@ -69,11 +68,9 @@ class Robot:
         for modality in MODALITIES:
             found = registry.driver("executor", modality, choose.pop(modality, None))
             robot.executors[modality] = found.value(robot)
-            robot.driver_names[modality] = found.name
         for percept in percepts:
             found = registry.driver("sensor", percept, choose.pop(percept, None))
             robot.sensors[percept] = found.value(robot)
-            robot.driver_names[percept] = found.name
         if choose:
             raise PluginError(
                 f"--driver names unknown slot(s) {', '.join(choose)}; slots: "

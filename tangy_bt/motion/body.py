@@ -20,7 +20,6 @@ from tangy_bt.motion.quiet import silenced_output
 with silenced_output():
     import pybullet
 
-NECK_JOINTS = ("neck_pan", "neck_tilt")
 ARM_LINKS = {"right": ("right_upper_arm", "right_forearm"), "left": ("left_upper_arm", "left_forearm")}
 BODY_LINKS = ("base", "torso", "tablet", "head")
 #: Closer than this (m) counts as touching: the arm covers would rub.

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from typing import Any
 
 import numpy as np
 import py_trees
@@ -120,7 +119,3 @@ class StochasticSelector(py_trees.composites.Composite):
         if new_status == Status.INVALID:
             self._excluded = set()
         super().stop(new_status)
-
-    @property
-    def last_decision(self) -> Any:
-        return self.blackboard.get(DECISION)
