@@ -19,8 +19,8 @@ from tangy_bt.motion.filtering import clean
 from tangy_bt.motion.learn import learn_gesture, resample
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import read_clip
-from tangy_bt.plugins import load_plugins
-from tangy_bt.runtime import Session, SessionSettings, default_policy
+from tangy_bt.registry import load_plugins
+from tangy_bt.runtime.session import Session, SessionSettings, default_policy
 from tangy_bt.safety import ARM_CONTROL_RATE_HZ
 
 MOCAP = Path(__file__).resolve().parents[1] / "tests" / "data" / "mocap"

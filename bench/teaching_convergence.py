@@ -16,13 +16,13 @@ from collections import Counter
 from importlib import resources
 from pathlib import Path
 
-from tangy_bt.auto_teach import demonstrate_games
-from tangy_bt.coverage import total_variation
-from tangy_bt.plugins import load_plugins
-from tangy_bt.policy import train
-from tangy_bt.runtime import Session, SessionSettings
-from tangy_bt.store import DemonstrationStore
-from tangy_bt.teacher_model import TeacherModel
+from tangy_bt.teaching.scripted import demonstrate_games
+from tangy_bt.learning.coverage import total_variation
+from tangy_bt.registry import load_plugins
+from tangy_bt.learning.policy import train
+from tangy_bt.runtime.session import Session, SessionSettings
+from tangy_bt.learning.store import DemonstrationStore
+from tangy_bt.teaching.teacher_model import TeacherModel
 
 GAMES = (1, 2, 5, 10, 20)
 EVALUATION_GAMES = 20

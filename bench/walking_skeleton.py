@@ -10,8 +10,8 @@ import argparse
 import statistics
 import time
 
-from tangy_bt.plugins import load_plugins
-from tangy_bt.runtime import Session, SessionSettings, default_policy
+from tangy_bt.registry import load_plugins
+from tangy_bt.runtime.session import Session, SessionSettings, default_policy
 
 STATE = {"robot_behavior": "call_number", "robot_location": "front", "help": "not_requested", "card": "occluded"}
 

@@ -1,43 +1,94 @@
-"""What an activity plugin provides: schema, engine, default behaviors and demonstrations,
-and simulated participants (DESIGN.md "Core concepts").
+"""What an activity plugin provides, and all the core asks of it (``docs/architecture.md``).
 
-The core knows nothing about Bingo. It builds W from percepts, asks the activity for the
-features the policy sees, and asks the game to bind and account for each behavior.
+The core knows no activity. An activity declares its schema, percepts, options and behaviors;
+each tick the core hands the game the latest percepts and the robot's state and gets back W;
+the activity encodes W as the schema's features for the policy, binds each chosen behavior to
+the situation, and hears when the behavior started, completed or was interrupted. Nothing here
+is about simulation: simulated participants live in :mod:`tangy_bt.sim`, so a deployment on a
+real robot needs only this module.
 """
 
 from __future__ import annotations
 
 import abc
-from collections.abc import Mapping, Sequence
+from collections.abc import Hashable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
-from tangy_bt.behavior import BehaviorSpec, Command
+from tangy_bt.behaviors.spec import BehaviorSpec, Command
 from tangy_bt.errors import TangyError
-from tangy_bt.events import EventLog
-from tangy_bt.world import Position, Schema, WorldState
+from tangy_bt.events import Event, EventLog
+from tangy_bt.world import Position, RobotState, Schema, WorldState
 
 if TYPE_CHECKING:
-    from tangy_bt.demonstrations import Demonstrations
-    from tangy_bt.sim.room import SimRoom
+    import numpy as np
+
+    from tangy_bt.learning.demonstrations import Demonstrations
+    from tangy_bt.runtime.clock import Clock
+    from tangy_bt.sim.participants import SimulatedGroup
+
+#: Percepts every game gets, whatever the activity: where the robot is, and the facilitator's
+#: console (emergency stop, pause). An activity lists the others it needs in ``percepts``.
+CORE_PERCEPTS: tuple[str, ...] = ("robot_location", "console")
+
+_TYPES: dict[str, type] = {"text": str, "int": int, "float": float}
 
 
 @dataclass(frozen=True)
 class Option:
-    """A choice a facilitator makes when launching the activity (e.g. the winning pattern)."""
+    """A choice a facilitator makes when launching the activity (e.g. Bingo's winning pattern).
+
+    ``kind`` is ``text``, ``int`` or ``float``; ``choices`` (text) or ``minimum``/``maximum``
+    (numbers) bound the allowed values. A list option (``many=True``) takes values separated
+    by commas, each checked.
+    """
 
     name: str
-    choices: tuple[str, ...]
-    default: str
     help: str
+    default: Any
+    kind: str = "text"
+    choices: tuple[str, ...] = ()
+    minimum: float | None = None
+    maximum: float | None = None
+    many: bool = False
 
-    def check(self, value: str) -> str:
-        if value not in self.choices:
-            raise TangyError(f"unknown {self.name} {value!r}; choose one of: {', '.join(self.choices)}")
+    def __post_init__(self) -> None:
+        if self.kind not in _TYPES:
+            raise ValueError(f"option {self.name}: kind must be one of {', '.join(_TYPES)}")
+
+    def allowed(self) -> str:
+        if self.choices:
+            return ", ".join(self.choices)
+        if self.kind == "text":
+            return "any text"
+        low = "" if self.minimum is None else f"{self.minimum:g}"
+        high = "" if self.maximum is None else f"{self.maximum:g}"
+        return f"a {'whole ' if self.kind == 'int' else ''}number" + (f" from {low} to {high}" if low and high else "")
+
+    def _one(self, text: str) -> Any:
+        try:
+            value = _TYPES[self.kind](text)
+        except ValueError:
+            raise TangyError(f"option {self.name}: {text!r} is not {self.allowed()}") from None
+        if self.choices and value not in self.choices:
+            raise TangyError(f"unknown {self.name} {text!r}; choose one of: {self.allowed()}")
+        if (self.minimum is not None and value < self.minimum) or (self.maximum is not None and value > self.maximum):
+            raise TangyError(f"option {self.name}: {text} is not {self.allowed()}")
         return value
+
+    def parse(self, value: Any) -> Any:
+        """The value from the command line (text) or from Python; raises naming the option."""
+        if self.many:
+            items = [v.strip() for v in value.split(",")] if isinstance(value, str) else list(value)
+            if not items or not all(str(v) for v in items):
+                raise TangyError(f"option {self.name}: give one or more of {self.allowed()}, separated by commas")
+            return tuple(self._one(str(v)) for v in items)
+        return self._one(str(value))
+
+    def describe(self) -> dict[str, Any]:
+        return {"name": self.name, "kind": self.kind, "default": self.default, "choices": list(self.choices),
+                "minimum": self.minimum, "maximum": self.maximum, "many": self.many, "help": self.help}
 
 
 class NotApplicable(Exception):
@@ -45,23 +96,20 @@ class NotApplicable(Exception):
     won, going to a player when nobody asked). The selector then draws again among the rest."""
 
 
-class Participant(abc.ABC):
-    """A simulated person at a seat. The room asks it what the robot's sensors would see."""
+@dataclass(frozen=True)
+class Player:
+    """Someone taking part: who, at which seat, where that seat is in the room."""
 
     id: str
     name: str
     seat: int
     position: Position
 
-    @abc.abstractmethod
-    def visible_state(self) -> tuple[str, Mapping[str, Any]] | None:
-        """The activity state the robot sees when it stands at this seat (None: occluded)."""
-
 
 class Game(abc.ABC):
-    """One run of an activity with a group of participants."""
+    """One run of an activity with a group of players: the activity's state and its rules."""
 
-    participants: Sequence[Participant]
+    players: Sequence[Player]
 
     @property
     @abc.abstractmethod
@@ -79,12 +127,18 @@ class Game(abc.ABC):
         """One sentence for the facilitator saying how the game went."""
 
     @abc.abstractmethod
-    def activity_state(self) -> Mapping[str, Any]:
-        """A: the activity's own state (numbers called, pattern, ...)."""
+    def world_state(self, t: float, robot: RobotState, percepts: Mapping[str, Any]) -> WorldState:
+        """Identification of world-state parameters (paper Sect. 3.2.1): this tick's percepts
+        (every name in :data:`CORE_PERCEPTS` and ``Activity.percepts``) and the robot's state
+        become W = {R, U, A}."""
 
-    @abc.abstractmethod
     def observe(self, world: WorldState) -> None:
-        """Called every tick with the perceived world; emits events for what changed."""
+        """Called every tick with the new W; emit events for what changed (a hand went up)."""
+
+    def watch(self, world: WorldState) -> Hashable:
+        """What in the room should cut short an interruptible behavior when it changes (an
+        answer buzzer, a raised hand). The default, None, never interrupts."""
+        return None
 
     @abc.abstractmethod
     def bind(self, behavior: str, world: WorldState) -> Command:
@@ -95,23 +149,18 @@ class Game(abc.ABC):
         behaviors, which is the policy's alone.
         """
 
-    @abc.abstractmethod
     def started(self, command: Command) -> None:
         """The robot began ``command``."""
 
-    @abc.abstractmethod
     def completed(self, command: Command) -> None:
-        """The robot finished ``command``; apply its effect on the game and the people."""
+        """The robot finished ``command``; apply its effect on the game."""
 
     def interrupted(self, command: Command) -> None:
-        """The robot was stopped during ``command`` (emergency stop, pause)."""
+        """The robot was stopped during ``command`` (emergency stop, pause, a change it watches)."""
 
-    #: Scenarios a teacher can stage, by name, with what each does.
-    scenarios: Mapping[str, str] = {}
-
-    def stage(self, scenario: str, user: str | None = None) -> None:
-        """Set up a teaching scenario (a player presses help, hides the card, ...)."""
-        raise TangyError(f"this activity has no scenario {scenario!r} to stage")
+    def end_message(self) -> tuple[str, str] | None:
+        """(outcome, message) once the game has ended by its own rules, else None."""
+        return None
 
 
 class Activity(abc.ABC):
@@ -120,8 +169,12 @@ class Activity(abc.ABC):
     name: str
     title: str
     schema: Schema
-    #: The percepts the activity's world state needs, each provided by a sensor driver.
-    percepts: tuple[str, ...] = ("robot_location", "help_requests", "user_view", "console")
+    #: The percepts this activity's world state needs beyond :data:`CORE_PERCEPTS`, each filled
+    #: by a sensor driver registered for that name (``tangy_register_sensors``).
+    percepts: tuple[str, ...] = ()
+    #: Executor modalities beyond speech, gesture, tablet and navigation that the behaviors use
+    #: (``Command.extras`` carries what each should do); a driver must be installed for each.
+    modalities: tuple[str, ...] = ()
     options: tuple[Option, ...] = ()
     min_players: int = 1
     max_players: int = 12
@@ -136,23 +189,29 @@ class Activity(abc.ABC):
 
     @abc.abstractmethod
     def safe_behavior(self, state: Mapping[str, str]) -> str:
-        """What to do in a state the teachers did not demonstrate enough (see tangy_bt.unsure)."""
+        """What to do in a state the teachers did not demonstrate enough (see support_guard)."""
 
     @abc.abstractmethod
     def default_demonstrations(self) -> Demonstrations:
         """The demonstrations a fresh install learns from."""
 
     @abc.abstractmethod
-    def new_game(
-        self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
-        options: Mapping[str, str], staged: bool = False, behaviors: Mapping[str, BehaviorSpec] | None = None,
-    ) -> Game:
-        """Seat simulated participants in ``room`` and start a game.
+    def new_game(self, *, players: Sequence[Player], rng: np.random.Generator, events: EventLog, clock: Clock,
+                 options: Mapping[str, Any], behaviors: Mapping[str, BehaviorSpec]) -> Game:
+        """Start a game with these players; ``options`` are resolved (every declared option has
+        a checked value) and ``behaviors`` are the facility's (customised) behavior specs."""
 
-        ``staged`` participants do nothing on their own: a teacher sets up each scenario with
-        :meth:`Game.stage`, as the caregivers did in the paper's teaching sessions. ``behaviors``
-        (a facility's customised ones) replace :meth:`behaviors`.
+    def simulated_group(self, *, players: int, rng: np.random.Generator, staged: bool) -> SimulatedGroup | None:
+        """Simulated participants for the simulated room (None: the activity cannot be simulated).
+
+        ``staged`` participants do nothing on their own: a teacher sets up each scenario, as
+        the caregivers did in the paper's teaching sessions.
         """
+        return None
+
+    def format_event(self, event: Event) -> str | None:
+        """The transcript line for one of this activity's own events (None: shown generically)."""
+        return None
 
     def scripted_teacher(self) -> Path | None:
         """A teacher model file the activity ships for ``tangy teach --auto`` (None: none)."""
@@ -162,13 +221,15 @@ class Activity(abc.ABC):
         for option in self.options:
             if option.name == name:
                 return option
-        raise TangyError(f"{self.name} has no option {name!r}")
+        known = ", ".join(o.name for o in self.options) or "none"
+        raise TangyError(f"{self.title} has no option {name!r}; its options: {known}")
 
-    def resolve_options(self, given: Mapping[str, str | None]) -> dict[str, str]:
+    def resolve_options(self, given: Mapping[str, Any]) -> dict[str, Any]:
+        """Every declared option with a checked value: the given ones parsed, the rest defaults."""
         chosen = {o.name: o.default for o in self.options}
         for name, value in given.items():
             if value is not None:
-                chosen[name] = self.option(name).check(value)
+                chosen[name] = self.option(name).parse(value)
         return chosen
 
     def check_players(self, players: int) -> int:

@@ -20,3 +20,14 @@ class PolicyError(TangyError):
 
 class PluginError(TangyError):
     """A plugin or driver that is missing or does not fit its hook."""
+
+
+class PluginFault(Exception):
+    """A plugin broke its contract during a game (a world state outside its own schema, say).
+
+    Not the user's mistake: the command line names the plugin and exits with status 3.
+    """
+
+    def __init__(self, activity: str, message: str) -> None:
+        super().__init__(message)
+        self.activity = activity

@@ -53,38 +53,50 @@ def _clock(t: float) -> str:
     return f"{seconds // 3600:02d}:{seconds % 3600 // 60:02d}:{seconds % 60:02d}"
 
 
-class TranscriptSink:
-    """A readable live transcript: what the robot says and does, to whom, and what it sees."""
+EventFormatter = Callable[[Event], "str | None"]
 
-    def __init__(self, stream: IO[str], robot_name: str = "Tangy") -> None:
+#: Fields every event has, left out of the generic line.
+_ENVELOPE = ("t", "type")
+
+
+def generic_line(event: Event) -> str:
+    """An event nobody formats is still shown: its type and its fields."""
+    fields = ", ".join(f"{k}={v}" for k, v in event.items() if k not in _ENVELOPE)
+    return f"{event['type']}" + (f": {fields}" if fields else "")
+
+
+class TranscriptSink:
+    """A readable live transcript: what the robot says and does, to whom, and what it sees.
+
+    The core formats its own events (behavior, interrupted, end); ``formatter`` (the
+    activity's ``format_event``) formats the activity's. An event neither formats, or whose
+    formatter fails, is shown generically: never dropped, never a crash. A formatter that
+    returns ``""`` hides its event on purpose (it repeats what a behavior line said).
+    """
+
+    def __init__(self, stream: IO[str], robot_name: str = "Tangy", formatter: EventFormatter | None = None) -> None:
         self.stream = stream
         self.robot = robot_name
+        self.formatter = formatter
 
     def __call__(self, event: Event) -> None:
         line = self.format(event)
         if line:
             print(f"[{_clock(event['t'])}] {line}", file=self.stream, flush=True)
 
-    def format(self, event: Event) -> str | None:
+    def format(self, event: Event) -> str:
         kind = event["type"]
-        if kind == "behavior":
-            return self._behavior(event)
-        if kind == "help":
-            return f"{event['name']} (seat {event['seat']}) pressed the help button"
-        if kind == "card":
-            extra = ""
-            if event.get("wrong"):
-                extra = f" - not called: {', '.join(event['wrong'])}"
-            elif event.get("missing"):
-                extra = f" - not marked: {', '.join(event['missing'])}"
-            return f"{self.robot} sees {event['name']}'s card: {event['state'].replace('_', ' ')}{extra}"
-        if kind == "win":
-            return f"*** {event['name']} wins with {event['pattern']} ***"
-        if kind == "interrupted":
-            return f"{self.robot} stops {event['name']} ({event['reason']})"
-        if kind == "end":
-            return f"Game over: {event['message']}"
-        return None
+        try:
+            if kind == "behavior":
+                return self._behavior(event)
+            if kind == "interrupted":
+                return f"{self.robot} stops {event['name']} ({event['reason']})"
+            if kind == "end":
+                return f"Game over: {event['message']}"
+            line = self.formatter(event) if self.formatter is not None else None
+        except Exception:  # a plugin's formatter or an odd event: show it as it is
+            line = None
+        return generic_line(event) if line is None else line
 
     def _behavior(self, event: Event) -> str:
         to = event.get("to") or "everyone"
@@ -97,4 +109,6 @@ class TranscriptSink:
             parts.append(f"({event['gesture']})")
         if event.get("tablet"):
             parts.append(f"[tablet: {event['tablet']}]")
+        if event.get("wait") and not parts:
+            return f"{self.robot} waits and watches the room ({event['name']}, up to {event['wait']:g} s)"
         return " ".join(parts) or f"{self.robot}: {event['name']}"

@@ -40,7 +40,7 @@ def tangy_register_executors(register: Callable[..., None]) -> None:
     Call ``register(modality=..., name=..., factory=...)`` where ``modality`` is one of
     ``speech``, ``gesture``, ``tablet``, ``navigation``, and ``factory(robot)`` returns an
     object with ``start(command)``, ``busy() -> bool`` and ``cancel()`` (see
-    :class:`tangy_bt.robot.Executor`). ``robot`` carries the clock, the safety limits and the
+    :class:`tangy_bt.runtime.robot.Executor`). ``robot`` carries the clock, the safety limits and the
     environment (the simulated room, or a hardware connection).
     """
 
@@ -49,10 +49,13 @@ def tangy_register_executors(register: Callable[..., None]) -> None:
 def tangy_register_sensors(register: Callable[..., None]) -> None:
     """Provide sensor drivers: each fills one percept on the blackboard every tick.
 
-    Call ``register(percept=..., name=..., factory=...)`` where ``percept`` is one of the names
-    an activity lists in ``Activity.percepts`` (``robot_location``, ``help_requests``,
-    ``user_view``, ``console``) and ``factory(robot)`` returns an object with ``read()``
-    (see :class:`tangy_bt.robot.Sensor`).
+    Call ``register(percept=..., name=..., factory=...)`` where ``percept`` is a name: one of
+    the core's (``robot_location``, ``console``) or one an activity lists in
+    ``Activity.percepts`` (Bingo's ``help_requests`` and ``user_view``, or a new one such as an
+    answer buzzer). ``factory(robot)`` returns an object with ``read()`` (see
+    :class:`tangy_bt.runtime.robot.Sensor`); each tick its value reaches the activity's
+    ``Game.world_state`` under that name. The driver named ``sim`` is the default; ``tangy run
+    --vision`` picks the ones named ``vision``.
     """
 
 
@@ -64,4 +67,37 @@ def tangy_register_skeleton_sources(register: Callable[..., None]) -> None:
     ``reader(path, fps)`` returns a :class:`tangy_bt.motion.skeleton.SkeletonClip` (``fps``
     overrides a wrong header, or is None). A live source (a camera) registers with no suffixes
     and a ``reader(path, fps)`` that records from the device ``path`` names.
+    """
+
+
+@hookspec
+def tangy_register_environments(register: Callable[..., None]) -> None:
+    """Provide environments: where a session runs (the simulated room is ``sim``).
+
+    Call ``register(name=..., factory=...)`` where ``factory(request)`` takes a
+    :class:`tangy_bt.runtime.environment.EnvironmentRequest` and returns an
+    :class:`tangy_bt.runtime.environment.Environment` (e.g. a bridge to a real robot).
+    """
+
+
+@hookspec
+def tangy_register_commands(register: Callable[..., None]) -> None:
+    """Provide ``tangy`` subcommands (Bingo adds ``tangy cards``).
+
+    Call ``register(name=..., help=..., configure=..., run=...)``: ``configure(parser)`` adds
+    the command's arguments to its argparse parser, ``run(args, registry)`` carries it out and
+    returns the exit status. A :class:`tangy_bt.errors.TangyError` raised in ``run`` is shown
+    as one line with exit status 2. Keep imports of heavy modules inside ``run``.
+    """
+
+
+@hookspec
+def tangy_register_trees(register: Callable[..., None]) -> None:
+    """Provide tree definitions (the built-in one lives in the top-level ``trees/``).
+
+    Call ``register(name=..., create_root=..., create_facilitation_root=...)``:
+    ``create_root(activity, decide)`` builds the whole tree around the deciding node that
+    ``decide(children)`` makes; ``create_facilitation_root(activity, policy=..., rng=...)``
+    the one whose decisions are sampled from ``policy``. Sessions use the tree named
+    ``activity``.
     """

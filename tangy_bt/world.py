@@ -11,11 +11,12 @@ from __future__ import annotations
 import itertools
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
-
-import numpy as np
+from typing import TYPE_CHECKING, Any
 
 from tangy_bt.errors import SchemaError
+
+if TYPE_CHECKING:
+    import numpy as np
 
 Position = tuple[float, float]
 
@@ -91,9 +92,11 @@ class Schema:
 
     def encode(self, states: Sequence[Mapping[str, object]]) -> np.ndarray:
         """One-hot encode states: categorical values carry no order, so none is implied."""
+        import numpy as np
+
         widths = [len(f.values) for f in self.features]
         out = np.zeros((len(states), sum(widths)), dtype=np.float64)
-        offsets = np.cumsum([0, *widths[:-1]])
+        offsets = np.cumsum([0, *widths[:-1]]).tolist()
         for row, state in enumerate(states):
             valid = self.validate(state)
             for feature, offset in zip(self.features, offsets):
@@ -121,12 +124,22 @@ class Schema:
 class RobotState:
     """R = {b, l_r}: the behavior the robot is executing (or last executed) and where it is.
 
-    ``user`` is the participant the robot stands at, or None when it is not at anyone's seat.
+    ``user`` is the player whose seat the robot stands at, ``place`` a named place it is at
+    (``"front"``); both None while it is between places.
     """
 
     behavior: str | None
     position: Position
     user: str | None = None
+    place: str | None = None
+
+
+@dataclass
+class Console:
+    """The facilitator's controls (emergency stop, pause); the ``console`` percept is a copy."""
+
+    estop: bool = False
+    paused: bool = False
 
 
 @dataclass(frozen=True)
@@ -159,6 +172,11 @@ class WorldState:
             if user.id == user_id:
                 return user
         raise KeyError(user_id)
+
+    @property
+    def focus(self) -> UserState | None:
+        """The player whose seat the robot stands at, if any."""
+        return self.user(self.robot.user) if self.robot.user else None
 
     @property
     def help_queue(self) -> tuple[str, ...]:

@@ -5,8 +5,8 @@ from __future__ import annotations
 import py_trees
 import pytest
 
-from tangy_bt.plugins import load_plugins
-from tangy_bt.runtime import default_policy
+from tangy_bt.registry import load_plugins
+from tangy_bt.runtime.session import default_policy
 
 
 @pytest.fixture(autouse=True)

@@ -2,38 +2,48 @@
 
 ::
 
-    Tangy: <activity>                    Sequence
-    ├── Sense                            Sequence: one node per percept
-    ├── Build world state
-    └── Act                              Selector (priority order)
-        ├── Emergency stop               e-stop pressed → hold still (preempts any behavior)
-        ├── Game over?                   the activity ended → the tree succeeds
-        ├── Paused                       facilitator paused → hold still
-        └── Keep facilitating            a finished behavior means "decide again"
-            └── <decide>                 StochasticSelector (facilitating) or a teacher's choice
-                ├── greet ...            one ExecuteBehavior leaf per schema behavior
+    Tangy facilitates <activity>          Sequence
+    ├── Sense                             Sequence: one node per percept (core and activity's)
+    ├── Build world state                 the game turns percepts into W; W → features
+    └── Act                               Selector (priority order)
+        ├── Emergency stop                e-stop pressed → hold still (preempts any behavior)
+        ├── Game over?                    the activity ended → the tree succeeds
+        ├── Paused                        facilitator paused → hold still
+        └── Keep facilitating             a finished behavior means "decide again"
+            └── <decide>                  StochasticSelector (facilitating) or a teacher's choice
+                ├── greet ...             one ExecuteBehavior leaf per schema behavior
+
+The package registers these factories as a plugin (``tangy_register_trees``), so the core
+never imports this module: the tree definitions depend on the core's nodes, not the other way
+round.
 """
 
 from __future__ import annotations
 
+import operator
 from collections.abc import Callable, Sequence
 
 import numpy as np
 import py_trees
+from py_trees.common import ComparisonExpression
 
 from tangy_bt.activity import Activity
+from tangy_bt.nodes import percept_key
 from tangy_bt.nodes.execute_behavior import ExecuteBehavior
-from tangy_bt.nodes.guards import GameFinished, console_flag
-from tangy_bt.nodes.sensing import BuildWorldState, SensorToBlackboard
+from tangy_bt.nodes.guards import GameFinished
+from tangy_bt.nodes.sensing import BuildWorldState, SensorToBlackboard, all_percepts
 from tangy_bt.nodes.stochastic_selector import DistributionFn, StochasticSelector
 
 Decider = Callable[[Sequence[py_trees.behaviour.Behaviour]], py_trees.behaviour.Behaviour]
 
 
 def _hold(name: str, flag: str) -> py_trees.behaviour.Behaviour:
-    return py_trees.composites.Sequence(name, memory=False, children=[
-        console_flag(f"{name}?", flag), py_trees.behaviours.Running("Hold still"),
-    ])
+    """SUCCESS-free hold: RUNNING while the facilitator's console has ``flag`` set."""
+    check = py_trees.behaviours.CheckBlackboardVariableValue(
+        name=f"{name}?",
+        check=ComparisonExpression(variable=f"{percept_key('console')}.{flag}", value=True, operator=operator.eq),
+    )
+    return py_trees.composites.Sequence(name, memory=False, children=[check, py_trees.behaviours.Running("Hold still")])
 
 
 def behavior_leaves(activity: Activity) -> list[py_trees.behaviour.Behaviour]:
@@ -43,7 +53,7 @@ def behavior_leaves(activity: Activity) -> list[py_trees.behaviour.Behaviour]:
 def create_root(activity: Activity, decide: Decider) -> py_trees.behaviour.Behaviour:
     """The whole tree; ``decide(children)`` builds the node that picks among the behaviors."""
     sense = py_trees.composites.Sequence(
-        "Sense", memory=False, children=[SensorToBlackboard(p) for p in activity.percepts]
+        "Sense", memory=False, children=[SensorToBlackboard(p) for p in all_percepts(activity)]
     )
     keep_going = py_trees.decorators.SuccessIsRunning(
         name="Keep facilitating", child=decide(behavior_leaves(activity))
@@ -55,7 +65,7 @@ def create_root(activity: Activity, decide: Decider) -> py_trees.behaviour.Behav
         keep_going,
     ])
     return py_trees.composites.Sequence(
-        f"Tangy: {activity.name}", memory=False, children=[sense, BuildWorldState(activity), act]
+        f"Tangy facilitates {activity.name}", memory=False, children=[sense, BuildWorldState(activity), act]
     )
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from tangy_bt.behavior import Command
+from tangy_bt.behaviors.spec import Command
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.safety import CONTROL_RATE_HZ
 from tangy_bt.world import Position
@@ -19,8 +19,11 @@ class SimNavigation:
 
     def start(self, command: Command) -> None:
         self.cancel()
-        if command.target is not None and command.target != self.robot.env.robot_position:
-            self.target = command.target
+        if command.destination is None:
+            return
+        target = self.robot.env.place(command.destination)
+        if target != self.robot.env.robot_position:
+            self.target = target
             self._schedule()
 
     def _schedule(self) -> None:

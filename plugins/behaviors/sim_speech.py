@@ -1,6 +1,6 @@
 """Speech: synthesised with espeak-ng when it is installed (Debian package ``espeak-ng``),
 so a behavior lasts exactly as long as its audio; otherwise text with an estimated length,
-and one line at start-up saying so.
+and one line saying so, once per process, when the robot first speaks.
 
 Audio is written to ``$TANGY_SPEECH_DIR`` (default: a folder in the system's temporary
 directory), one WAV file per distinct sentence, so each is synthesised once.
@@ -18,7 +18,7 @@ import wave
 from pathlib import Path
 from typing import Any
 
-from tangy_bt.behavior import Command
+from tangy_bt.behaviors.spec import Command
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.sim.timed import TimedExecutor
 
@@ -64,22 +64,26 @@ class Espeak:
         return path, wav_seconds(path)
 
 
+def _say_once_that_speech_is_text() -> None:
+    global _warned
+    if not _warned:
+        _warned = True
+        print("tangy: espeak-ng is not installed: speech is shown as text, with estimated durations",
+              file=sys.stderr)
+
+
 class SimSpeech(TimedExecutor):
     def __init__(self, robot: Any) -> None:
         super().__init__(robot)
         program = shutil.which("espeak-ng")
         self.engine = Espeak(program) if program else None
         self.last_audio: Path | None = None
-        global _warned
-        if self.engine is None and not _warned:
-            _warned = True
-            print("tangy: espeak-ng is not installed: speech is shown as text, with estimated durations",
-                  file=sys.stderr)
 
     def duration(self, command: Command) -> float:
         if not command.speech.strip():
             return 0.0
         if self.engine is None:
+            _say_once_that_speech_is_text()
             return speech_seconds(command.speech)
         self.last_audio, seconds = self.engine.synthesise(command.speech)
         return seconds

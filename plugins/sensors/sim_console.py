@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from tangy_bt.hookspecs import hookimpl
-from tangy_bt.sim.room import Console
+from tangy_bt.world import Console
 
 
 class SimConsole:

@@ -13,7 +13,8 @@ class SimLocalization:
 
     def read(self) -> dict[str, Any]:
         at = self.room.user_at_robot()
-        return {"position": self.room.robot_position, "user": at.id if at else None}
+        return {"position": self.room.robot_position, "user": at.id if at else None,
+                "place": self.room.place_at_robot()}
 
 
 @hookimpl

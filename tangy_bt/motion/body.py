@@ -3,6 +3,11 @@
 Each :class:`Body` owns its own physics client, so several can live in one process (tests in
 parallel, a preview beside a game) without sharing pybullet's global state. The robot is only
 posed kinematically; nothing is simulated dynamically.
+
+pybullet reuses client ids: once a client is disconnected, the next ``connect`` gets the same
+id. So a Body disconnects only the client it still owns, exactly once — :meth:`close` (or
+leaving a ``with`` block) forgets the id, and garbage collection of a closed Body touches
+nothing. Planning needs no body per game: :func:`planning_body` is the process's one.
 """
 
 from __future__ import annotations
@@ -14,7 +19,7 @@ from importlib import resources
 
 import numpy as np
 
-from tangy_bt.behavior import ARM_JOINTS
+from tangy_bt.behaviors.spec import ARM_JOINTS
 from tangy_bt.motion.quiet import silenced_output
 
 with silenced_output():
@@ -44,6 +49,7 @@ class JointLimit:
 
 class Body:
     def __init__(self) -> None:
+        self.client: int | None = None
         with silenced_output():
             self.client = pybullet.connect(pybullet.DIRECT)
         self.robot = pybullet.loadURDF(urdf_path(), useFixedBase=True, physicsClientId=self.client)
@@ -64,10 +70,17 @@ class Body:
         self._pairs += [(a, b) for a in ARM_LINKS["right"] for b in ARM_LINKS["left"]]
 
     def close(self) -> None:
-        if pybullet.isConnected(self.client):
-            pybullet.disconnect(self.client)
+        client, self.client = self.client, None
+        if client is not None and pybullet.isConnected(client):
+            pybullet.disconnect(client)
 
-    def __del__(self) -> None:  # a Body left to the garbage collector still frees its client
+    def __enter__(self) -> Body:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def __del__(self) -> None:  # a Body left open to the garbage collector still frees its own client
         try:
             self.close()
         except Exception:
@@ -109,3 +122,14 @@ class Body:
         position, orientation = state[4], state[5]
         world, _ = pybullet.multiplyTransforms(position, orientation, local, (0, 0, 0, 1))
         return np.array(world)
+
+
+_PLANNING_BODY: Body | None = None
+
+
+def planning_body() -> Body:
+    """The process's shared body for planning and checking gestures (never closed by users)."""
+    global _PLANNING_BODY
+    if _PLANNING_BODY is None or _PLANNING_BODY.client is None:
+        _PLANNING_BODY = Body()
+    return _PLANNING_BODY

@@ -6,13 +6,13 @@ import math
 
 import numpy as np
 
-from tangy_bt.behavior import ARM_JOINTS, Gesture
-from tangy_bt.motion.body import Body
+from tangy_bt.behaviors.spec import ARM_JOINTS, Gesture
+from tangy_bt.motion.body import Body, planning_body
 from tangy_bt.motion.collision import repair
 from tangy_bt.motion.filtering import clean
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import SkeletonClip
-from tangy_bt.motion.smoothing import JointTrajectory, key_poses, time_parameterise
+from tangy_bt.motion.time_parameterisation import JointTrajectory, key_poses, time_parameterise
 from tangy_bt.safety import ARM_CONTROL_RATE_HZ, SafetyLimits
 
 
@@ -37,16 +37,11 @@ def retargeted_poses(clip: SkeletonClip, body: Body, *, start: float = 0.0, end:
 def learn_gesture(clip: SkeletonClip, name: str, *, body: Body | None = None, limits: SafetyLimits | None = None,
                   start: float = 0.0, end: float | None = None) -> tuple[Gesture, JointTrajectory]:
     """A gesture (key poses, degrees) and the checked trajectory the arms will execute."""
-    owned = body is None
-    body = body or Body()
-    try:
-        poses = retargeted_poses(clip, body, start=start, end=end)
-        keys = [poses[i] for i in key_poses(poses)]
-        gesture = Gesture(name, tuple({j: round(math.degrees(v), 2) for j, v in zip(ARM_JOINTS, q)} for q in keys))
-        return gesture, gesture_trajectory(gesture, body, limits)
-    finally:
-        if owned:
-            body.close()
+    body = body or planning_body()
+    poses = retargeted_poses(clip, body, start=start, end=end)
+    keys = [poses[i] for i in key_poses(poses)]
+    gesture = Gesture(name, tuple({j: round(math.degrees(v), 2) for j, v in zip(ARM_JOINTS, q)} for q in keys))
+    return gesture, gesture_trajectory(gesture, body, limits)
 
 
 def gesture_trajectory(gesture: Gesture, body: Body, limits: SafetyLimits | None = None) -> JointTrajectory:

@@ -10,7 +10,7 @@ from PIL import Image
 
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.body import Body, pybullet
-from tangy_bt.motion.smoothing import JointTrajectory
+from tangy_bt.motion.time_parameterisation import JointTrajectory
 
 WIDTH, HEIGHT = 320, 360
 FRAMES_PER_SECOND = 10

@@ -1,13 +1,15 @@
 """py_trees nodes of the runtime. Blackboard keys live under ``/tangy``.
 
-``/tangy/percepts/<percept>`` is written by one sensor node per percept, ``/tangy/world`` (W)
-and ``/tangy/state`` (its features) by the world-state node, ``/tangy/decision`` by the
-selector that chose the current behavior.
+``/tangy/percepts/<percept>`` is written by one sensor node per percept, ``/tangy/world`` (W),
+``/tangy/state`` (its features) and ``/tangy/watch`` (what the game watches for, see
+``Game.watch``) by the world-state node, ``/tangy/decision`` by the selector that chose the
+current behavior.
 """
 
 PERCEPTS = "/tangy/percepts"
 WORLD = "/tangy/world"
 STATE = "/tangy/state"
+WATCH = "/tangy/watch"
 DECISION = "/tangy/decision"
 
 

@@ -1,4 +1,11 @@
-"""A leaf that carries out one robot behavior and stays RUNNING until the robot is done."""
+"""A leaf that carries out one robot behavior and stays RUNNING until the robot is done.
+
+Lifecycle (py_trees): ``initialise`` binds the behavior to the world (``Game.bind``) and starts
+it on every executor (``Game.started``); ``update`` is RUNNING while any executor is busy, then
+SUCCESS (``Game.completed``); ``terminate(INVALID)`` — a preemption by the emergency stop, a
+pause, or for an interruptible behavior a change the game watches — cancels the executors
+(``Game.interrupted``).
+"""
 
 from __future__ import annotations
 
@@ -8,8 +15,8 @@ import py_trees
 from py_trees.common import Access, Status
 
 from tangy_bt.activity import NotApplicable
-from tangy_bt.behavior import Command
-from tangy_bt.nodes import DECISION, STATE, WORLD
+from tangy_bt.behaviors.spec import Command
+from tangy_bt.nodes import DECISION, STATE, WATCH, WORLD
 from tangy_bt.nodes.setup_args import require
 
 
@@ -23,14 +30,14 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
     def __init__(self, behavior: str) -> None:
         super().__init__(name=behavior)
         self.blackboard = self.attach_blackboard_client(f"Execute {behavior}")
-        self.blackboard.register_key(key=WORLD, access=Access.READ)
-        self.blackboard.register_key(key=STATE, access=Access.READ)
-        self.blackboard.register_key(key=DECISION, access=Access.READ)
+        for key in (WORLD, STATE, DECISION, WATCH):
+            self.blackboard.register_key(key=key, access=Access.READ)
         self.robot: Any = None
         self.game: Any = None
         self.events: Any = None
         self.command: Command | None = None
         self.not_applicable: str | None = None
+        self._watched: Any = None
 
     def setup(self, **kwargs: Any) -> None:
         self.robot = require(kwargs, "robot", self.name)
@@ -53,12 +60,18 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
             state=decision["state"], probabilities=decision["probabilities"],
             redrawn_after=decision.get("excluded", []), source=decision.get("source", "teacher"),
             speech=command.speech, to=command.user_name, gesture=command.gesture.name if command.gesture else None,
-            tablet=command.tablet,
-            destination=_destination(command),
+            tablet=command.tablet, destination=_destination(command),
+            **({"wait": command.wait} if command.wait else {}),
         )
         self.command = command
+        self._watched = self.blackboard.get(WATCH)
         self.robot.start(command)
         self.game.started(command)
+
+    def room_changed(self) -> bool:
+        """Running an interruptible behavior while something the game watches has changed."""
+        return (self.command is not None and self.command.interruptible
+                and self.blackboard.get(WATCH) != self._watched)
 
     def update(self) -> Status:
         if self.command is None:
@@ -67,17 +80,19 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
             return Status.RUNNING
         command, self.command = self.command, None
         self.game.completed(command)
+        self.robot.completed(command)
         return Status.SUCCESS
 
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID and self.command is not None:
+            reason = "the room changed" if self.room_changed() else "preempted"
             command, self.command = self.command, None
-            self.robot.cancel()
+            self.robot.cancel(command)
             self.game.interrupted(command)
-            self.events.emit(self.robot.clock.now(), "interrupted", name=self.name, reason="preempted")
+            self.events.emit(self.robot.clock.now(), "interrupted", name=self.name, reason=reason)
 
 
 def _destination(command: Command) -> str | None:
-    if command.target is None:
+    if command.destination is None:
         return None
-    return command.user_name or "the front of the room"
+    return command.user_name or ("the front of the room" if command.destination == "front" else command.destination)

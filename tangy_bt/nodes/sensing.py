@@ -1,4 +1,9 @@
-"""Sense → W: sensor drivers fill the blackboard, then W and its features are built from it."""
+"""Sense → W: sensor drivers fill the blackboard, then the game turns the percepts into W.
+
+The core reads no percept itself except the robot's location (R) — each percept the
+activity declares goes to its ``Game.world_state`` by name, so a percept the core has never
+heard of (an answer buzzer, a microphone) reaches the world state like any other.
+"""
 
 from __future__ import annotations
 
@@ -7,10 +12,15 @@ from typing import Any
 import py_trees
 from py_trees.common import Access, Status
 
-from tangy_bt.activity import Activity, Game
-from tangy_bt.nodes import STATE, WORLD, percept_key
+from tangy_bt.activity import CORE_PERCEPTS, Activity, Game
+from tangy_bt.errors import PluginFault, SchemaError
+from tangy_bt.nodes import STATE, WATCH, WORLD, percept_key
 from tangy_bt.nodes.setup_args import require
-from tangy_bt.world import RobotState, UserState, WorldState
+from tangy_bt.world import RobotState
+
+
+def all_percepts(activity: Activity) -> tuple[str, ...]:
+    return tuple(dict.fromkeys([*CORE_PERCEPTS, *activity.percepts]))
 
 
 class SensorToBlackboard(py_trees.behaviour.Behaviour):
@@ -39,11 +49,12 @@ class BuildWorldState(py_trees.behaviour.Behaviour):
     def __init__(self, activity: Activity) -> None:
         super().__init__(name="Build world state")
         self.activity = activity
+        self.percepts = all_percepts(activity)
         self.blackboard = self.attach_blackboard_client(self.name)
-        for percept in ("robot_location", "help_requests", "user_view"):
+        for percept in self.percepts:
             self.blackboard.register_key(key=percept_key(percept), access=Access.READ)
-        self.blackboard.register_key(key=WORLD, access=Access.WRITE)
-        self.blackboard.register_key(key=STATE, access=Access.WRITE)
+        for key in (WORLD, STATE, WATCH):
+            self.blackboard.register_key(key=key, access=Access.WRITE)
         self.robot: Any = None
         self.game: Game | None = None
 
@@ -53,26 +64,17 @@ class BuildWorldState(py_trees.behaviour.Behaviour):
 
     def update(self) -> Status:
         assert self.game is not None
-        location = self.blackboard.get(percept_key("robot_location"))
-        help_since = self.blackboard.get(percept_key("help_requests"))
-        in_view = self.blackboard.get(percept_key("user_view"))
-        users = []
-        for p in self.game.participants:
-            seen = in_view.get(p.id)
-            users.append(UserState(
-                id=p.id, name=p.name,
-                activity_state=seen[0] if seen else None,
-                help_since=help_since.get(p.id),
-                position=p.position,
-                details=seen[1] if seen else {},
-            ))
-        world = WorldState(
-            t=self.robot.clock.now(),
-            robot=RobotState(self.robot.behavior, location["position"], location["user"]),
-            users=tuple(users),
-            activity=self.game.activity_state(),
-        )
+        percepts = {p: self.blackboard.get(percept_key(p)) for p in self.percepts}
+        location = percepts["robot_location"]
+        robot = RobotState(self.robot.behavior, location["position"], location.get("user"), location.get("place"))
+        world = self.game.world_state(self.robot.clock.now(), robot, percepts)
         self.game.observe(world)
+        try:
+            state = self.activity.schema.validate(self.activity.features(world))
+        except SchemaError as exc:
+            raise PluginFault(self.activity.name, f"its features() gave a world state outside its schema: {exc}") \
+                from None
         self.blackboard.set(WORLD, world)
-        self.blackboard.set(STATE, self.activity.schema.validate(self.activity.features(world)))
+        self.blackboard.set(STATE, state)
+        self.blackboard.set(WATCH, self.game.watch(world))
         return Status.SUCCESS

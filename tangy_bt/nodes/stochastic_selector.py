@@ -6,6 +6,10 @@ otherwise stops with the child's status. The pick is a sample from the policy's 
 over the children for the state on the blackboard. A child that fails is excluded and another
 is drawn in the same tick, as a selector moves on to its next option; when none with
 non-zero probability is left, the selector fails.
+
+An interruptible child (a wait, say) whose room has changed is preempted the way a memoryless
+``Selector`` preempts a running child: stopped with INVALID, and a fresh draw is made from the
+new state in the same tick.
 """
 
 from __future__ import annotations
@@ -19,14 +23,17 @@ from py_trees.common import Access, Status
 
 from tangy_bt.errors import PolicyError
 from tangy_bt.nodes import DECISION, STATE
-from tangy_bt.nodes.choosing import start_fresh
+from tangy_bt.nodes.choosing import room_changed, start_fresh
 
 Distribution = Mapping[str, float]
 DistributionFn = Callable[[Mapping[str, str]], Distribution]
 
 
-class StochasticSelector(py_trees.composites.Composite):
+class StochasticSelector(py_trees.composites.Selector):
     """Samples a child with the probability ``policy(state)`` gives its name.
+
+    A memoryless :class:`py_trees.composites.Selector` whose order of trying children is
+    drawn instead of fixed, so py_trees' tools draw and treat it as the selector it is.
 
     Args:
         name: the composite's name
@@ -44,8 +51,8 @@ class StochasticSelector(py_trees.composites.Composite):
         children: Sequence[py_trees.behaviour.Behaviour] | None = None,
         state_key: str = STATE,
     ) -> None:
-        super().__init__(name, children)
-        self.policy = policy
+        super().__init__(name, memory=False, children=children)
+        self.distribution = policy  # not ``policy``: py_trees' renderers read that name
         self.rng = rng
         self.state_key = state_key
         self.blackboard = self.attach_blackboard_client(name)
@@ -54,7 +61,7 @@ class StochasticSelector(py_trees.composites.Composite):
         self._excluded: set[str] = set()
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
-        if self.status != Status.RUNNING:
+        if self.status != Status.RUNNING or room_changed(self.current_child):
             start_fresh(self)
             self._excluded = set()
             self.initialise()
@@ -100,7 +107,7 @@ class StochasticSelector(py_trees.composites.Composite):
 
     def _draw(self) -> py_trees.behaviour.Behaviour | None:
         state = self.blackboard.get(self.state_key)
-        answer = self.policy(state)
+        answer = self.distribution(state)
         distribution = self._checked(answer)
         options = [c for c in self.children if c.name not in self._excluded and distribution.get(c.name, 0.0) > 0]
         if not options:

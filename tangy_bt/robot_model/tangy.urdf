@@ -15,6 +15,10 @@
   <link name="torso">
     <visual><origin xyz="0 0 0"/><geometry><box size="0.34 0.56 0.22"/></geometry><material name="white"/></visual>
     <collision><origin xyz="0 0 0"/><geometry><box size="0.34 0.56 0.22"/></geometry></collision>
+    <!-- the column the torso stands on, from the base's top (0.30 m) to the torso's bottom (0.47 m);
+         visual only, so that previews no longer show a floating torso; the arms' self-collision
+         checks keep using the base's and the torso's shapes -->
+    <visual><origin xyz="0 -0.365 0" rpy="1.5708 0 0"/><geometry><cylinder radius="0.09" length="0.17"/></geometry><material name="grey"/></visual>
     <inertial><mass value="8"/><inertia ixx="0.2" iyy="0.1" izz="0.2" ixy="0" ixz="0" iyz="0"/></inertial>
   </link>
   <joint name="base_to_torso" type="fixed"><parent link="base"/><child link="torso"/><origin xyz="0 0.75 0"/></joint>

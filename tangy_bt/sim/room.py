@@ -1,19 +1,25 @@
 """A simulated activity room (paper Fig. 2): the robot at the front, residents at tables.
 
-The room holds ground truth the real robot would have to sense: where the robot is, who sits
-where, which help buttons are lit, what a card looks like up close. Simulated sensor drivers
-read it; simulated executors change it, moving the base only through the safety limits.
+The room is the simulated :class:`~tangy_bt.runtime.environment.Environment`. It holds the
+ground truth a real robot would have to sense — where the robot is, who sits where, which help
+buttons are lit, what the tablet shows — which simulated sensor drivers read and simulated
+executors change (the base only through the safety limits). The people in it come from the
+activity (:class:`~tangy_bt.sim.participants.SimulatedGroup`) and hear what the robot does.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
 
-from tangy_bt.activity import Participant
-from tangy_bt.clock import Clock
-from tangy_bt.world import Position
+from tangy_bt.activity import Game, Player
+from tangy_bt.behaviors.spec import Command
+from tangy_bt.errors import TangyError
+from tangy_bt.hookspecs import hookimpl
+from tangy_bt.runtime.clock import Clock
+from tangy_bt.runtime.environment import EnvironmentRequest
+from tangy_bt.sim.participants import SimulatedGroup
+from tangy_bt.world import Console, Position
 
 FRONT: Position = (0.0, 0.0)
 SEATS_PER_TABLE_ROW = 6
@@ -24,14 +30,6 @@ APPROACH = 0.7  # the robot stops this far in front of a seat
 AT_TOLERANCE = 0.05
 
 MotionObserver = Callable[[float, Position, Position], None]
-
-
-@dataclass
-class Console:
-    """The facilitator's controls: an emergency stop and a pause."""
-
-    estop: bool = False
-    paused: bool = False
 
 
 def seat_positions(count: int) -> list[Position]:
@@ -46,28 +44,48 @@ def seat_positions(count: int) -> list[Position]:
 
 
 class SimRoom:
-    def __init__(self, clock: Clock, seats: int) -> None:
+    def __init__(self, clock: Clock, seats: int, group: SimulatedGroup) -> None:
         self.clock = clock
         self.seats = seat_positions(seats)
-        self.participants: list[Participant] = []
+        self.group = group
         self.robot_position: Position = FRONT
         self.help_since: dict[str, float] = {}
         self.tablet = ""
         self.console = Console()
         self.motion_observers: list[MotionObserver] = []
+        self._players = list(group.take_seats(self))
 
-    def seat(self, participant: Participant) -> None:
-        self.participants.append(participant)
+    # the Environment interface --------------------------------------------------------
+    def players(self) -> Sequence[Player]:
+        return self._players
 
-    def participant(self, user_id: str) -> Participant:
-        for p in self.participants:
+    def place(self, name: str) -> Position:
+        if name == "front":
+            return FRONT
+        x, y = self.player(name).position
+        return (x, y - APPROACH)
+
+    def begin(self, game: Game) -> None:
+        self.group.join(game)
+
+    def robot_started(self, command: Command) -> None:
+        self.group.robot_started(command)
+
+    def robot_completed(self, command: Command) -> None:
+        self.group.robot_completed(command)
+
+    def robot_interrupted(self, command: Command) -> None:
+        self.group.robot_interrupted(command)
+
+    def close(self) -> None:
+        self.motion_observers.clear()
+
+    # ground truth for the simulated drivers -------------------------------------------
+    def player(self, user_id: str) -> Player:
+        for p in self._players:
             if p.id == user_id:
                 return p
         raise KeyError(user_id)
-
-    def approach_point(self, user_id: str) -> Position:
-        x, y = self.participant(user_id).position
-        return (x, y - APPROACH)
 
     def move_robot(self, position: Position) -> None:
         before = self.robot_position
@@ -75,14 +93,30 @@ class SimRoom:
         for observe in self.motion_observers:
             observe(self.clock.now(), before, position)
 
-    def user_at_robot(self) -> Participant | None:
-        for p in self.participants:
-            if math.dist(self.approach_point(p.id), self.robot_position) <= AT_TOLERANCE:
+    def user_at_robot(self) -> Player | None:
+        for p in self._players:
+            if math.dist(self.place(p.id), self.robot_position) <= AT_TOLERANCE:
                 return p
         return None
+
+    def place_at_robot(self) -> str | None:
+        return "front" if math.dist(FRONT, self.robot_position) <= AT_TOLERANCE else None
 
     def press_help(self, user_id: str) -> None:
         self.help_since.setdefault(user_id, self.clock.now())
 
     def clear_help(self, user_id: str) -> None:
         self.help_since.pop(user_id, None)
+
+
+def simulated_room(request: EnvironmentRequest) -> SimRoom:
+    """The simulated environment: the activity's simulated participants, seated."""
+    group = request.activity.simulated_group(players=request.players, rng=request.rng, staged=request.staged)
+    if group is None:
+        raise TangyError(f"{request.activity.title} cannot be simulated: it provides no simulated participants")
+    return SimRoom(request.clock, request.players, group)
+
+
+@hookimpl
+def tangy_register_environments(register: Callable[..., None]) -> None:
+    register(name="sim", factory=simulated_room)

@@ -31,3 +31,15 @@ def test_setup_without_the_robot_names_what_is_missing(bingo):
     tree = py_trees.trees.BehaviourTree(build(bingo))
     with pytest.raises(KeyError, match="needs tree.setup\\(robot=...\\)"):
         tree.setup(game=None, events=None)
+
+
+def test_the_dot_drawing_names_the_root_plainly_and_draws_the_selector_as_a_selector(bingo):
+    import pydot
+
+    dot = py_trees.display.dot_tree(build(bingo)).to_string()
+    graph = pydot.graph_from_dot_data(dot)[0]
+    names = [n.get_name().strip('"') for n in graph.get_nodes()]
+    assert "Tangy facilitates bingo" in names and not any(":" in n for n in names)  # no port syntax for Graphviz
+    selector = next(n for n in graph.get_nodes() if n.get_name().strip('"') == "Facilitate (learned policy)")
+    assert selector.get("shape") == "octagon"
+    assert "function" not in (selector.get("label") or "")

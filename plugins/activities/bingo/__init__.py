@@ -1,13 +1,45 @@
 """The Bingo activity plugin (paper Sect. 4): 75 balls, seeded cards, configurable patterns,
-Table 1's behaviors, Table 3's demonstrations and simulated residents."""
+Table 1's behaviors, Table 3's demonstrations, simulated residents, the card camera and
+``tangy cards``.
+
+Each hook imports what it provides only when called, so loading plugins (``tangy --help``)
+costs nothing here; OpenCV is imported on the first card read.
+"""
 
 from collections.abc import Callable
 from typing import Any
 
 from tangy_bt.hookspecs import hookimpl
-from tangy_plugins.activities.bingo.activity import BingoActivity
 
 
 @hookimpl
 def tangy_register_activities(register: Callable[[Any], None]) -> None:
+    from tangy_plugins.activities.bingo.activity import BingoActivity
+
     register(BingoActivity())
+
+
+def _sim_card_view(robot: Any) -> Any:
+    from tangy_plugins.activities.bingo.card_view import SimCardView
+
+    return SimCardView(robot)
+
+
+def _card_camera(robot: Any) -> Any:
+    from tangy_plugins.activities.bingo.vision import CardCamera
+
+    return CardCamera(robot)
+
+
+@hookimpl
+def tangy_register_sensors(register: Callable[..., None]) -> None:
+    register(percept="user_view", name="sim", factory=_sim_card_view)
+    register(percept="user_view", name="vision", factory=_card_camera)
+
+
+@hookimpl
+def tangy_register_commands(register: Callable[..., None]) -> None:
+    from tangy_plugins.activities.bingo import cli
+
+    register(name="cards", help="print Bingo cards for the players, or read a photo of one",
+             configure=cli.configure, run=cli.run)

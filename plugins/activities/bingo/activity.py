@@ -5,19 +5,21 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from tangy_bt.activity import Activity, Option
-from tangy_bt.behavior import BehaviorSpec
-from tangy_bt.demonstrations import Demonstrations, read_file
-from tangy_bt.events import EventLog
-from tangy_bt.sim.room import SimRoom
+from tangy_bt.activity import Activity, Option, Player
+from tangy_bt.behaviors.spec import BehaviorSpec
+from tangy_bt.events import Event, EventLog
+from tangy_bt.learning.demonstrations import Demonstrations, read_file
+from tangy_bt.runtime.clock import Clock
 from tangy_bt.world import Feature, Schema, WorldState
 from tangy_plugins.activities.bingo.behaviors import DEFAULT_BEHAVIORS
 from tangy_plugins.activities.bingo.card import CARD_STATES
 from tangy_plugins.activities.bingo.game import BingoGame
 from tangy_plugins.activities.bingo.patterns import PATTERNS
+from tangy_plugins.activities.bingo.residents import BingoResidents
 
 BEHAVIORS = tuple(b.name for b in DEFAULT_BEHAVIORS)
 
@@ -40,9 +42,12 @@ class BingoActivity(Activity):
     name = "bingo"
     title = "Bingo"
     schema = SCHEMA
+    #: ``help_requests``: {player: since when} (help buttons, or the IR detector);
+    #: ``user_view``: {player: (card state, wrong/missing numbers)} for the cards in view.
+    percepts = ("help_requests", "user_view")
     options = (
-        Option("pattern", tuple(PATTERNS), "line", "the winning pattern: " + "; ".join(
-            f"{p.name} = {p.description}" for p in PATTERNS.values())),
+        Option("pattern", "the winning pattern: " + "; ".join(f"{p.name} = {p.description}" for p in PATTERNS.values()),
+               default="line", choices=tuple(PATTERNS)),
     )
 
     def behaviors(self) -> Sequence[BehaviorSpec]:
@@ -52,13 +57,13 @@ class BingoActivity(Activity):
         """At a seat the robot sees that player's help light and card; from the front it sees
         every help light and no card (Table 3's columns)."""
         behavior = world.robot.behavior or "none"
-        if world.robot.user is not None:
-            user = world.user(world.robot.user)
+        focus = world.focus
+        if focus is not None:
             return {
                 "robot_behavior": behavior,
                 "robot_location": "at_user",
-                "help": "requested" if user.help_requested else "not_requested",
-                "card": user.activity_state or "occluded",
+                "help": "requested" if focus.help_requested else "not_requested",
+                "card": focus.activity_state or "occluded",
             }
         return {
             "robot_behavior": behavior,
@@ -80,10 +85,28 @@ class BingoActivity(Activity):
         with resources.as_file(data) as path:
             return read_file(path, SCHEMA)
 
-    def new_game(self, *, room: SimRoom, players: int, rng: np.random.Generator, events: EventLog,
-                 options: Mapping[str, str], staged: bool = False,
-                 behaviors: Mapping[str, BehaviorSpec] | None = None) -> BingoGame:
-        chosen = self.resolve_options(options)
-        return BingoGame(room=room, players=self.check_players(players), rng=rng, events=events,
-                         pattern=PATTERNS[chosen["pattern"]],
-                         behaviors=behaviors or {b.name: b for b in self.behaviors()}, staged=staged)
+    def new_game(self, *, players: Sequence[Player], rng: np.random.Generator, events: EventLog, clock: Clock,
+                 options: Mapping[str, Any], behaviors: Mapping[str, BehaviorSpec]) -> BingoGame:
+        return BingoGame(players=players, rng=rng, events=events, clock=clock,
+                         pattern=PATTERNS[self.resolve_options(options)["pattern"]], behaviors=behaviors)
+
+    def simulated_group(self, *, players: int, rng: np.random.Generator, staged: bool) -> BingoResidents:
+        return BingoResidents(players=self.check_players(players), rng=rng, staged=staged)
+
+    def format_event(self, event: Event) -> str | None:
+        kind = event["type"]
+        if kind == "help":
+            seat = f" (seat {event['seat']})" if event.get("seat") is not None else ""
+            return f"{event['name']}{seat} pressed the help button"
+        if kind == "card":
+            extra = ""
+            if event.get("wrong"):
+                extra = f" - not called: {', '.join(event['wrong'])}"
+            elif event.get("missing"):
+                extra = f" - not marked: {', '.join(event['missing'])}"
+            return f"Tangy sees {event['name']}'s card: {event['state'].replace('_', ' ')}{extra}"
+        if kind == "win":
+            return f"*** {event['name']} wins with {event['pattern']} ***"
+        if kind == "call":
+            return ""  # the behavior's own line already says the number
+        return None

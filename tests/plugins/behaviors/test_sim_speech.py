@@ -5,9 +5,9 @@ import wave
 
 import pytest
 
-from tangy_bt.behavior import Command
-from tangy_bt.clock import SimClock
-from tangy_bt.robot import Robot
+from tangy_bt.behaviors.spec import Command
+from tangy_bt.runtime.clock import SimClock
+from tangy_bt.runtime.robot import Robot
 from tangy_plugins.behaviors import sim_speech
 
 
@@ -34,7 +34,9 @@ def test_without_espeak_speech_is_timed_text_and_said_once(monkeypatch, capsys):
     monkeypatch.setattr(sim_speech.shutil, "which", lambda name: None)
     monkeypatch.setattr(sim_speech, "_warned", False)
     first = sim_speech.SimSpeech(Robot(clock=SimClock(), env=None))
-    sim_speech.SimSpeech(Robot(clock=SimClock(), env=None))
-    assert capsys.readouterr().err.count("espeak-ng is not installed") == 1
+    second = sim_speech.SimSpeech(Robot(clock=SimClock(), env=None))
+    assert capsys.readouterr().err == "", "nothing is said before the robot speaks"
     assert first.duration(Command("x", speech="one two three four")) == pytest.approx(0.3 + 4 / 2.2)
+    second.duration(Command("x", speech="five six"))
+    assert capsys.readouterr().err.count("espeak-ng is not installed") == 1
     assert first.duration(Command("x", speech="")) == 0.0

@@ -10,13 +10,13 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from tangy_bt.behavior import ARM_JOINTS
+from tangy_bt.behaviors.spec import ARM_JOINTS
 from tangy_bt.motion.body import Body
 from tangy_bt.motion.collision import nearest_free
 from tangy_bt.motion.learn import gesture_trajectory, learn_gesture, retargeted_poses
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import JOINTS, SkeletonClip, read_clip
-from tangy_bt.motion.smoothing import JointTrajectory
+from tangy_bt.motion.time_parameterisation import JointTrajectory
 from tangy_plugins.activities.bingo.behaviors import CELEBRATE, GIGGLE, POINT_TO_TABLET, WAVE
 
 MOCAP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap"

@@ -11,6 +11,7 @@ from tangy_bt.errors import PluginError, TangyError
 from tangy_bt.motion.bvh import read_bvh
 from tangy_bt.motion.filtering import clean, fill_gaps
 from tangy_bt.motion.skeleton import read_clip, write_csv, write_json
+from tangy_plugins.sensors.skeleton_files import read_recording
 
 MOCAP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap"
 # frames and frame time as the mocap README lists them
@@ -72,7 +73,7 @@ def test_bad_files_are_one_clear_error(tmp_path):
 
 
 def test_the_registry_picks_a_reader_by_suffix(registry, tmp_path):
-    assert registry.skeleton_reader(Path("a.BVH")) is read_clip
+    assert registry.skeleton_reader(Path("a.BVH")) is read_recording
     with pytest.raises(PluginError, match=r"no skeleton source reads .xyz; readable: .*\.bvh,\.json,\.csv"):
         registry.skeleton_reader(tmp_path / "motion.xyz")
 

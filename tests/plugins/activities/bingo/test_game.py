@@ -1,30 +1,34 @@
-"""Behavior preconditions: facts about a behavior, not choices between behaviors."""
+"""Behavior preconditions: facts about a behavior, not choices between behaviors.
+
+The game is built here as a real room would build it: players from a roster, no simulation.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from tangy_bt.activity import NotApplicable
-from tangy_bt.clock import SimClock
+from tangy_bt.activity import NotApplicable, Player
 from tangy_bt.events import EventLog
-from tangy_bt.sim.room import SimRoom
+from tangy_bt.runtime.clock import SimClock
 from tangy_bt.world import RobotState, UserState, WorldState
+
+ROSTER = [Player("p1", "Ada", 1, (-1.0, 2.5)), Player("p2", "Bert", 2, (0.0, 2.5)), Player("p3", "Cleo", 3, (1.0, 2.5))]
 
 
 @pytest.fixture
 def game(bingo):
-    room = SimRoom(SimClock(), 3)
-    return bingo.new_game(room=room, players=3, rng=np.random.default_rng(0), events=EventLog(), options={})
+    return bingo.new_game(players=ROSTER, rng=np.random.default_rng(0), events=EventLog(), clock=SimClock(),
+                          options=bingo.resolve_options({}), behaviors={b.name: b for b in bingo.behaviors()})
 
 
 def world(game, *, at=None, card=None, details=None, help_for=()):
     users = tuple(
         UserState(r.id, r.name, card if r.id == at else None, 1.0 if r.id in help_for else None, r.position,
                   (details or {}) if r.id == at else {})
-        for r in game.residents)
-    position = game.room.approach_point(at) if at else (0.0, 0.0)
-    return WorldState(0.0, RobotState("navigate_to_player", position, at), users)
+        for r in game.players)
+    position = (0.5, 1.8) if at else (0.0, 0.0)
+    return WorldState(0.0, RobotState("navigate_to_player", position, at, None if at else "front"), users)
 
 
 def test_celebrating_needs_a_winning_card_in_view(game):
@@ -49,7 +53,7 @@ def test_the_missing_numbers_are_said_and_shown(game):
 def test_navigating_to_a_player_goes_to_the_longest_waiting_one(game):
     w = world(game, help_for=("p3",))
     command = game.bind("navigate_to_player", w)
-    assert command.user == "p3" and command.target == game.room.approach_point("p3")
+    assert command.user == "p3" and command.destination == "p3"
     with pytest.raises(NotApplicable):
         game.bind("navigate_to_player", world(game))
 

@@ -1,0 +1,96 @@
+"""Creating or customising a behavior in the paper's five steps (Sect. 4.3.2, Fig. 4).
+
+1 select a behavior → 2 choose to change its speech and/or gesture → 3 demonstrate the gesture
+→ 4 enter the speech → 5 preview, redo (back to 1) or save. The GUI drives this object; each
+step refuses to run out of order with a sentence saying what comes first.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from tangy_bt.behaviors.spec import BehaviorSpec, Gesture
+from tangy_bt.behaviors.library import BehaviorLibrary
+from tangy_bt.errors import TangyError
+from tangy_bt.motion.body import Body, planning_body
+from tangy_bt.motion.learn import gesture_trajectory, learn_gesture
+from tangy_bt.motion.skeleton import SkeletonClip
+from tangy_bt.motion.time_parameterisation import JointTrajectory
+
+
+@dataclass(frozen=True)
+class Preview:
+    speech: str
+    gesture: Gesture | None
+    trajectory: JointTrajectory | None
+
+
+class BehaviorEditor:
+    def __init__(self, library: BehaviorLibrary, body: Body | None = None) -> None:
+        self.library = library
+        self.body = body or planning_body()
+        self.redo()
+
+    def redo(self) -> None:
+        """Back to step 1, dropping the draft."""
+        self.name: str | None = None
+        self.change_speech = self.change_gesture = False
+        self.speech: str | None = None
+        self.gesture: Gesture | None = None
+
+    def select(self, name: str) -> BehaviorSpec:
+        """Step 1."""
+        spec = self.library.get(name)
+        self.redo()
+        self.name = name
+        return spec
+
+    def choose(self, *, speech: bool, gesture: bool) -> None:
+        """Step 2."""
+        if self.name is None:
+            raise TangyError("first select the behavior to change")
+        if not (speech or gesture):
+            raise TangyError("choose to change the speech, the gesture, or both")
+        self.change_speech, self.change_gesture = speech, gesture
+
+    def demonstrate(self, clip: SkeletonClip, *, start: float = 0.0, end: float | None = None,
+                    label: str | None = None) -> JointTrajectory:
+        """Step 3: the teacher performs the gesture; returns what the arms would do."""
+        if not self.change_gesture or self.name is None:
+            raise TangyError("choose to change the gesture before demonstrating one")
+        self.gesture, trajectory = learn_gesture(clip, label or f"demonstrated {self.name}", body=self.body,
+                                                 start=start, end=end)
+        return trajectory
+
+    def enter_speech(self, text: str) -> None:
+        """Step 4."""
+        if not self.change_speech:
+            raise TangyError("choose to change the speech before entering it")
+        if not text.strip():
+            raise TangyError("the speech is empty")
+        self.speech = text.strip()
+
+    def preview(self) -> Preview:
+        """Step 5: what the robot would say and do, before the residents see it."""
+        spec = self._draft()
+        trajectory = gesture_trajectory(spec.gesture, self.body) if spec.gesture else None
+        return Preview(spec.speech, spec.gesture, trajectory)
+
+    def save(self) -> BehaviorSpec:
+        """Step 5: keep it (in the facility's behavior files)."""
+        self._draft()
+        assert self.name is not None
+        saved = self.library.save(self.name, speech=self.speech, gesture=self.gesture)
+        self.redo()
+        return saved
+
+    def _draft(self) -> BehaviorSpec:
+        if self.name is None:
+            raise TangyError("first select the behavior to change")
+        if self.change_gesture and self.gesture is None:
+            raise TangyError("demonstrate the gesture first")
+        if self.change_speech and self.speech is None:
+            raise TangyError("enter the speech first")
+        spec = self.library.get(self.name)
+        return BehaviorSpec(spec.name, spec.label, self.speech or spec.speech, self.gesture or spec.gesture,
+                            spec.tablet, spec.location, spec.to_group, spec.sets_robot_state)

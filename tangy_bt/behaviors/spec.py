@@ -1,0 +1,133 @@
+"""Robot behaviors as data: π_b = {speech, arm gesture, location} plus tablet content (Sect. 3.1.2).
+
+A :class:`BehaviorSpec` is what a caregiver edits: the words, the gesture, where to go. An
+activity binds a spec to the current world (which number, which player) and gets a
+:class:`Command`, which the behavior executors carry out. Speech and tablet text are templates
+so that an edited sentence still says the right number.
+"""
+
+from __future__ import annotations
+
+import string
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+#: Joint names of Tangy's arms (3-DOF shoulders, 1-DOF elbows, Sect. 4.2).
+ARM_JOINTS: tuple[str, ...] = (
+    "left_shoulder_pitch", "left_shoulder_roll", "left_shoulder_yaw", "left_elbow",
+    "right_shoulder_pitch", "right_shoulder_roll", "right_shoulder_yaw", "right_elbow",
+)
+
+
+@dataclass(frozen=True)
+class Gesture:
+    """An arm gesture as key poses (degrees per joint); unnamed joints stay at rest (0)."""
+
+    name: str
+    keyframes: tuple[Mapping[str, float], ...]
+
+    def poses(self) -> list[tuple[float, ...]]:
+        """Rest, each key pose, rest: a gesture always starts and ends with the arms down."""
+        rest = tuple(0.0 for _ in ARM_JOINTS)
+        frames = [tuple(float(k.get(j, 0.0)) for j in ARM_JOINTS) for k in self.keyframes]
+        return [rest, *frames, rest]
+
+
+@dataclass(frozen=True)
+class BehaviorSpec:
+    """One behavior a caregiver can teach with or customise.
+
+    ``location`` is ``"front"`` or ``"user"`` for behaviors that move the robot, else None.
+    ``speech`` and ``tablet`` may use ``{number}``, ``{numbers}`` and ``{name}``.
+    ``to_group`` behaviors address everyone even when the robot stands at one player's seat.
+    ``sets_robot_state`` is False for a behavior that only repeats the robot's current step
+    (asking to see a card again): the robot's state R keeps the behavior it had.
+    ``wait`` makes the behavior last at least that many seconds, the robot watching the room;
+    an ``interruptible`` behavior ends at the next tick after something the game watches
+    changes (:meth:`tangy_bt.activity.Game.watch`). ``extras`` carries what executors of
+    modalities beyond the four built-in ones should do, by modality name.
+    """
+
+    name: str
+    label: str
+    speech: str = ""
+    gesture: Gesture | None = None
+    tablet: str = ""
+    location: str | None = None
+    to_group: bool = False
+    sets_robot_state: bool = True
+    wait: float = 0.0
+    interruptible: bool = False
+    extras: Mapping[str, Any] = field(default_factory=dict)
+
+
+def waiting(name: str, label: str, seconds: float, **more: Any) -> BehaviorSpec:
+    """A behavior that says nothing and watches the room for at most ``seconds``, ended early
+    by any change the game watches: how a facilitator waits for answers or a raised hand."""
+    return BehaviorSpec(name, label, wait=seconds, interruptible=True, **more)
+
+
+class _Blank(dict):
+    def __missing__(self, key: str) -> str:
+        return ""
+
+
+def fill(template: str, values: Mapping[str, Any]) -> str:
+    """Fill a caregiver's template; a placeholder the situation has no value for is left blank."""
+    return string.Formatter().vformat(template, (), _Blank(values)).strip()
+
+
+@dataclass(frozen=True)
+class Command:
+    """A behavior bound to the situation: what to say and show, where to go, to whom.
+
+    ``destination`` is a place the environment knows: ``"front"``, or a player's id (the
+    robot goes beside that player's seat).
+    """
+
+    behavior: str
+    speech: str = ""
+    gesture: Gesture | None = None
+    tablet: str = ""
+    destination: str | None = None
+    user: str | None = None
+    user_name: str | None = None
+    details: Mapping[str, Any] = field(default_factory=dict)
+    sets_robot_state: bool = True
+    wait: float = 0.0
+    interruptible: bool = False
+    extras: Mapping[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_spec(
+        cls,
+        spec: BehaviorSpec,
+        *,
+        values: Mapping[str, Any] | None = None,
+        destination: str | None = None,
+        user: str | None = None,
+        user_name: str | None = None,
+    ) -> Command:
+        values = dict(values or {})
+        if spec.to_group:
+            user = user_name = None
+        values.setdefault("name", user_name or "")
+        return cls(
+            behavior=spec.name,
+            speech=fill(spec.speech, values),
+            gesture=spec.gesture,
+            tablet=fill(spec.tablet, values),
+            destination=destination,
+            user=user,
+            user_name=user_name,
+            details=values,
+            sets_robot_state=spec.sets_robot_state,
+            wait=spec.wait,
+            interruptible=spec.interruptible,
+            extras=spec.extras,
+        )
+
+
+def join_labels(labels: Sequence[str]) -> str:
+    return ", ".join(labels) if labels else "none"

@@ -1,0 +1,351 @@
+"""The ``tangy`` command. Errors a user can fix are one line and exit status 2.
+
+Start-up matters on a care home's laptop: this module and the parsers import nothing heavy.
+Each command imports what it needs (scikit-learn to train, pybullet to plan a gesture, OpenCV
+to read a card) when it runs, and plugins' hooks are called only for the kinds a command asks
+for (``tangy --help`` asks only for the commands plugins add).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import NoReturn
+
+from tangy_bt import __version__
+from tangy_bt.cli import behaviors as cli_behaviors
+from tangy_bt.cli import game_options
+from tangy_bt.cli.arguments import seed
+from tangy_bt.cli import teaching as cli_teaching
+from tangy_bt.errors import PluginFault, TangyError
+from tangy_bt.registry import PluginRegistry, load_plugins
+
+EXIT_USAGE = 2
+EXIT_GAME_FAILED = 1
+EXIT_INTERNAL = 3
+DEBUG_ENV = "TANGY_DEBUG"
+DEFAULT_MIN_SUPPORT = 1  # tangy_bt.learning.support_guard.DEFAULT_MIN_SUPPORT, without importing it
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, but a usage mistake is one line naming the problem, not a usage dump; no
+    abbreviated flags, so an activity's own option flags are never mistaken for ours."""
+
+    def __init__(self, *args: object, **kwargs: object) -> None:
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+
+
+def _players(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"players must be a whole number from 1 to 12, not {text!r}") from None
+    if not 1 <= value <= 12:
+        raise argparse.ArgumentTypeError(f"players must be from 1 to 12, not {value}")
+    return value
+
+
+def _driver(text: str) -> tuple[str, str]:
+    slot, sep, name = text.partition("=")
+    if not sep or not slot or not name:
+        raise argparse.ArgumentTypeError(f"--driver takes SLOT=NAME (e.g. speech=sim), not {text!r}")
+    return slot, name
+
+
+def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentParser:
+    parser = OneLineParser(prog="tangy", description=(
+        "Teach Tangy a group activity by demonstration and let it facilitate the activity. "
+        "Start with: tangy run bingo"))
+    parser.add_argument("--version", action="version", version=f"tangy_bt {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser, metavar="COMMAND")
+
+    run = sub.add_parser("run", help="facilitate a simulated game from the learned policy",
+                         epilog="An activity's own options also work as flags, e.g. --pattern x for "
+                                "bingo; 'tangy schema ACTIVITY' lists them.")
+    run.add_argument("activity", help="the activity to play, e.g. bingo")
+    run.add_argument("--players", type=_players, default=6, help="residents at the tables (1-12, default 6)")
+    run.add_argument("--seed", type=seed, default=0, help="seed for residents, cards and the robot's draws")
+    game_options.add_option_argument(run)
+    run.add_argument("--policy", type=Path,
+                     help="a policy file from 'tangy train' (default: learn from the built-in demonstrations)")
+    run.add_argument("--events", type=Path, help="write every behavior and game event to this JSON Lines file")
+    run.add_argument("--realtime", action="store_true", help="run on the wall clock instead of simulated time")
+    run.add_argument("--max-minutes", type=float, default=180.0, help="give up after this much game time (default 180)")
+    run.add_argument("--driver", type=_driver, action="append", default=[], metavar="SLOT=NAME",
+                     help="use a named driver for a modality or percept (see 'tangy plugins')")
+    run.add_argument("--environment", default="sim",
+                     help="where the game runs: sim (the simulated room, default) or an installed robot")
+    run.add_argument("--min-support", type=int, default=DEFAULT_MIN_SUPPORT, metavar="N",
+                     help="in a state demonstrated fewer than N times, take the safe behavior instead of "
+                          f"the forest's guess (default {DEFAULT_MIN_SUPPORT}; 0 trusts the forest everywhere)")
+    run.add_argument("--facility", type=Path,
+                     help="the facility folder whose customised behaviors to use (default $TANGY_FACILITY "
+                          "or ~/.local/share/tangy_bt/facility)")
+    run.add_argument("--vision", action="store_true",
+                     help="perceive with the real detectors (drivers named 'vision') on rendered camera frames")
+    run.add_argument("--quiet", action="store_true", help="print only the outcome, not the transcript")
+
+    sub.add_parser("plugins", help="list loaded activities, behavior executors and sensors, and where they came from")
+
+    schema = sub.add_parser("schema", help="print an activity's world-state schema, percepts and options")
+    schema.add_argument("activity")
+    schema.add_argument("--json", action="store_true", help="as JSON")
+
+    tree = sub.add_parser("tree", help="print the behavior tree that facilitates an activity")
+    tree.add_argument("activity")
+    tree.add_argument("--dot", type=Path, metavar="FILE", help="also write the tree as Graphviz DOT to FILE")
+
+    policy_cmd = sub.add_parser("policy", help="show what a policy file learned, or ask it about one state")
+    policy_sub = policy_cmd.add_subparsers(dest="policy_command", required=True, parser_class=OneLineParser,
+                                           metavar="ACTION")
+    show = policy_sub.add_parser("show", help="every demonstrated state with its support and distribution")
+    show.add_argument("policy", type=Path)
+    show.add_argument("--tree", type=int, metavar="K", help="draw decision tree K of the forest instead")
+    show.add_argument("--dot", type=Path, metavar="FILE", help="with --tree: also write that tree as DOT")
+    query = policy_sub.add_parser("query", help="the distribution and support for one state")
+    query.add_argument("policy", type=Path)
+    query.add_argument("--state", nargs="+", required=True, metavar="FEATURE=VALUE")
+    query.add_argument("--json", action="store_true", help="as JSON")
+
+    train_cmd = sub.add_parser("train", help="learn a policy file from demonstrations")
+    train_cmd.add_argument("activity")
+    train_cmd.add_argument("--demos", type=Path,
+                           help="a store (.db) or a .csv / .jsonl file of demonstrations (default: the built-in ones)")
+    train_cmd.add_argument("--teacher", action="append", metavar="NAME",
+                           help="learn only from this teacher's demonstrations (repeat to pool several)")
+    train_cmd.add_argument("--out", type=Path, required=True, help="where to write the policy file")
+    train_cmd.add_argument("--seed", type=seed, default=0, help="the forest's seed (default 0)")
+    cli_teaching.add_parsers(sub, OneLineParser)
+    cli_behaviors.add_parsers(sub, OneLineParser)
+    if registry is not None:
+        for provided in registry.of_kind("command"):
+            spec = provided.value
+            spec.configure(sub.add_parser(spec.name, help=f"{spec.help} (from plugin {provided.origin.plugin!r})"))
+    return parser
+
+
+def _vision_drivers(activity: object, registry: PluginRegistry) -> dict[str, str]:
+    """--vision: every percept of the activity that has a driver named 'vision' uses it."""
+    percepts = getattr(activity, "percepts", ())
+    found = {p.slot for p in registry.of_kind("sensor") if p.name == "vision" and p.slot in percepts}
+    if not found:
+        raise TangyError(f"no vision drivers are installed for {getattr(activity, 'title', activity)}")
+    return {percept: "vision" for percept in sorted(found)}
+
+
+def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.behaviors.library import default_facility
+    from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
+    from tangy_bt.runtime.session import Session, SessionSettings, load_policy
+
+    activity = registry.activity(args.activity)
+    options = activity.resolve_options(args.activity_options)  # refused before anything is trained
+    policy = load_policy(activity, args.policy)
+    sinks: list[Sink] = [] if args.quiet else [TranscriptSink(sys.stdout, formatter=activity.format_event)]
+    jsonl = None
+    if args.events is not None:
+        try:
+            jsonl = JsonLinesSink(args.events)
+        except OSError as exc:
+            raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
+        sinks.append(jsonl)
+    drivers = {**(_vision_drivers(activity, registry) if args.vision else {}), **dict(args.driver)}
+    settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
+                               max_minutes=args.max_minutes, drivers=drivers, environment=args.environment,
+                               min_support=max(0, args.min_support), facility=args.facility or default_facility())
+    try:
+        with Session(activity, policy, registry, settings, sinks) as session:
+            succeeded = session.run()
+            message = session.events.of_type("end")[-1]["message"]
+    finally:
+        if jsonl is not None:
+            jsonl.close()
+    if succeeded:
+        if args.quiet:  # otherwise the transcript's last line already said it
+            print(f"Game over: {message}.")
+        return 0
+    print(f"tangy: the game did not reach its goal: {message}", file=sys.stderr)
+    return EXIT_GAME_FAILED
+
+
+def cmd_plugins(registry: PluginRegistry) -> int:
+    registry.load_all()
+    sections = (("activity", "Activities"), ("executor", "Behavior executors"), ("sensor", "Sensors"),
+                ("skeleton", "Skeleton sources"), ("environment", "Environments"), ("command", "Commands"),
+                ("tree", "Trees"))
+    for kind, title in sections:
+        print(f"{title}:")
+        for p in registry.of_kind(kind):
+            slot = p.name if kind in ("activity", "environment", "command", "tree") else f"{p.slot}={p.name}"
+            print(f"  {slot:28} plugin {p.origin.plugin!r} from {p.origin.describe()}")
+    if registry.failures:
+        print("Failed to load:")
+        for failure in registry.failures:
+            print(f"  {failure.plugin}: {failure.reason}")
+    return 0
+
+
+def cmd_schema(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.activity import CORE_PERCEPTS
+
+    activity = registry.activity(args.activity)
+    schema = activity.schema
+    if args.json:
+        print(json.dumps({**schema.to_dict(), "percepts": list(activity.percepts),
+                          "options": [o.describe() for o in activity.options]}, indent=2))
+        return 0
+    print(f"{schema.activity} world-state schema, version {schema.version}")
+    for feature in schema.features:
+        print(f"  {feature.name}: {' | '.join(feature.values)}")
+        if feature.description:
+            print(f"      {feature.description}")
+    print(f"behaviors: {', '.join(schema.behaviors)}")
+    print(f"percepts: {', '.join([*CORE_PERCEPTS, *activity.percepts])}")
+    for option in activity.options:
+        print(f"option --{option.name} (default {option.default}; {option.allowed()}): {option.help}")
+    return 0
+
+
+def cmd_tree(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    import numpy as np
+    import py_trees
+
+    activity = registry.activity(args.activity)
+    uniform = 1.0 / len(activity.schema.behaviors)
+    root = registry.trees().create_facilitation_root(
+        activity, policy=lambda state: {b: uniform for b in activity.schema.behaviors}, rng=np.random.default_rng(0))
+    print(py_trees.display.unicode_tree(root))
+    if args.dot is not None:
+        write_text(args.dot, py_trees.display.dot_tree(root).to_string())
+        print(f"DOT written to {args.dot}")
+    return 0
+
+
+def cmd_policy(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.learning import inspection, policy_file
+
+    policy = policy_file.load(args.policy, registry.activity(policy_file.activity_of(args.policy)).schema)
+    if args.policy_command == "query":
+        state = inspection.parse_state(args.state, policy)
+        probabilities, support = policy.distribution(state), policy.support(state)
+        if args.json:
+            print(json.dumps({"probabilities": probabilities, "support": support}, indent=2))
+        else:
+            print(f"support {support}: {inspection.format_distribution(probabilities)}")
+        return 0
+    if args.tree is not None:
+        print(inspection.tree_text(policy, args.tree))
+        if args.dot is not None:
+            write_text(args.dot, inspection.tree_dot(policy, args.tree))
+            print(f"DOT written to {args.dot}")
+        return 0
+    names = policy.schema.feature_names
+    print(f"{policy.schema.activity} policy: {len(policy.demonstrations_)} demonstrations, "
+          f"{policy.n_estimators} trees, seed {policy.random_state}")
+    for state, support, distribution in inspection.demonstrated_states(policy):
+        situation = ", ".join(f"{n}={state[n]}" for n in names)
+        print(f"  [{support:3d}] {situation}\n        -> {inspection.format_distribution(distribution)}")
+    return 0
+
+
+def write_text(path: Path, text: str) -> None:
+    try:
+        path.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        raise TangyError(f"cannot write {path}: {exc.strerror}") from None
+
+
+def _progress_bar():  # noqa: ANN202 - a Progress callback, or None when nobody watches
+    if not sys.stderr.isatty():
+        return None
+
+    def show(done: int, total: int) -> None:
+        filled = 30 * done // total
+        print(f"\rtraining [{'#' * filled}{'.' * (30 - filled)}] {done}/{total} trees", end="", file=sys.stderr,
+              flush=True)
+
+    return show
+
+
+def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.learning import policy_file
+    from tangy_bt.learning.policy import ActivityPolicy
+
+    activity = registry.activity(args.activity)
+    demos = cli_teaching.demonstrations_arg(activity, args.demos, args.teacher)
+    policy = ActivityPolicy(activity.schema, random_state=args.seed).fit(demos, progress=_progress_bar())
+    if sys.stderr.isatty():
+        print(file=sys.stderr)
+    try:
+        policy_file.save(policy, args.out)
+    except OSError as exc:
+        raise TangyError(f"cannot write {args.out}: {exc.strerror}") from None
+    print(f"Learned a {activity.title} policy from {len(demos)} demonstrations "
+          f"({len(demos.by_state())} world states); written to {args.out}")
+    return 0
+
+
+COMMANDS = {
+    "run": cmd_run, "schema": cmd_schema, "tree": cmd_tree, "policy": cmd_policy, "train": cmd_train,
+    "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
+    "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
+}
+
+
+def _dispatch(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    for failure in registry.failures:
+        print(f"tangy: warning: plugin {failure.plugin!r} not loaded: {failure.reason}", file=sys.stderr)
+    if args.command == "plugins":
+        return cmd_plugins(registry)
+    if args.command in COMMANDS:
+        return COMMANDS[args.command](args, registry)
+    return next(p.value for p in registry.of_kind("command") if p.name == args.command).run(args, registry)
+
+
+def _plugin_fault(exc: PluginFault, registry: PluginRegistry) -> str:
+    origin = None
+    try:
+        origin = registry.origin_of(registry.activity(exc.activity))
+    except TangyError:
+        pass
+    where = f"plugin {origin.plugin!r} ({origin.describe()})" if origin else f"the {exc.activity!r} activity plugin"
+    return f"tangy: {where} is at fault, not your input: {exc}; please report it to the plugin's authors"
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    registry = load_plugins()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args, extra = build_parser(registry).parse_known_args(argv)
+    try:
+        game_options.collect(args, extra, registry)
+        return _dispatch(args, registry)
+    except TangyError as exc:
+        print(f"tangy: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except PluginFault as exc:
+        print(_plugin_fault(exc, registry), file=sys.stderr)
+        return EXIT_INTERNAL
+    except KeyboardInterrupt:
+        print("tangy: stopped", file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # the reader (e.g. head) went away: not an error worth a word
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
+    except Exception as exc:  # a bug, not the user's doing: still no traceback on their screen
+        if os.environ.get(DEBUG_ENV):
+            raise
+        print(f"tangy: internal error: {type(exc).__name__}: {exc} (set {DEBUG_ENV}=1 to see details)",
+              file=sys.stderr)
+        return EXIT_INTERNAL
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,176 @@
+"""``tangy teach``, ``tangy demos`` and ``tangy coverage``: teaching from the command line."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from typing import TYPE_CHECKING
+
+from tangy_bt.activity import Activity
+from tangy_bt.cli.arguments import seed
+from tangy_bt.cli.game_options import add_option_argument
+from tangy_bt.errors import TangyError
+from tangy_bt.registry import PluginRegistry
+
+if TYPE_CHECKING:
+    from tangy_bt.learning.demonstrations import Demonstrations
+    from tangy_bt.learning.store import DemonstrationStore
+
+
+def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
+    teach = sub.add_parser("teach", help="demonstrate an activity to the robot (at a prompt, or --auto)")
+    teach.add_argument("activity")
+    teach.add_argument("--store", type=Path, required=True, help="the facility's demonstrations store (.db)")
+    teach.add_argument("--teacher-id", default=None, help="who is teaching (recorded with every pair)")
+    teach.add_argument("--players", type=int, default=None, help="players in the room")
+    teach.add_argument("--seed", type=seed, default=0)
+    add_option_argument(teach)
+    teach.add_argument("--speed", type=float, default=1.0, help="move faster while teaching (1 to 3)")
+    teach.add_argument("--skip-motion", action="store_true", help="do not play arm gestures while teaching")
+    teach.add_argument("--auto", action="store_true", help="let a scripted teacher demonstrate whole games")
+    teach.add_argument("--teacher", type=Path,
+                       help="with --auto: a teacher model file (JSON), or 'scripted' for the activity's own")
+    teach.add_argument("--games", type=int, default=5, help="with --auto: how many games (default 5)")
+
+    demos = sub.add_parser("demos", help="import, export, list, undo or relabel stored demonstrations")
+    demos_sub = demos.add_subparsers(dest="demos_command", required=True, parser_class=parser_class, metavar="ACTION")
+    importing = demos_sub.add_parser("import", help="add a .csv or .jsonl file's pairs (all or nothing)")
+    importing.add_argument("activity")
+    importing.add_argument("file", type=Path)
+    importing.add_argument("--store", type=Path, required=True)
+    export = demos_sub.add_parser("export", help="write the pairs to a .csv or .jsonl file")
+    export.add_argument("activity")
+    export.add_argument("--out", type=Path, required=True, help="the .csv or .jsonl file to write")
+    export.add_argument("--store", type=Path, required=True)
+    export.add_argument("--teacher", action="append", metavar="NAME", help="only this teacher's pairs")
+    listing = demos_sub.add_parser("list", help="the pairs taught, grouped by world state")
+    disagree = demos_sub.add_parser("disagreements", help="world states where teachers chose differently")
+    undo = demos_sub.add_parser("undo", help="remove one pair by its number")
+    relabel = demos_sub.add_parser("relabel", help="change the behavior a pair teaches")
+    for action in (listing, disagree, undo, relabel):
+        action.add_argument("activity")
+        action.add_argument("--store", type=Path, required=True)
+    listing.add_argument("--teacher", action="append", metavar="NAME")
+    undo.add_argument("id", type=int)
+    relabel.add_argument("id", type=int)
+    relabel.add_argument("behavior")
+
+    coverage = sub.add_parser("coverage", help="the reachable situations taught 0 or 1 times: what to teach next")
+    coverage.add_argument("activity")
+    coverage.add_argument("--demos", type=Path, help="a store (.db), .csv or .jsonl (default: the built-in ones)")
+    coverage.add_argument("--games", type=int, default=40, help="simulated games to find reachable states")
+    coverage.add_argument("--seed", type=seed, default=0)
+    add_option_argument(coverage)
+
+
+def demonstrations_arg(activity: Activity, path: Path | None, teachers: list[str] | None = None) -> Demonstrations:
+    """The demonstrations a --demos option names, or the activity's built-in ones."""
+    from tangy_bt.learning.store import load_demonstrations
+
+    if path is None:
+        return activity.default_demonstrations()
+    return load_demonstrations(path, activity.schema, teachers=teachers)
+
+
+def _teacher_model_path(activity: Activity, given: Path) -> Path:
+    """A teacher model file, or ``scripted``: the one the activity ships."""
+    if str(given) == "scripted" and not given.exists():
+        shipped = activity.scripted_teacher()
+        if shipped is None:
+            raise TangyError(f"{activity.title} ships no scripted teacher; give a teacher model file")
+        return shipped
+    return given
+
+
+def _situation(state: dict[str, str]) -> str:
+    return ", ".join(f"{k}={v}" for k, v in state.items())
+
+
+def _store(path: Path) -> DemonstrationStore:
+    from tangy_bt.learning.store import DemonstrationStore
+
+    if path.suffix != ".db":
+        raise TangyError(f"a demonstrations store is a .db file, not {path.name}")
+    return DemonstrationStore(path)
+
+
+def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.teaching.prompt import TeachPrompt
+    from tangy_bt.teaching.scripted import demonstrate_games
+    from tangy_bt.teaching.session import TeachingSession, TeachingSettings
+    from tangy_bt.teaching.teacher_model import TeacherModel
+
+    activity = registry.activity(args.activity)
+    options = activity.resolve_options(args.activity_options)
+    with _store(args.store) as store:
+        if args.auto:
+            if args.teacher is None:
+                raise TangyError("--auto needs --teacher FILE, a teacher model")
+            model = TeacherModel.load(_teacher_model_path(activity, args.teacher), activity.schema)
+            stored = demonstrate_games(
+                activity, registry, store, model, games=args.games, seed=args.seed, players=args.players or 6,
+                teacher=args.teacher_id, options=options,
+                on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr))
+            games = "1 game" if args.games == 1 else f"{args.games} games"
+            print(f"{model.name} demonstrated {games}: {stored} pairs stored in {args.store}")
+            return 0
+        settings = TeachingSettings(players=args.players or 4, seed=args.seed, options=options,
+                                    speed_factor=args.speed, skip_motion=args.skip_motion)
+        with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher",
+                             settings=settings) as session:
+            TeachPrompt(session).cmdloop()
+    return 0
+
+
+def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.learning.disagreements import disagreements
+    from tangy_bt.learning.inspection import format_distribution
+
+    activity = registry.activity(args.activity)
+    schema = activity.schema
+    with _store(args.store) as store:
+        action = args.demos_command
+        if action == "import":
+            print(f"imported {store.import_file(schema, args.file)} pairs into {args.store}")
+        elif action == "export":
+            print(f"exported {store.export_file(schema, args.out, teachers=args.teacher)} pairs to {args.out}")
+        elif action == "undo":
+            pair = store.delete(activity.name, args.id)
+            print(f"removed #{pair.id} ({pair.behavior} by {pair.teacher})")
+        elif action == "relabel":
+            pair = store.relabel(schema, args.id, args.behavior)
+            print(f"#{pair.id} now teaches {pair.behavior}")
+        elif action == "list":
+            demos = store.demonstrations(schema, teachers=args.teacher)
+            teachers = ", ".join(store.teachers(activity.name)) or "nobody yet"
+            print(f"{len(demos)} {activity.title} demonstrations by {teachers}")
+            for key, counts in sorted(demos.by_state().items(), key=lambda kv: -sum(kv[1].values())):
+                total = sum(counts.values())
+                print(f"  [{total:3d}] {_situation(dict(zip(schema.feature_names, key)))}")
+                print(f"        -> {format_distribution({b: n / total for b, n in counts.items()})}")
+        else:
+            found = disagreements(store, schema)
+            if not found:
+                print("no world state where teachers chose differently")
+            for d in found:
+                print(f"  {_situation(d.state)}")
+                for teacher, shares in d.by_teacher.items():
+                    print(f"      {teacher} ({d.counts[teacher]}): {format_distribution(shares)}")
+    return 0
+
+
+def cmd_coverage(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.learning.coverage import gaps, reachable_states
+
+    activity = registry.activity(args.activity)
+    options = activity.resolve_options(args.activity_options)
+    demos = demonstrations_arg(activity, args.demos)
+    reachable = reachable_states(activity, registry, demos, games=args.games, seed=args.seed, options=options)
+    missing = gaps(demos, reachable)
+    print(f"{len(reachable)} world states came up in {args.games} simulated games; "
+          f"{len(missing)} of them were demonstrated fewer than twice. Teach these next, most likely first:")
+    for gap in missing:
+        print(f"  {gap.share:6.1%} of decisions, taught {gap.support}x: {_situation(gap.state)}")
+    return 0

@@ -1,0 +1,74 @@
+"""What the robot has not been taught (paper Sect. 6.1: the caregivers left scenarios out).
+
+Reachable world states come from the activity's own engine: simulated games are played by the
+learned policy with some exploration, and every state a decision was taken in is counted. The
+states demonstrated 0 or 1 times are then listed, most likely first, as "teach this next"
+prompts (two demonstrations per scenario suffice, the paper found).
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from tangy_bt.activity import Activity
+from tangy_bt.learning.demonstrations import Demonstrations
+from tangy_bt.registry import PluginRegistry
+from tangy_bt.learning.policy import PolicyAnswer, train
+from tangy_bt.runtime.session import Session, SessionSettings
+from tangy_bt.learning.support_guard import SupportGuard
+
+ENOUGH = 2
+
+
+class Explorer:
+    """The guarded policy, mixed with a share ``explore`` of uniform choice over behaviors."""
+
+    def __init__(self, guard: SupportGuard, behaviors: tuple[str, ...], explore: float) -> None:
+        self.guard, self.behaviors, self.explore = guard, behaviors, explore
+
+    def __call__(self, state: Mapping[str, str]) -> PolicyAnswer:
+        base = self.guard(state)
+        uniform = self.explore / len(self.behaviors)
+        return PolicyAnswer({b: (1 - self.explore) * base.get(b, 0.0) + uniform for b in self.behaviors}, "explore")
+
+
+def reachable_states(activity: Activity, registry: PluginRegistry, demos: Demonstrations, *, games: int = 40,
+                     explore: float = 0.25, seed: int = 0, players: int = 6,
+                     options: Mapping[str, Any] | None = None) -> Counter[tuple[str, ...]]:
+    """How often each world state came up for a decision in ``games`` simulated games."""
+    policy = train(demos, seed=0)
+    explorer = Explorer(SupportGuard(policy, activity), activity.schema.behaviors, explore)
+    seen: Counter[tuple[str, ...]] = Counter()
+    for index in range(games):
+        settings = SessionSettings(players=players, seed=seed * 7919 + index, max_minutes=90,
+                                   options=dict(options or {}))
+        with Session(activity, policy, registry, settings, decide=explorer) as session:
+            session.run()
+            seen.update(activity.schema.key(e["state"]) for e in session.events.of_type("behavior"))
+    return seen
+
+
+@dataclass(frozen=True)
+class Gap:
+    state: dict[str, str]
+    support: int
+    share: float  # of all decisions in the simulated games
+
+
+def gaps(demos: Demonstrations, reachable: Counter[tuple[str, ...]], *, enough: int = ENOUGH) -> list[Gap]:
+    support = {key: sum(c.values()) for key, c in demos.by_state().items()}
+    total = sum(reachable.values()) or 1
+    names = demos.schema.feature_names
+    found = [Gap(dict(zip(names, key)), support.get(key, 0), n / total)
+             for key, n in reachable.items() if support.get(key, 0) < enough]
+    return sorted(found, key=lambda g: (-g.share, g.support))
+
+
+def total_variation(p: Mapping[str, float], q: Mapping[str, float]) -> float:
+    keys = set(p) | set(q)
+    return 0.5 * float(np.sum([abs(p.get(k, 0.0) - q.get(k, 0.0)) for k in keys]))

@@ -1,0 +1,128 @@
+"""The activity policy π_a(W) = Ω_B: a random forest (Gini) over one-hot world-state features.
+
+Caregivers are not deterministic: in one Bingo state they called a number 82 % of the time,
+encouraged 15 % and joked 3 %. The forest's ``predict_proba`` is therefore used as a
+distribution to sample from, never as an argmax (Sect. 3.1.2, 6.2).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+
+import numpy as np
+
+from tangy_bt.learning.demonstrations import Demonstrations
+from tangy_bt.errors import PolicyError
+from tangy_bt.world import Schema
+
+DEFAULT_TREES = 100
+Progress = Callable[[int, int], None]
+#: Schemas with at most this many feature combinations get every answer precomputed.
+TABLE_LIMIT = 100_000
+
+
+class PolicyAnswer(dict):
+    """A distribution over behaviors that also says where it came from (for the event log)."""
+
+    def __init__(self, probabilities: Mapping[str, float], source: str) -> None:
+        super().__init__(probabilities)
+        self.source = source
+
+
+class ActivityPolicy:
+    """A forest trained on demonstrations, answering with a probability per schema behavior."""
+
+    def __init__(self, schema: Schema, *, n_estimators: int = DEFAULT_TREES, random_state: int = 0) -> None:
+        self.schema = schema
+        self.n_estimators = n_estimators
+        self.random_state = random_state
+        self._memo: dict[tuple[str, ...], dict[str, float]] = {}
+
+    def _check_fitted(self) -> None:
+        if not hasattr(self, "forest_"):
+            raise PolicyError("the policy has not been trained yet")
+
+    def fit(self, demonstrations: Demonstrations, progress: Progress | None = None) -> ActivityPolicy:
+        """Grow the forest, in chunks of trees when ``progress(trees_done, trees_total)`` is given.
+
+        Chunks use scikit-learn's ``warm_start``, which draws each tree's seed as a one-shot fit
+        would, so the forest is the same either way.
+        """
+        if demonstrations.schema != self.schema:
+            raise PolicyError("demonstrations were recorded under another schema")
+        pairs = list(demonstrations.expanded())
+        if not pairs:
+            raise PolicyError("cannot learn from zero demonstrations")
+        from sklearn.ensemble import RandomForestClassifier  # 1 s to import: only when learning
+
+        X = self.schema.encode([s for s, _ in pairs])
+        y = np.array([b for _, b in pairs])
+        step = self.n_estimators if progress is None else max(1, self.n_estimators // 20)
+        forest = RandomForestClassifier(n_estimators=0, criterion="gini", random_state=self.random_state,
+                                        warm_start=True)
+        while forest.n_estimators < self.n_estimators:
+            forest.n_estimators = min(self.n_estimators, forest.n_estimators + step)
+            forest.fit(X, y)
+            if progress is not None:
+                progress(forest.n_estimators, self.n_estimators)
+        self.forest_ = forest
+        self.demonstrations_ = demonstrations
+        self._support = {key: sum(c.values()) for key, c in demonstrations.by_state().items()}
+        self._memo = {}
+        if _combinations(self.schema) <= TABLE_LIMIT:
+            states = list(self.schema.all_states())
+            self._memo = {self.schema.key(s): d for s, d in zip(states, self.distributions(states))}
+        return self
+
+    def distribution(self, state: Mapping[str, str]) -> dict[str, float]:
+        """Ω_B for one state: every schema behavior with its probability (most are 0).
+
+        This is the compiled form the tree ticks with. A forest's answer depends only on the
+        state and the states are categorical, so for a schema of up to ``TABLE_LIMIT``
+        combinations every answer is computed in one batch when the forest is fitted, and a
+        query is a dictionary look-up instead of a forest vote (about 1000x faster); larger
+        schemas fill the same table as states are met.
+        """
+        self._check_fitted()
+        key = self._key(state)
+        cached = self._memo.get(key)
+        if cached is None:
+            cached = self.distributions([state])[0]
+            self._memo[key] = cached
+        return dict(cached)
+
+    def _key(self, state: Mapping[str, str]) -> tuple[str, ...]:
+        """The state's table key; a state not already in the table is validated first."""
+        if len(state) == len(self.schema.features):
+            key = tuple(state.get(name, "") for name in self.schema.feature_names)
+            if key in self._memo:
+                return key
+        return self.schema.key(state)
+
+    def distributions(self, states: Sequence[Mapping[str, str]]) -> list[dict[str, float]]:
+        """Ω_B for many states in one forest call (no memo): what ``distribution`` is built on."""
+        self._check_fitted()
+        proba = self.forest_.predict_proba(self.schema.encode(states))
+        classes = [str(c) for c in self.forest_.classes_]
+        out = []
+        for row in proba:
+            dist = {b: 0.0 for b in self.schema.behaviors}
+            dist.update({c: float(p) for c, p in zip(classes, row)})
+            out.append(dist)
+        return out
+
+    def support(self, state: Mapping[str, str]) -> int:
+        """How many demonstrations were recorded in exactly this state."""
+        self._check_fitted()
+        return self._support.get(self._key(state), 0)
+
+
+def _combinations(schema: Schema) -> int:
+    count = 1
+    for feature in schema.features:
+        count *= len(feature.values)
+    return count
+
+
+def train(demonstrations: Demonstrations, *, seed: int = 0, n_estimators: int = DEFAULT_TREES) -> ActivityPolicy:
+    return ActivityPolicy(demonstrations.schema, n_estimators=n_estimators, random_state=seed).fit(demonstrations)

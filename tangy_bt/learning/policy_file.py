@@ -1,0 +1,133 @@
+"""Policy files that cannot run code: JSON holding what rebuilds the forest exactly.
+
+A pickled (or skops-loaded) forest is code and tree arrays an attacker can shape; a crafted
+file could execute or crash ``predict``. A tangy policy file instead stores the demonstrations,
+the forest's settings and the seed, and loading refits: the same library versions give the
+same forest, bit for bit. The file also names the activity, schema version, behaviors and the
+training data's hash, and anything that does not match is refused with one clear sentence.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy
+import sklearn
+
+from tangy_bt import __version__
+from tangy_bt.learning.demonstrations import Demonstrations
+from tangy_bt.errors import PolicyError, SchemaError
+from tangy_bt.learning.policy import ActivityPolicy
+from tangy_bt.world import Schema
+
+FORMAT = "tangy_bt.learning.policy"
+FORMAT_VERSION = 1
+FIELDS = {"format", "format_version", "activity", "schema", "estimator", "training_hash", "answers_hash",
+          "demonstrations", "versions"}
+MAX_PAIRS = 1_000_000  # far beyond any facility's teaching, far below exhausting memory
+MAX_TREES = 10_000
+
+
+def answers_digest(policy: ActivityPolicy) -> str:
+    """SHA-256 of the policy's answers in every state: shows whether a rebuild came out the same."""
+    states = list(policy.schema.all_states())
+    rounded = [[round(p, 12) for p in d.values()] for d in policy.distributions(states)]
+    return hashlib.sha256(json.dumps(rounded).encode()).hexdigest()
+
+
+def save(policy: ActivityPolicy, path: Path) -> None:
+    demos: Demonstrations = policy.demonstrations_
+    document = {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "activity": policy.schema.activity,
+        "schema": policy.schema.to_dict(),
+        "estimator": {
+            "kind": "RandomForestClassifier",
+            "criterion": "gini",
+            "n_estimators": policy.n_estimators,
+            "random_state": policy.random_state,
+        },
+        "training_hash": demos.digest(),
+        "answers_hash": answers_digest(policy),
+        "demonstrations": demos.to_records(),
+        "versions": {"tangy_bt": __version__, "scikit-learn": sklearn.__version__, "numpy": numpy.__version__},
+    }
+    Path(path).write_text(json.dumps(document, indent=1), encoding="utf-8")
+
+
+def _field(document: dict[str, Any], name: str, kind: type, path: Path) -> Any:
+    value = document.get(name)
+    if not isinstance(value, kind):
+        raise PolicyError(f"policy file {path} is damaged: '{name}' is missing or not a {kind.__name__}")
+    return value
+
+
+def _read(path: Path) -> dict[str, Any]:
+    try:
+        raw = Path(path).read_bytes()
+    except OSError as exc:
+        raise PolicyError(f"cannot read policy file {path}: {exc.strerror}") from None
+    try:
+        document = json.loads(raw.decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError):
+        raise PolicyError(f"{path} is not a tangy policy file (not JSON; pickles are never loaded)") from None
+    if not isinstance(document, dict) or document.get("format") != FORMAT:
+        raise PolicyError(f"{path} is not a tangy policy file")
+    return document
+
+
+def activity_of(path: Path) -> str:
+    """The activity a policy file is for, read without rebuilding anything."""
+    return str(_field(_read(path), "activity", str, path))
+
+
+def load(path: Path, schema: Schema) -> ActivityPolicy:
+    """Read and rebuild a policy for ``schema``'s activity, or raise :class:`PolicyError`."""
+    document = _read(path)
+    unexpected = sorted(set(document) - FIELDS)
+    if unexpected:
+        raise PolicyError(f"policy file {path} has unexpected field(s) {', '.join(unexpected)}: "
+                          "a tangy policy holds demonstrations, never trees or code")
+    if document.get("format_version") != FORMAT_VERSION:
+        raise PolicyError(
+            f"{path} has policy format version {document.get('format_version')!r}; "
+            f"this tangy_bt reads {FORMAT_VERSION}"
+        )
+    activity = _field(document, "activity", str, path)
+    if activity != schema.activity:
+        raise PolicyError(f"{path} is a policy for {activity!r}, not {schema.activity!r}")
+    stored_schema = _field(document, "schema", dict, path)
+    if stored_schema.get("version") != schema.version:
+        raise PolicyError(
+            f"{path} was trained on {activity} schema version {stored_schema.get('version')!r}; "
+            f"this install uses version {schema.version}: retrain it"
+        )
+    if stored_schema != schema.to_dict():
+        raise PolicyError(f"{path} was trained on a different {activity} schema; retrain it")
+    estimator = _field(document, "estimator", dict, path)
+    n_estimators = estimator.get("n_estimators")
+    seed = estimator.get("random_state")
+    if not (isinstance(n_estimators, int) and 1 <= n_estimators <= MAX_TREES and isinstance(seed, int)):
+        raise PolicyError(f"policy file {path} is damaged: bad forest settings")
+    records = _field(document, "demonstrations", list, path)
+    if sum(r.get("count", 0) if isinstance(r, dict) and isinstance(r.get("count"), int) else 0
+           for r in records) > MAX_PAIRS:
+        raise PolicyError(f"policy file {path} claims more than {MAX_PAIRS} demonstrations; refused")
+    try:
+        demos = Demonstrations.from_pairs(
+            schema, [(r["state"], r["behavior"], int(r["count"])) for r in records]
+        )
+    except (SchemaError, KeyError, TypeError, ValueError) as exc:
+        raise PolicyError(f"policy file {path} is damaged: {exc}") from None
+    if demos.digest() != document.get("training_hash"):
+        raise PolicyError(f"policy file {path} is damaged: its training data does not match its hash")
+    policy = ActivityPolicy(schema, n_estimators=n_estimators, random_state=seed).fit(demos)
+    if answers_digest(policy) != document.get("answers_hash"):
+        trained_with = dict(document.get("versions") or {}).get("scikit-learn", "unknown")
+        raise PolicyError(f"{path} rebuilds to a different forest here (trained with scikit-learn {trained_with}, "
+                          f"this is {sklearn.__version__}): retrain it with 'tangy train'")
+    return policy

@@ -1,0 +1,196 @@
+"""The demonstrations store: one SQLite file per facility, every pair durable on return.
+
+Caregivers' teaching time is precious: a pair the teaching call acknowledged must survive the
+laptop being switched off the next moment. The store runs in WAL mode with ``synchronous=FULL``
+and commits each recorded pair before the call returns. Imports are one transaction: a file
+with one bad row adds nothing.
+"""
+
+from __future__ import annotations
+
+import json
+import sqlite3
+import time
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from tangy_bt.learning import files as demo_files
+from tangy_bt.learning.demonstrations import Demonstrations, read_file
+from tangy_bt.errors import TangyError
+from tangy_bt.world import Schema
+
+STORE_VERSION = 1
+
+_SCHEMA_SQL = """
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS schemas (activity TEXT PRIMARY KEY, version INTEGER NOT NULL, schema TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS pairs (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    activity TEXT NOT NULL,
+    state TEXT NOT NULL,
+    behavior TEXT NOT NULL,
+    teacher TEXT NOT NULL,
+    session TEXT NOT NULL,
+    t REAL NOT NULL,
+    recorded_at REAL NOT NULL
+);
+CREATE INDEX IF NOT EXISTS pairs_by_activity ON pairs (activity, teacher);
+"""
+
+
+@dataclass(frozen=True)
+class Pair:
+    """One recorded demonstration."""
+
+    id: int
+    state: dict[str, str]
+    behavior: str
+    teacher: str
+    session: str
+    t: float
+
+    def as_row(self) -> demo_files.Row:
+        return demo_files.Row(self.state, self.behavior, self.teacher, self.session, self.t)
+
+
+class DemonstrationStore:
+    """All demonstrations of one facility, for any number of activities."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+        try:
+            self._db = sqlite3.connect(self.path, isolation_level=None)
+            self._db.execute("PRAGMA journal_mode=WAL")
+            self._db.execute("PRAGMA synchronous=FULL")
+            self._db.executescript(_SCHEMA_SQL)
+            found = self._db.execute("SELECT value FROM meta WHERE key='store_version'").fetchone()
+        except sqlite3.DatabaseError as exc:
+            raise TangyError(f"{self.path} is not a tangy demonstrations store ({exc})") from None
+        if found is None:
+            self._db.execute("INSERT INTO meta VALUES ('store_version', ?)", (str(STORE_VERSION),))
+        elif int(found[0]) != STORE_VERSION:
+            raise TangyError(f"{self.path} is a version {found[0]} store; this tangy_bt reads version {STORE_VERSION}")
+
+    def close(self) -> None:
+        self._db.close()
+
+    def __enter__(self) -> DemonstrationStore:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def _check_schema(self, schema: Schema) -> None:
+        stored = self._db.execute("SELECT version, schema FROM schemas WHERE activity=?", (schema.activity,)).fetchone()
+        if stored is None:
+            self._db.execute("INSERT INTO schemas VALUES (?, ?, ?)",
+                             (schema.activity, schema.version, json.dumps(schema.to_dict())))
+        elif stored[0] != schema.version or json.loads(stored[1]) != schema.to_dict():
+            raise TangyError(
+                f"{self.path} holds {schema.activity} demonstrations of schema version {stored[0]}; "
+                f"this install uses version {schema.version}"
+            )
+
+    def record(self, schema: Schema, state: dict[str, str], behavior: str, *, teacher: str, session: str,
+               t: float) -> Pair:
+        """Store one pair; it is on disk when this returns."""
+        state = schema.validate(state)
+        schema.check_behavior(behavior)
+        with self._transaction():
+            self._check_schema(schema)
+            cursor = self._db.execute(
+                "INSERT INTO pairs (activity, state, behavior, teacher, session, t, recorded_at) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?)",
+                (schema.activity, json.dumps(state), behavior, teacher, session, t, time.time()))
+        return Pair(int(cursor.lastrowid or 0), state, behavior, teacher, session, t)
+
+    def _transaction(self) -> _Transaction:
+        return _Transaction(self._db)
+
+    def pairs(self, activity: str, *, teachers: Sequence[str] | None = None,
+              session: str | None = None) -> list[Pair]:
+        query = "SELECT id, state, behavior, teacher, session, t FROM pairs WHERE activity=?"
+        args: list[object] = [activity]
+        if teachers:
+            query += f" AND teacher IN ({','.join('?' * len(teachers))})"
+            args += list(teachers)
+        if session is not None:
+            query += " AND session=?"
+            args.append(session)
+        rows = self._db.execute(query + " ORDER BY id", args).fetchall()
+        return [Pair(r[0], json.loads(r[1]), r[2], r[3], r[4], r[5]) for r in rows]
+
+    def pair(self, activity: str, pair_id: int) -> Pair:
+        for p in self.pairs(activity):
+            if p.id == pair_id:
+                return p
+        raise TangyError(f"no {activity} demonstration #{pair_id} in {self.path}")
+
+    def teachers(self, activity: str) -> list[str]:
+        rows = self._db.execute("SELECT DISTINCT teacher FROM pairs WHERE activity=? ORDER BY teacher", (activity,))
+        return [r[0] for r in rows]
+
+    def demonstrations(self, schema: Schema, *, teachers: Sequence[str] | None = None) -> Demonstrations:
+        return Demonstrations.from_pairs(schema, [(p.state, p.behavior, 1)
+                                                  for p in self.pairs(schema.activity, teachers=teachers)])
+
+    def delete(self, activity: str, pair_id: int) -> Pair:
+        """Undo any recorded pair, not only the last."""
+        pair = self.pair(activity, pair_id)
+        with self._transaction():
+            self._db.execute("DELETE FROM pairs WHERE id=?", (pair_id,))
+        return pair
+
+    def relabel(self, schema: Schema, pair_id: int, behavior: str) -> Pair:
+        pair = self.pair(schema.activity, pair_id)
+        schema.check_behavior(behavior)
+        with self._transaction():
+            self._db.execute("UPDATE pairs SET behavior=? WHERE id=?", (behavior, pair_id))
+        return Pair(pair.id, pair.state, behavior, pair.teacher, pair.session, pair.t)
+
+    def import_rows(self, schema: Schema, rows: Iterable[demo_files.Row]) -> int:
+        """Add checked rows in one transaction; returns how many pairs were added."""
+        now = time.time()
+        values = [(schema.activity, json.dumps(schema.validate(r.state)), schema.check_behavior(r.behavior),
+                   r.teacher, r.session, r.t, now) for r in rows for _ in range(r.count)]
+        with self._transaction():
+            self._check_schema(schema)
+            self._db.executemany(
+                "INSERT INTO pairs (activity, state, behavior, teacher, session, t, recorded_at) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?)", values)
+        return len(values)
+
+    def import_file(self, schema: Schema, path: Path) -> int:
+        return self.import_rows(schema, demo_files.read(path, schema))
+
+    def export_file(self, schema: Schema, path: Path, *, teachers: Sequence[str] | None = None) -> int:
+        return demo_files.write(path, schema, (p.as_row() for p in self.pairs(schema.activity, teachers=teachers)))
+
+
+class _Transaction:
+    """BEGIN IMMEDIATE ... COMMIT, or ROLLBACK on any error: all of it or none of it."""
+
+    def __init__(self, db: sqlite3.Connection) -> None:
+        self.db = db
+
+    def __enter__(self) -> None:
+        self.db.execute("BEGIN IMMEDIATE")
+
+    def __exit__(self, kind: object, *rest: object) -> None:
+        self.db.execute("COMMIT" if kind is None else "ROLLBACK")
+
+
+def load_demonstrations(path: Path, schema: Schema, *, teachers: Sequence[str] | None = None) -> Demonstrations:
+    """Demonstrations from a store (.db), or a .csv / .jsonl file."""
+    path = Path(path)
+    if path.suffix == ".db":
+        if not path.exists():
+            raise TangyError(f"no demonstrations store at {path}")
+        with DemonstrationStore(path) as store:
+            demos = store.demonstrations(schema, teachers=teachers)
+        if not len(demos):
+            who = f" by {', '.join(teachers)}" if teachers else ""
+            raise TangyError(f"{path} holds no {schema.activity} demonstrations{who}")
+        return demos
+    return read_file(path, schema, teachers)

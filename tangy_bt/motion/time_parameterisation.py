@@ -1,0 +1,144 @@
+"""Time-parameterisation within the joint limits, with ruckig (community edition).
+
+The open-source ruckig has no intermediate waypoints, so the path is reduced to key poses
+(Ramer-Douglas-Peucker in joint space) and a state-to-state segment is computed between each
+pair: each segment starts and ends at rest and is time-optimal under the velocity (15 deg/s),
+acceleration and jerk limits, with the joints phase-synchronised so that the arm moves along
+the straight joint-space line between the two poses. Those lines are checked for
+self-collision before planning: one that passes through the body goes round through the
+nearest free pose of its middle, or, failing that, the key pose is left out; the way back to
+rest retraces the path taken if need be, which is known to be free. The result is sampled at
+the arm control rate and every sample is checked again: speed, joint limits, collisions.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
+
+from tangy_bt.behaviors.spec import ARM_JOINTS
+from tangy_bt.errors import TangyError
+from tangy_bt.motion.body import PLANNING_MARGIN, Body
+from tangy_bt.motion.collision import nearest_free
+from tangy_bt.safety import ARM_CONTROL_RATE_HZ, JOINT_ACCELERATION, JOINT_JERK, SafetyLimits
+
+KEY_TOLERANCE = math.radians(8.0)
+CHECK_STEP = math.radians(2.0)  # collision checks along a segment, at most this far apart
+DETOUR_DEPTH = 3
+
+
+@dataclass(frozen=True)
+class JointTrajectory:
+    """Arm positions (radians) sampled every ``dt`` seconds, in ARM_JOINTS order."""
+
+    dt: float
+    positions: np.ndarray
+
+    @property
+    def duration(self) -> float:
+        return self.dt * (len(self.positions) - 1)
+
+    def to_json(self) -> dict[str, object]:
+        return {"joints": list(ARM_JOINTS), "dt": self.dt,
+                "positions": [[float(v) for v in row] for row in self.positions]}
+
+
+def key_poses(path: np.ndarray, tolerance: float = KEY_TOLERANCE) -> list[int]:
+    """Indices of the poses that keep the path within ``tolerance`` (max over joints)."""
+    keep = {0, len(path) - 1}
+    stack = [(0, len(path) - 1)]
+    while stack:
+        a, b = stack.pop()
+        if b - a < 2:
+            continue
+        t = np.linspace(0, 1, b - a + 1)[1:-1, None]
+        chord = path[a] + t * (path[b] - path[a])
+        deviation = np.max(np.abs(path[a + 1:b] - chord), axis=1)
+        worst = int(np.argmax(deviation))
+        if deviation[worst] > tolerance:
+            keep.add(a + 1 + worst)
+            stack += [(a, a + 1 + worst), (a + 1 + worst, b)]
+    return sorted(keep)
+
+
+def _segments(keys: list[np.ndarray], limits: SafetyLimits, dt: float) -> np.ndarray:
+    """Samples every dt through the keys, each segment rest to rest along a straight line."""
+    dofs = len(keys[0])
+    otg = Ruckig(dofs)
+    samples = [keys[0]]
+    vmax = math.radians(limits.planning_joint_speed)
+    for start, end in zip(keys, keys[1:]):
+        if np.allclose(start, end):
+            continue
+        inp = InputParameter(dofs)
+        inp.current_position, inp.target_position = list(start), list(end)
+        inp.current_velocity = inp.current_acceleration = [0.0] * dofs
+        inp.target_velocity = inp.target_acceleration = [0.0] * dofs
+        inp.max_velocity = [vmax] * dofs
+        inp.max_acceleration = [math.radians(JOINT_ACCELERATION) * limits.speed_factor] * dofs
+        inp.max_jerk = [math.radians(JOINT_JERK) * limits.speed_factor] * dofs
+        inp.synchronization = Synchronization.Phase
+        trajectory = Trajectory(dofs)
+        if otg.calculate(inp, trajectory) not in (Result.Working, Result.Finished):
+            raise TangyError("ruckig could not plan a segment of the gesture")
+        steps = max(1, math.ceil(trajectory.duration / dt - 1e-9))
+        for k in range(1, steps + 1):
+            samples.append(np.array(trajectory.at_time(min(k * dt, trajectory.duration))[0]))
+    return np.array(samples)
+
+
+def segment_is_free(body: Body, a: np.ndarray, b: np.ndarray) -> bool:
+    steps = max(1, math.ceil(float(np.max(np.abs(b - a))) / CHECK_STEP))
+    return not any(body.collides(a + (b - a) * k / steps, PLANNING_MARGIN) for k in range(1, steps + 1))
+
+
+def _detour(body: Body, a: np.ndarray, b: np.ndarray, depth: int) -> list[np.ndarray] | None:
+    """Free poses leading from a to b (b included), or None."""
+    if segment_is_free(body, a, b):
+        return [b]
+    if depth == 0:
+        return None
+    middle = nearest_free(body, (a + b) / 2, a)
+    first = _detour(body, a, middle, depth - 1)
+    second = _detour(body, middle, b, depth - 1) if first is not None else None
+    return None if first is None or second is None else first + second
+
+
+def free_path(body: Body, keys: list[np.ndarray]) -> list[np.ndarray]:
+    """Key poses whose straight segments are all collision-free, from keys[0] to keys[-1]."""
+    path = [keys[0]]
+    for key in keys[1:-1]:
+        if body.collides(key, PLANNING_MARGIN):
+            continue
+        way = _detour(body, path[-1], key, DETOUR_DEPTH)
+        if way is not None:
+            path += way
+    way = _detour(body, path[-1], keys[-1], DETOUR_DEPTH)
+    return path + way if way is not None else path + path[-2::-1]
+
+
+def first_unsafe_step(trajectory: JointTrajectory, body: Body, limits: SafetyLimits) -> int | None:
+    """The first control step outside the joint limits or colliding; a step faster than the
+    joint speed limit raises :class:`tangy_bt.safety.SafetyViolation` (ruckig never plans one)."""
+    previous = trajectory.positions[0]
+    for i, q in enumerate(trajectory.positions):
+        limits.check_joint_step(previous, q, trajectory.dt)
+        if not body.within_limits(q) or body.collides(q):
+            return i
+        previous = q
+    return None
+
+
+def time_parameterise(keys: list[np.ndarray], body: Body, limits: SafetyLimits | None = None,
+                      rate: float = ARM_CONTROL_RATE_HZ) -> JointTrajectory:
+    """A checked trajectory through key poses (the first and last must be free, e.g. rest)."""
+    limits = limits or SafetyLimits()
+    keys = [body.clip(k) for k in keys]
+    trajectory = JointTrajectory(1.0 / rate, _segments(free_path(body, keys), limits, 1.0 / rate))
+    bad = first_unsafe_step(trajectory, body, limits)
+    if bad is not None:
+        raise TangyError(f"step {bad} of the planned gesture is unsafe")  # a bug, never a guess
+    return trajectory

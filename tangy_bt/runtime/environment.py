@@ -1,0 +1,64 @@
+"""The environment a session runs against: the simulated room, or a real room with a robot.
+
+Like bullet3's ``robot_base.py`` for sim and real robots, the session only talks to this
+interface. An environment knows who is in the room and where the named places are, and hears
+what the robot does; its sensor and executor drivers (plugins) read and move the rest. A
+hardware environment (a ROS bridge, say) registers with ``tangy_register_environments`` and is
+chosen with ``tangy run ... --environment NAME``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Protocol
+
+from tangy_bt.activity import Activity, Game, Player
+from tangy_bt.behaviors.spec import Command
+from tangy_bt.world import Position
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from tangy_bt.runtime.clock import Clock
+
+
+@dataclass(frozen=True)
+class EnvironmentRequest:
+    """What a session asks of an environment factory."""
+
+    activity: Activity
+    players: int
+    rng: np.random.Generator
+    clock: Clock
+    #: Participants act only when a teacher stages something (teaching in simulation).
+    staged: bool = False
+
+
+class Environment(Protocol):
+    """One room for one session. ``tangy_bt.sim.room.SimRoom`` is the simulated one."""
+
+    def players(self) -> Sequence[Player]:
+        """Who takes part, at which seat (a hardware room reads the facility's roster)."""
+        ...
+
+    def place(self, name: str) -> Position:
+        """Where a named place is: ``"front"``, or beside the seat of the player ``name``."""
+        ...
+
+    def begin(self, game: Game) -> None:
+        """The game has been set up in this room."""
+        ...
+
+    def robot_started(self, command: Command) -> None: ...
+
+    def robot_completed(self, command: Command) -> None: ...
+
+    def robot_interrupted(self, command: Command) -> None: ...
+
+    def close(self) -> None:
+        """Release what the room holds (connections, devices)."""
+        ...
+
+
+EnvironmentFactory = Any  # Callable[[EnvironmentRequest], Environment]

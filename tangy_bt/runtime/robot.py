@@ -1,0 +1,125 @@
+"""The robot as the tree sees it: behavior executors, sensor drivers, a clock and safety limits.
+
+Drivers come from plugins (:mod:`tangy_bt.hookspecs`), one per modality and percept, so the
+simulated and the real robot differ only in which drivers were chosen. Behavior leaves start a
+command on every executor at once (speech, gesture, tablet and navigation run together, and
+any modality a plugin adds) and the behavior lasts until the last of them is done.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any, Protocol
+
+from tangy_bt.behaviors.spec import Command
+from tangy_bt.errors import PluginError
+from tangy_bt.registry import BUILTIN_MODALITIES, PluginRegistry
+from tangy_bt.runtime.clock import Clock
+from tangy_bt.runtime.environment import Environment
+from tangy_bt.safety import SafetyLimits
+
+#: A behavior takes at least this long (s): the pause a person leaves between two acts.
+MIN_BEHAVIOR_SECONDS = 1.0
+
+
+class Executor(Protocol):
+    """Carries out one modality of a command (speech, gesture, tablet, navigation, ...).
+
+    ``close()``, when an executor has it, is called once when the session ends.
+    """
+
+    def start(self, command: Command) -> None: ...
+
+    def busy(self) -> bool: ...
+
+    def cancel(self) -> None: ...
+
+
+class Sensor(Protocol):
+    """Reads one percept; must not block (a background thread may fill a cache)."""
+
+    def read(self) -> Any: ...
+
+
+class Robot:
+    """The drivers for one session, handed to the tree with ``tree.setup(robot=...)``."""
+
+    def __init__(self, *, clock: Clock, env: Environment, limits: SafetyLimits | None = None,
+                 name: str = "Tangy") -> None:
+        self.clock = clock
+        self.env = env
+        self.limits = limits or SafetyLimits()
+        self.name = name
+        self.executors: dict[str, Executor] = {}
+        self.sensors: dict[str, Sensor] = {}
+        self.behavior: str | None = None
+        self.behaviors_started = 0  # lets a camera driver know a new moment has come
+        self._beat_until = 0.0
+        self._beat: Any = None
+
+    @classmethod
+    def from_registry(
+        cls,
+        registry: PluginRegistry,
+        *,
+        clock: Clock,
+        env: Environment,
+        percepts: Sequence[str],
+        modalities: Sequence[str] = (),
+        limits: SafetyLimits | None = None,
+        choose: Mapping[str, str] | None = None,
+    ) -> Robot:
+        """Build the robot from installed drivers; ``choose`` maps a modality or percept to a name.
+
+        The robot gets the built-in modalities, those the activity needs, and any other
+        installed modality named in ``choose`` (a second screen for this game).
+        """
+        robot = cls(clock=clock, env=env, limits=limits)
+        choose = dict(choose or {})
+        installed = {p.slot for p in registry.of_kind("executor")}
+        wanted = list(dict.fromkeys([*BUILTIN_MODALITIES, *modalities, *(m for m in choose if m in installed)]))
+        for modality in wanted:
+            found = registry.driver("executor", modality, choose.pop(modality, None))
+            robot.executors[modality] = found.value(robot)
+        for percept in percepts:
+            found = registry.driver("sensor", percept, choose.pop(percept, None))
+            robot.sensors[percept] = found.value(robot)
+        if choose:
+            raise PluginError(
+                f"--driver names unknown slot(s) {', '.join(choose)}; slots: "
+                f"{', '.join([*wanted, *percepts])}"
+            )
+        return robot
+
+    def start(self, command: Command) -> None:
+        self.behaviors_started += 1
+        if command.sets_robot_state:
+            self.behavior = command.behavior
+        self._beat_until = self.clock.now() + max(MIN_BEHAVIOR_SECONDS, command.wait)
+        self._beat = self.clock.call_at(self._beat_until, lambda: None)
+        for executor in self.executors.values():
+            executor.start(command)
+        self.env.robot_started(command)
+
+    def busy(self) -> bool:
+        return self.clock.now() < self._beat_until or any(e.busy() for e in self.executors.values())
+
+    def completed(self, command: Command) -> None:
+        self.env.robot_completed(command)
+
+    def cancel(self, command: Command | None = None) -> None:
+        self._beat_until = self.clock.now()
+        self.clock.cancel(self._beat)
+        for executor in self.executors.values():
+            executor.cancel()
+        if command is not None:
+            self.env.robot_interrupted(command)
+
+    def close(self) -> None:
+        """End of the session: drivers release what they hold."""
+        for driver in [*self.executors.values(), *self.sensors.values()]:
+            close = getattr(driver, "close", None)
+            if close is not None:
+                close()
+        self.executors.clear()
+        self.sensors.clear()

@@ -1,0 +1,35 @@
+"""A scripted teacher demonstrating whole games into a store (``tangy teach --auto``).
+
+The games are played as with residents (players act on their own); every decision comes from
+the teacher model and every executed behavior is stored as that teacher's demonstration.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from tangy_bt.activity import Activity
+from tangy_bt.registry import PluginRegistry
+from tangy_bt.runtime.session import Session, SessionSettings
+from tangy_bt.learning.store import DemonstrationStore
+from tangy_bt.teaching.teacher_model import TeacherModel
+from tangy_bt.teaching.session import StoreRecorder
+
+
+def demonstrate_games(activity: Activity, registry: PluginRegistry, store: DemonstrationStore,
+                      model: TeacherModel, *, games: int, seed: int = 0, players: int = 6,
+                      teacher: str | None = None, options: Mapping[str, Any] | None = None,
+                      on_game: Callable[[int, int], None] | None = None) -> int:
+    """Play ``games`` games from ``model``; returns how many pairs were stored."""
+    stored = 0
+    for index in range(games):
+        recorder = StoreRecorder(store, activity, teacher=teacher or model.name, session=f"auto-{seed}-{index}")
+        settings = SessionSettings(players=players, seed=seed * 100_003 + index, options=dict(options or {}))
+        with Session(activity, None, registry, settings, sinks=[recorder], decide=model) as session:
+            session.run()
+            count = len(session.events.of_type("behavior"))
+        stored += count
+        if on_game is not None:
+            on_game(index + 1, count)
+    return stored

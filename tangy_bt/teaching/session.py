@@ -1,0 +1,165 @@
+"""Teaching by demonstration (paper Sect. 3.1, 4.3.1, 5.4.1): the Python API the GUI drives.
+
+A :class:`TeachingSession` runs the facilitation tree with a teleoperated selector in a
+simulated room whose players do only what the teacher stages. The teacher sees the world state
+exactly as the robot perceives it, commands a behavior, the robot carries it out, and the pair
+(W, b) is stored with the teacher, the session and the time — on disk before ``command``
+returns. Pairs can be undone (any of them), relabelled and listed by world state, which is the
+paper's "information section".
+"""
+
+from __future__ import annotations
+
+import uuid
+from collections import Counter
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import py_trees
+from py_trees.common import Status
+
+from tangy_bt.activity import Activity
+from tangy_bt.errors import TangyError
+from tangy_bt.events import Event, Sink
+from tangy_bt.nodes import WORLD
+from tangy_bt.nodes.execute_behavior import ExecuteBehavior
+from tangy_bt.nodes.teleoperated_selector import TeleoperatedSelector
+from tangy_bt.learning.store import DemonstrationStore, Pair
+from tangy_bt.registry import PluginRegistry
+from tangy_bt.runtime.parts import GameParts, GameSettings
+from tangy_bt.safety import SafetyLimits
+from tangy_bt.sim.participants import SimulatedGroup
+from tangy_bt.world import WorldState
+
+MAX_TEACHING_SPEED = 3.0  # the paper's caregivers asked for "faster", not for a different robot
+MAX_TICKS_PER_COMMAND = 1_000_000
+
+
+class StoreRecorder:
+    """An event sink that stores every executed behavior as a demonstration."""
+
+    def __init__(self, store: DemonstrationStore, activity: Activity, *, teacher: str, session: str) -> None:
+        self.store, self.activity, self.teacher, self.session = store, activity, teacher, session
+        self.last: Pair | None = None
+
+    def __call__(self, event: Event) -> None:
+        if event["type"] == "behavior":
+            self.last = self.store.record(self.activity.schema, event["state"], event["name"],
+                                          teacher=self.teacher, session=self.session, t=event["t"])
+
+
+@dataclass
+class TeachingSettings:
+    players: int = 4
+    seed: int = 0
+    options: Mapping[str, Any] = field(default_factory=dict)
+    #: How much faster than with residents the robot moves while teaching (paper Sect. 5.4.1).
+    speed_factor: float = 1.0
+    #: Do not play arm gestures during demonstrations (speech, tablet and travel still happen).
+    skip_motion: bool = False
+
+
+class TeachingSession:
+    def __init__(self, activity: Activity, registry: PluginRegistry, store: DemonstrationStore, *,
+                 teacher: str, session: str | None = None, settings: TeachingSettings | None = None,
+                 sinks: list[Sink] | None = None) -> None:
+        settings = settings or TeachingSettings()
+        if not 1.0 <= settings.speed_factor <= MAX_TEACHING_SPEED:
+            raise TangyError(f"the teaching speed factor must be from 1 to {MAX_TEACHING_SPEED:g}")
+        self.activity = activity
+        self.store = store
+        self.teacher = teacher
+        self.session_id = session or uuid.uuid4().hex[:12]
+        self.recorder = StoreRecorder(store, activity, teacher=teacher, session=self.session_id)
+        drivers = {"gesture": "none"} if settings.skip_motion else {}
+        self.parts = GameParts(activity, registry, GameSettings(
+            players=settings.players, seed=settings.seed, options=settings.options, drivers=drivers,
+            limits=SafetyLimits(speed_factor=settings.speed_factor), staged=True,
+        ), sinks=[self.recorder, *(sinks or [])])
+        self.selector: TeleoperatedSelector | None = None
+        self.root = registry.trees().create_root(activity, self._selector)
+        self.tree = self.parts.build_tree(self.root)
+        self._view = py_trees.blackboard.Client(name="Teacher's view")
+        self._view.register_key(key=WORLD, access=py_trees.common.Access.READ)
+        self.tree.tick()  # perceive the room before the teacher's first look
+
+    def _selector(self, children: list[py_trees.behaviour.Behaviour]) -> TeleoperatedSelector:
+        self.selector = TeleoperatedSelector("Teacher's command", children=children)
+        return self.selector
+
+    # what the teacher sees --------------------------------------------------------------
+    @property
+    def world(self) -> WorldState:
+        return self._view.get(WORLD)
+
+    def state(self) -> dict[str, str]:
+        """The world state exactly as the robot perceives it now."""
+        return self.activity.schema.validate(self.activity.features(self.world))
+
+    @property
+    def scenarios(self) -> Mapping[str, str]:
+        return self.group.scenarios if self.group is not None else {}
+
+    @property
+    def players(self) -> list[tuple[str, str]]:
+        return [(p.id, p.name) for p in self.parts.game.players]
+
+    @property
+    def group(self) -> SimulatedGroup | None:
+        """The simulated people a teacher stages scenarios on (None on a real robot)."""
+        return getattr(self.parts.env, "group", None)
+
+    # what the teacher does ------------------------------------------------------------
+    def stage(self, scenario: str, user: str | None = None) -> dict[str, str]:
+        """Set up a scenario in the room; returns the state the robot now perceives."""
+        if self.group is None:
+            raise TangyError("scenarios are staged in simulation; in a real room, set the scene yourself")
+        self.group.stage(scenario, user)
+        self.tree.tick()
+        return self.state()
+
+    def command(self, behavior: str) -> Pair:
+        """Have the robot carry out ``behavior`` now and record (W, b). Durable on return."""
+        assert self.selector is not None
+        self.selector.request(behavior)
+        self.recorder.last = None
+        for _ in range(MAX_TICKS_PER_COMMAND):
+            self.tree.tick()
+            leaf = self._leaf(behavior)
+            if leaf.status == Status.FAILURE:
+                raise TangyError(f"{behavior} cannot be done now: {leaf.not_applicable}")
+            if leaf.status == Status.SUCCESS:
+                self.tree.tick()  # perceive the result
+                assert self.recorder.last is not None
+                return self.recorder.last
+            self.parts.advance_if_waiting(self.root)
+        raise TangyError(f"{behavior} did not finish")
+
+    def _leaf(self, behavior: str) -> ExecuteBehavior:
+        assert self.selector is not None
+        return next(c for c in self.selector.children if c.name == behavior)  # type: ignore[return-value]
+
+    def undo(self, pair_id: int) -> Pair:
+        return self.store.delete(self.activity.name, pair_id)
+
+    def relabel(self, pair_id: int, behavior: str) -> Pair:
+        return self.store.relabel(self.activity.schema, pair_id, behavior)
+
+    def taught(self, *, this_session_only: bool = False) -> list[tuple[dict[str, str], Counter[str]]]:
+        """Pairs taught so far grouped by world state, most taught first (the information section)."""
+        pairs = self.store.pairs(self.activity.name, session=self.session_id if this_session_only else None)
+        grouped: dict[tuple[str, ...], Counter[str]] = {}
+        for p in pairs:
+            grouped.setdefault(self.activity.schema.key(p.state), Counter())[p.behavior] += 1
+        names = self.activity.schema.feature_names
+        return sorted(((dict(zip(names, k)), c) for k, c in grouped.items()), key=lambda r: -sum(r[1].values()))
+
+    def close(self) -> None:
+        self.parts.close()
+
+    def __enter__(self) -> TeachingSession:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -1,0 +1,76 @@
+"""A facility's behaviors: files of changes on top of the defaults, and the five-step editor."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tangy_bt.behaviors.editor import BehaviorEditor
+from tangy_bt.behaviors.library import BehaviorLibrary
+from tangy_bt.errors import TangyError
+from tangy_bt.motion.skeleton import read_clip
+
+WAVE_CLIP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap" / "wave_hello.bvh"
+
+
+def test_changes_are_files_of_only_what_changed_and_reset_removes_them(bingo, tmp_path):
+    library = BehaviorLibrary(bingo, tmp_path)
+    default = library.get("greet")
+    changed = library.save("greet", speech="Good afternoon!")
+    assert changed.speech == "Good afternoon!" and changed.gesture == default.gesture
+    stored = json.loads((tmp_path / "behaviors" / "bingo" / "greet.json").read_text())
+    assert stored == {"speech": "Good afternoon!"}
+    assert BehaviorLibrary(bingo, tmp_path).get("greet").speech == "Good afternoon!"  # survives a restart
+    assert library.reset("greet") == default and not library.customised("greet")
+
+
+def test_a_broken_behavior_file_is_named(bingo, tmp_path):
+    folder = tmp_path / "behaviors" / "bingo"
+    folder.mkdir(parents=True)
+    (folder / "greet.json").write_text("{not json")
+    with pytest.raises(TangyError, match="greet.json is not valid JSON"):
+        BehaviorLibrary(bingo, tmp_path).get("greet")
+
+
+def test_the_five_steps_learn_a_gesture_and_speech_from_a_demonstration(bingo, tmp_path):
+    library = BehaviorLibrary(bingo, tmp_path)
+    editor = BehaviorEditor(library)
+    with pytest.raises(TangyError, match="first select"):
+        editor.choose(speech=True, gesture=True)
+    editor.select("greet")                                     # step 1
+    editor.choose(speech=True, gesture=True)                   # step 2
+    with pytest.raises(TangyError, match="demonstrate the gesture first"):
+        editor.preview()
+    trajectory = editor.demonstrate(read_clip(WAVE_CLIP), start=3.3, end=5.0)  # step 3
+    editor.enter_speech("Hello, friends!")                     # step 4
+    preview = editor.preview()                                 # step 5
+    assert preview.speech == "Hello, friends!"
+    np.testing.assert_allclose(preview.trajectory.positions, trajectory.positions)
+    saved = editor.save()
+    assert library.get("greet") == saved and saved.gesture is not None
+    assert len(saved.gesture.keyframes) >= 3
+
+
+def test_redo_returns_to_step_one(bingo, tmp_path):
+    editor = BehaviorEditor(BehaviorLibrary(bingo, tmp_path))
+    editor.select("encourage")
+    editor.choose(speech=True, gesture=False)
+    with pytest.raises(TangyError, match="choose to change the gesture"):
+        editor.demonstrate(read_clip(WAVE_CLIP))
+    editor.enter_speech("Keep going!")
+    editor.redo()
+    with pytest.raises(TangyError, match="first select"):
+        editor.save()
+
+
+def test_a_facilitys_behaviors_are_what_the_game_says(bingo, registry, table3_policy, tmp_path):
+    from tangy_bt.runtime.session import Session, SessionSettings
+
+    BehaviorLibrary(bingo, tmp_path).save("call_number", speech="Here comes {number}!")
+    session = Session(bingo, table3_policy, registry, SessionSettings(seed=1, facility=tmp_path))
+    assert session.run()
+    calls = [e["speech"] for e in session.events.of_type("behavior") if e["name"] == "call_number"]
+    assert calls and all(c.startswith("Here comes ") and c.endswith("!") for c in calls)

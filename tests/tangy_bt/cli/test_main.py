@@ -1,0 +1,186 @@
+"""The command line as a facilitator meets it: subprocesses, exit codes, one-line errors."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def tangy(*args: str, cwd=None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "tangy_bt.cli", *args], capture_output=True, text=True,
+                          timeout=300, cwd=cwd)
+
+
+@pytest.mark.parametrize("args, says", [
+    (["run", "bingo", "--players", "0"], "players must be from 1 to 12, not 0"),
+    (["run", "bingo", "--players", "lots"], "players must be a whole number"),
+    (["run", "bingo", "--seed", "-5"], "the seed is a whole number, 0 or more, not -5"),
+    (["run", "bingo", "--option", "pattern=zigzag"], "unknown pattern 'zigzag'; choose one of: line, four_corners, x, blackout"),
+    (["run", "bingo", "--option", "colour=red"], "Bingo has no option 'colour'; its options: pattern"),
+    (["run", "bingo", "--pattern", "zigzag"], "unknown pattern 'zigzag'; choose one of: line, four_corners, x, blackout"),
+    (["run", "bingo", "--policy", "/nonexistent/policy.json"], "cannot read policy file /nonexistent/policy.json"),
+    (["run", "trivia"], "no activity named 'trivia'; installed activities: bingo"),
+    (["run", "bingo", "--driver", "speech=loud"], "no executor driver 'loud' for speech; available: sim"),
+])
+def test_bad_input_is_one_line_exit_2_and_no_traceback(args, says):
+    result = tangy(*args)
+    assert result.returncode == 2
+    assert result.stdout == ""
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and says in lines[0]
+    assert "Traceback" not in result.stderr
+
+
+def test_an_unreadable_policy_file_is_one_line_exit_2(tmp_path):
+    garbage = tmp_path / "policy.json"
+    garbage.write_bytes(b"\x80\x04\x95 not a policy")
+    result = tangy("run", "bingo", "--policy", str(garbage))
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"tangy: error: {garbage} is not a tangy policy file (not JSON; pickles are never loaded)"
+
+
+def test_a_game_writes_its_transcript_and_json_lines_events(tmp_path):
+    events_file = tmp_path / "game.jsonl"
+    result = tangy("run", "bingo", "--seed", "5", "--players", "4", "--events", str(events_file), cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    assert 'Tangy to everyone: "Hi! My name is Tangy.' in result.stdout
+    assert "The next number is: " in result.stdout
+    events = [json.loads(line) for line in events_file.read_text().splitlines()]
+    types = {e["type"] for e in events}
+    assert {"behavior", "call", "help", "card", "win", "end"} <= types
+    for e in events:
+        assert isinstance(e["t"], (int, float))
+        if e["type"] == "behavior":
+            assert set(e["state"]) == {"robot_behavior", "robot_location", "help", "card"}
+            assert sum(e["probabilities"].values()) == pytest.approx(1.0)
+            assert e["probabilities"][e["name"]] > 0
+        if e["type"] == "call":
+            assert e["number"][0] in "BINGO" and e["number"][1] == "-"
+        if e["type"] == "card":
+            assert e["user"] and e["state"] in {"occluded", "bingo", "incorrectly_marked", "missing_numbers", "correct"}
+    assert events[-1]["type"] == "end" and events[-1]["outcome"] == "win"
+    assert [e["t"] for e in events] == sorted(e["t"] for e in events)
+
+
+def test_schema_json_lists_features_values_and_behaviors():
+    result = tangy("schema", "bingo", "--json")
+    schema = json.loads(result.stdout)
+    features = {f["name"]: f["values"] for f in schema["features"]}
+    assert features["robot_location"] == ["front", "at_user"]
+    assert features["help"] == ["requested", "not_requested"]
+    assert features["card"] == ["occluded", "bingo", "incorrectly_marked", "missing_numbers", "correct"]
+    assert features["robot_behavior"][0] == "none"
+    assert set(schema["behaviors"]) == {
+        "greet", "tell_joke", "call_number", "encourage", "ask_remove_markers", "ask_mark_missing",
+        "celebrate", "ask_show_card", "navigate_to_player", "navigate_to_front", "say_goodbye"}
+
+
+def test_tree_prints_the_tree_and_writes_dot(tmp_path):
+    dot = tmp_path / "tree.dot"
+    result = tangy("tree", "bingo", "--dot", str(dot))
+    assert result.returncode == 0
+    assert "Facilitate (learned policy)" in result.stdout and "Emergency stop" in result.stdout
+    text = dot.read_text()
+    assert text.startswith("digraph") and "say_goodbye" in text
+
+
+def test_a_trained_policy_file_plays_the_same_game_as_the_default(tmp_path):
+    policy = tmp_path / "bingo.policy.json"
+    trained = tangy("train", "bingo", "--out", str(policy))
+    assert trained.returncode == 0, trained.stderr
+    with_file = tangy("run", "bingo", "--seed", "9", "--policy", str(policy))
+    default = tangy("run", "bingo", "--seed", "9")
+    assert with_file.returncode == default.returncode == 0
+    assert with_file.stdout == default.stdout
+
+
+def test_help_lists_the_commands():
+    result = tangy("--help")
+    for command in ("run", "plugins", "schema", "tree", "train"):
+        assert command in result.stdout
+
+
+def test_policy_show_query_and_tree(tmp_path):
+    policy = tmp_path / "p.json"
+    assert tangy("train", "bingo", "--out", str(policy)).returncode == 0
+    shown = tangy("policy", "show", str(policy))
+    assert "[250] robot_behavior=call_number, robot_location=front, help=not_requested, card=occluded" in shown.stdout
+    query = tangy("policy", "query", str(policy), "--state", "robot_behavior=navigate_to_player",
+                  "robot_location=at_user", "help=requested", "card=bingo", "--json")
+    answer = json.loads(query.stdout)
+    assert answer["support"] == 5 and answer["probabilities"]["celebrate"] >= 0.9
+    dot = tmp_path / "tree.dot"
+    tree = tangy("policy", "show", str(policy), "--tree", "7", "--dot", str(dot))
+    assert "class: " in tree.stdout and "<= 0.50" in tree.stdout
+    assert dot.read_text().startswith("digraph Tree")
+    bad = tangy("policy", "show", str(policy), "--tree", "100")
+    assert bad.returncode == 2 and "trees 0 to 99" in bad.stderr
+
+
+def test_behavior_show_json_gives_the_trajectory_at_the_control_rate():
+    import math
+
+    result = tangy("behavior", "show", "celebrate", "--json")
+    shown = json.loads(result.stdout)
+    trajectory = shown["trajectory"]
+    assert trajectory["dt"] == pytest.approx(1 / 30)
+    assert len(trajectory["joints"]) == 8 and "right_elbow" in trajectory["joints"]
+    positions = trajectory["positions"]
+    for before, after in zip(positions, positions[1:]):
+        assert max(abs(b - a) for a, b in zip(before, after)) / trajectory["dt"] <= math.radians(15) + 1e-5
+
+
+def test_gesture_learn_then_the_behavior_shows_it(tmp_path):
+    from pathlib import Path
+
+    clip = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap" / "111_37.bvh"
+    learned = tangy("gesture", "learn", str(clip), "--behavior", "greet", "--facility", str(tmp_path))
+    assert learned.returncode == 0, learned.stderr
+    assert "within 15 deg/s" in learned.stdout
+    listing = tangy("behavior", "list", "--facility", str(tmp_path))
+    assert "* greet" in listing.stdout
+    bad = tangy("gesture", "learn", str(tmp_path / "missing.bvh"), "--behavior", "greet")
+    assert bad.returncode == 2 and "cannot read" in bad.stderr
+
+
+def test_behavior_preview_writes_an_animated_gif_of_the_gesture(tmp_path):
+    from PIL import Image, ImageChops
+
+    out = tmp_path / "celebrate.gif"
+    result = tangy("behavior", "preview", "celebrate", "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    gif = Image.open(out)
+    assert gif.n_frames > 100
+    first = gif.convert("RGB")
+    gif.seek(gif.n_frames // 2)
+    middle = gif.convert("RGB")
+    assert ImageChops.difference(first, middle).getbbox() is not None, "the arms move"
+
+
+def test_cards_make_and_read(tmp_path):
+    players = tmp_path / "players.csv"
+    players.write_text("name,seat\nMargaret,1\nHarold,2\n")
+    made = tangy("cards", "make", "--players", str(players), "--out", str(tmp_path / "cards"))
+    assert made.returncode == 0, made.stderr
+    registry = json.loads((tmp_path / "cards" / "registry.json").read_text())
+    assert [c["player"] for c in registry["cards"]] == ["Margaret", "Harold"]
+    assert (tmp_path / "cards" / "card-1.png").exists()
+    card = registry["cards"][1]
+    called = [n for n in card["numbers"][0] if n]
+    # the printed card itself, photographed straight on, with nothing marked yet
+    read = tangy("cards", "read", str(tmp_path / "cards" / "card-1.png"), "--registry",
+                 str(tmp_path / "cards" / "registry.json"), "--called", ",".join(map(str, called)), "--json")
+    shown = json.loads(read.stdout)
+    assert shown["card_id"] == 1 and shown["player"] == "Harold"
+    assert shown["state"] == "missing_numbers" and len(shown["missing"]) == len(called)
+    bad = tangy("cards", "read", str(tmp_path / "nope.png"), "--registry", str(tmp_path / "cards" / "registry.json"))
+    assert bad.returncode == 2 and bad.stderr.strip() == f"tangy: error: cannot read {tmp_path / 'nope.png'}: no such file"
+
+
+def test_run_with_vision_plays_a_whole_game():
+    result = tangy("run", "bingo", "--vision", "--seed", "3", "--quiet")
+    assert result.returncode == 0, result.stderr
+    assert "the win was celebrated and goodbye said" in result.stdout

@@ -1,0 +1,67 @@
+"""tangy teach / demos / coverage as a caregiver or researcher meets them."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from importlib import resources
+
+DATA = resources.files("tangy_plugins.activities.bingo") / "data"
+
+
+def tangy(*args: str, stdin: str | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "tangy_bt.cli", *args], capture_output=True, text=True,
+                          timeout=300, input=stdin)
+
+
+def test_teaching_at_the_prompt_saves_pairs_and_survives_mistakes(tmp_path):
+    db = tmp_path / "home.db"
+    script = "\n".join(["state", "do greet", "do celebrate", "do call_number", "stage press_help p1",
+                        "stage fly p1", "do navigate_to_player", "taught", "undo 1", "quit"]) + "\n"
+    result = tangy("teach", "bingo", "--store", str(db), "--teacher-id", "ann", stdin=script)
+    assert result.returncode == 0, result.stderr
+    out = result.stdout
+    assert "robot_behavior=none, robot_location=front, help=not_requested, card=occluded" in out
+    assert "saved #1: greet" in out
+    assert "! celebrate cannot be done now" in out
+    assert "! no scenario 'fly'" in out
+    assert "saved #3: navigate_to_player when robot_behavior=call_number" in out
+    assert "removed #1 (greet)" in out
+    listing = tangy("demos", "list", "bingo", "--store", str(db))
+    assert "2 Bingo demonstrations by ann" in listing.stdout
+
+
+def test_auto_teach_then_pool_and_see_disagreements_then_train(tmp_path):
+    db = tmp_path / "home.db"
+    auto = tangy("teach", "bingo", "--auto", "--teacher", "scripted", "--games", "2", "--store", str(db))
+    assert auto.returncode == 0, auto.stderr
+    assert tangy("demos", "import", "bingo", str(DATA / "table3.csv"), "--store", str(db)).returncode == 0
+    disagree = tangy("demos", "disagreements", "bingo", "--store", str(db))
+    assert "paper_caregivers (250)" in disagree.stdout and "scripted (" in disagree.stdout
+    policy = tmp_path / "p.json"
+    trained = tangy("train", "bingo", "--demos", str(db), "--teacher", "paper_caregivers", "--out", str(policy))
+    assert "from 400 demonstrations" in trained.stdout
+    default = tangy("train", "bingo", "--out", str(tmp_path / "default.json"))
+    assert default.returncode == 0
+    state = ["--state", "robot_behavior=call_number", "robot_location=front", "help=not_requested", "card=occluded"]
+    assert tangy("policy", "query", str(policy), *state, "--json").stdout == \
+        tangy("policy", "query", str(tmp_path / "default.json"), *state, "--json").stdout
+
+
+def test_a_bad_import_is_one_line_and_changes_nothing(tmp_path):
+    db = tmp_path / "home.db"
+    bad = tmp_path / "bad.csv"
+    bad.write_text("robot_behavior,robot_location,help,card,behavior,teacher,session,t\n"
+                   "none,front,not_requested,occluded,greet,a,s,0\nnone,front,maybe,occluded,greet,a,s,1\n")
+    result = tangy("demos", "import", "bingo", str(bad), "--store", str(db))
+    assert result.returncode == 2
+    assert result.stderr.strip().endswith("line 3, column 'help': feature 'help' has no value 'maybe'; "
+                                          "allowed: requested, not_requested")
+    assert "0 Bingo demonstrations" in tangy("demos", "list", "bingo", "--store", str(db)).stdout
+
+
+def test_coverage_lists_what_to_teach_next():
+    result = tangy("coverage", "bingo", "--games", "10")
+    assert result.returncode == 0
+    assert "Teach these next" in result.stdout
+    assert "taught 0x: robot_behavior=navigate_to_front, robot_location=front, help=requested" in result.stdout

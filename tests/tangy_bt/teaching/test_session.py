@@ -1,0 +1,153 @@
+"""A teacher stages scenarios, commands behaviors, and the pairs land in the store."""
+
+from __future__ import annotations
+
+import pytest
+
+from tangy_bt.errors import TangyError
+from tangy_bt.learning.store import DemonstrationStore
+from tangy_bt.teaching.session import TeachingSession, TeachingSettings
+
+
+@pytest.fixture
+def store(tmp_path):
+    with DemonstrationStore(tmp_path / "home.db") as s:
+        yield s
+
+
+@pytest.fixture
+def teaching(bingo, registry, store):
+    return TeachingSession(bingo, registry, store, teacher="ann", session="s1",
+                           settings=TeachingSettings(players=2, seed=3))
+
+
+def test_the_teacher_sees_what_the_robot_perceives_and_records_what_it_commands(teaching, store):
+    assert teaching.state() == {"robot_behavior": "none", "robot_location": "front", "help": "not_requested",
+                                "card": "occluded"}
+    greet = teaching.command("greet")
+    assert (greet.behavior, greet.teacher, greet.session) == ("greet", "ann", "s1")
+    assert greet.state["robot_behavior"] == "none"
+    assert teaching.state()["robot_behavior"] == "greet"
+    call = teaching.command("call_number")
+    assert call.t > greet.t  # the robot took its time greeting
+    assert [p.behavior for p in store.pairs("bingo")] == ["greet", "call_number"]
+
+
+def test_a_help_scenario_from_the_front_to_the_card_and_back(teaching):
+    teaching.command("greet")
+    for _ in range(6):
+        teaching.command("call_number")
+    assert teaching.stage("press_help", "p1")["help"] == "requested"
+    teaching.stage("mark_called", "p1")
+    teaching.stage("miss_called", "p1")
+    teaching.command("navigate_to_player")
+    assert teaching.state() == {"robot_behavior": "navigate_to_player", "robot_location": "at_user",
+                                "help": "requested", "card": "missing_numbers"}
+    teaching.command("ask_mark_missing")
+    teaching.stage("clear_help", "p1")
+    assert teaching.state()["help"] == "not_requested"
+    teaching.command("navigate_to_front")
+    assert teaching.state()["robot_location"] == "front"
+
+
+def test_a_hidden_card_reads_occluded_until_shown(teaching):
+    teaching.command("greet")
+    teaching.stage("press_help", "p2")
+    teaching.stage("hide_card", "p2")
+    teaching.command("navigate_to_player")
+    assert teaching.state()["card"] == "occluded"
+    teaching.command("ask_show_card")
+    teaching.stage("show_card", "p2")
+    assert teaching.state()["card"] == "correct"
+
+
+def test_a_staged_bingo_can_be_celebrated_and_the_game_ended(teaching):
+    teaching.command("greet")
+    teaching.stage("get_bingo", "p1")
+    teaching.stage("press_help", "p1")
+    teaching.command("navigate_to_player")
+    assert teaching.state()["card"] == "bingo"
+    teaching.command("celebrate")
+    teaching.command("say_goodbye")
+    assert teaching.parts.game.succeeded
+
+
+def test_a_behavior_that_cannot_be_done_is_refused_and_not_recorded(teaching, store):
+    with pytest.raises(TangyError, match="celebrate cannot be done now: no card in view"):
+        teaching.command("celebrate")
+    with pytest.raises(TangyError, match="no behavior 'dance'"):
+        teaching.command("dance")
+    assert store.pairs("bingo") == []
+
+
+def test_undo_any_pair_relabel_and_the_information_section(teaching):
+    first = teaching.command("greet")
+    teaching.command("call_number")
+    third = teaching.command("call_number")
+    teaching.undo(first.id)
+    teaching.relabel(third.id, "tell_joke")
+    taught = teaching.taught()
+    assert [(s["robot_behavior"], dict(c)) for s, c in taught] == [("greet", {"call_number": 1}),
+                                                                     ("call_number", {"tell_joke": 1})]
+
+
+def test_scenarios_refuse_unknown_players_and_names(teaching):
+    with pytest.raises(TangyError, match="needs a player: one of p1, p2"):
+        teaching.stage("press_help", "p9")
+    with pytest.raises(TangyError, match="no scenario 'dance'"):
+        teaching.stage("dance", "p1")
+
+
+def test_teaching_speed_shortens_demonstrations_only(bingo, registry, store):
+    def duration(settings):
+        session = TeachingSession(bingo, registry, store, teacher="t", settings=settings)
+        session.command("greet")
+        return session.command("call_number").t
+
+    normal = duration(TeachingSettings(seed=1))
+    faster = duration(TeachingSettings(seed=1, speed_factor=2.0))
+    still = duration(TeachingSettings(seed=1, skip_motion=True))
+    assert faster == pytest.approx(normal / 2, rel=0.25)
+    assert still < faster
+    with pytest.raises(TangyError, match="from 1 to 3"):
+        TeachingSession(bingo, registry, store, teacher="t", settings=TeachingSettings(speed_factor=5))
+
+
+def test_facilitation_refuses_teaching_speed(bingo, registry, table3_policy):
+    from tangy_bt.runtime.session import Session, SessionSettings
+    from tangy_bt.safety import SafetyLimits
+
+    with pytest.raises(TangyError, match="teaching only"):
+        Session(bingo, table3_policy, registry, SessionSettings(limits=SafetyLimits(speed_factor=2.0)))
+
+
+def test_incremental_teaching_fills_a_gap_without_replaying_the_game(bingo, registry, store, table3_policy):
+    """Table 3 never shows what to do when someone asks for help just as the robot is back at
+    the front. Stage exactly that twice on top of the caregivers' data, and retrain."""
+    from importlib import resources
+
+    from tangy_bt.learning.policy import train
+
+    store.import_file(bingo.schema, resources.files("tangy_plugins.activities.bingo") / "data" / "table3.csv")
+    gap = {"robot_behavior": "navigate_to_front", "robot_location": "front", "help": "requested", "card": "occluded"}
+    assert table3_policy.support(gap) == 0
+    teaching = TeachingSession(bingo, registry, store, teacher="ann", settings=TeachingSettings(players=3))
+    teaching.command("greet")
+    teaching.command("call_number")
+
+    def help_episode(player):
+        teaching.stage("press_help", player)
+        state = teaching.state()
+        teaching.command("navigate_to_player")
+        teaching.command("encourage")
+        teaching.stage("clear_help", player)
+        teaching.command("navigate_to_front")
+        return state
+
+    help_episode("p1")  # now back at the front, just as in the gap
+    assert help_episode("p2") == gap
+    assert help_episode("p3") == gap
+    retrained = train(store.demonstrations(bingo.schema), seed=0)
+    assert retrained.support(gap) == 2
+    assert retrained.distribution(gap)["navigate_to_player"] >= 0.9
+    assert len(store.pairs("bingo", teachers=["paper_caregivers"])) == 400

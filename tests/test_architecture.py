@@ -1,0 +1,61 @@
+"""The layering holds: the core names no activity, and no package imports in a cycle."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+from tangy_plugins.activities.bingo.activity import SCHEMA as BINGO
+from tangy_plugins.activities.bingo.patterns import PATTERNS
+
+ROOT = Path(__file__).resolve().parents[1]
+CORE = [*sorted((ROOT / "tangy_bt").rglob("*.py")), *sorted((ROOT / "trees").rglob("*.py"))]
+#: Core words Bingo shares: the core's percept of where the robot is, the room's front (the
+#: paper's place every activity starts from) and an option's help text.
+SHARED = {"robot_location", "front", "help", "none"}
+#: Bingo's own words: what the core would use if it were still shaped around Bingo.
+BINGO_WORDS = {*BINGO.behaviors, *BINGO.feature_names, *(v for f in BINGO.features for v in f.values),
+               "card", "win", "call", "pattern", *PATTERNS, "help_requests", "user_view", "bingo"} - SHARED
+
+
+def imports(path: Path) -> list[str]:
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found += [alias.name for alias in node.names]
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            found.append(node.module)
+    return found
+
+
+def code_strings(path: Path) -> set[str]:
+    """String constants outside docstrings."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    docstrings = {id(n.body[0].value) for n in ast.walk(tree)
+                  if isinstance(n, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
+                  and n.body and isinstance(n.body[0], ast.Expr) and isinstance(n.body[0].value, ast.Constant)}
+    return {n.value for n in ast.walk(tree)
+            if isinstance(n, ast.Constant) and isinstance(n.value, str) and id(n) not in docstrings}
+
+
+def test_no_core_module_imports_an_activity_plugin():
+    offenders = {str(p.relative_to(ROOT)): m for p in CORE for m in imports(p) if m.startswith("tangy_plugins")}
+    assert offenders == {}
+
+
+def test_no_core_module_uses_bingo_names_in_its_code():
+    offenders = {str(p.relative_to(ROOT)): sorted(code_strings(p) & BINGO_WORDS) for p in CORE}
+    assert {k: v for k, v in offenders.items() if v} == {}
+
+
+def test_the_core_never_imports_the_tree_definitions():
+    """trees/ builds on the core's nodes; the core finds the trees through their plugin hook."""
+    core = [p for p in CORE if "trees" not in p.relative_to(ROOT).parts[:1]]
+    assert not [p for p in core for m in imports(p) if m.startswith("tangy_trees")]
+
+
+def test_the_activity_api_does_not_import_the_simulation_at_run_time():
+    """A deployment on a real robot needs tangy_bt.activity, never tangy_bt.sim."""
+    tree = ast.parse((ROOT / "tangy_bt" / "activity.py").read_text(encoding="utf-8"))
+    runtime_imports = [n.module for n in tree.body if isinstance(n, ast.ImportFrom)]
+    assert not [m for m in runtime_imports if m and m.startswith("tangy_bt.sim")]
