@@ -19,8 +19,8 @@ from typing import NoReturn
 from tangy_bt import __version__
 from tangy_bt.cli import behaviors as cli_behaviors
 from tangy_bt.cli import game_options
-from tangy_bt.cli.arguments import seed
 from tangy_bt.cli import teaching as cli_teaching
+from tangy_bt.cli.arguments import seed
 from tangy_bt.errors import PluginFault, TangyError
 from tangy_bt.registry import PluginRegistry, load_plugins
 

@@ -17,10 +17,10 @@ import numpy as np
 
 from tangy_bt.activity import Activity
 from tangy_bt.learning.demonstrations import Demonstrations
-from tangy_bt.registry import PluginRegistry
 from tangy_bt.learning.policy import PolicyAnswer, train
-from tangy_bt.runtime.session import Session, SessionSettings
 from tangy_bt.learning.support_guard import SupportGuard
+from tangy_bt.registry import PluginRegistry
+from tangy_bt.runtime.session import Session, SessionSettings
 
 ENOUGH = 2
 

@@ -13,8 +13,8 @@ from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from tangy_bt.learning import files as demo_files
 from tangy_bt.errors import SchemaError
+from tangy_bt.learning import files as demo_files
 from tangy_bt.world import Schema
 
 

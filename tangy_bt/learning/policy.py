@@ -11,8 +11,8 @@ from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 
-from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.errors import PolicyError
+from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.world import Schema
 
 DEFAULT_TREES = 100

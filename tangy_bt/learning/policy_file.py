@@ -18,8 +18,8 @@ import numpy
 import sklearn
 
 from tangy_bt import __version__
-from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.errors import PolicyError, SchemaError
+from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.learning.policy import ActivityPolicy
 from tangy_bt.world import Schema
 

@@ -15,9 +15,9 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from tangy_bt.errors import TangyError
 from tangy_bt.learning import files as demo_files
 from tangy_bt.learning.demonstrations import Demonstrations, read_file
-from tangy_bt.errors import TangyError
 from tangy_bt.world import Schema
 
 STORE_VERSION = 1

@@ -10,11 +10,11 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 from tangy_bt.activity import Activity
+from tangy_bt.learning.store import DemonstrationStore
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.runtime.session import Session, SessionSettings
-from tangy_bt.learning.store import DemonstrationStore
-from tangy_bt.teaching.teacher_model import TeacherModel
 from tangy_bt.teaching.session import StoreRecorder
+from tangy_bt.teaching.teacher_model import TeacherModel
 
 
 def demonstrate_games(activity: Activity, registry: PluginRegistry, store: DemonstrationStore,

@@ -22,10 +22,10 @@ from py_trees.common import Status
 from tangy_bt.activity import Activity
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, Sink
+from tangy_bt.learning.store import DemonstrationStore, Pair
 from tangy_bt.nodes import WORLD
 from tangy_bt.nodes.execute_behavior import ExecuteBehavior
 from tangy_bt.nodes.teleoperated_selector import TeleoperatedSelector
-from tangy_bt.learning.store import DemonstrationStore, Pair
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.runtime.parts import GameParts, GameSettings
 from tangy_bt.safety import SafetyLimits

@@ -3,10 +3,10 @@ from __future__ import annotations
 import numpy as np
 import py_trees
 import pytest
+from tangy_trees.activity_tree import create_facilitation_root
 
 from tangy_bt.nodes.execute_behavior import ExecuteBehavior
 from tangy_bt.nodes.stochastic_selector import StochasticSelector
-from tangy_trees.activity_tree import create_facilitation_root
 
 
 def build(bingo):

@@ -8,6 +8,11 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from tangy_plugins.activities.bingo.behaviors import DEFAULT_BEHAVIORS
+from tangy_plugins.activities.bingo.card import CARD_STATES
+from tangy_plugins.activities.bingo.game import BingoGame
+from tangy_plugins.activities.bingo.patterns import PATTERNS
+from tangy_plugins.activities.bingo.residents import BingoResidents
 
 from tangy_bt.activity import Activity, Option, Player
 from tangy_bt.behaviors.spec import BehaviorSpec
@@ -15,11 +20,6 @@ from tangy_bt.events import Event, EventLog
 from tangy_bt.learning.demonstrations import Demonstrations, read_file
 from tangy_bt.runtime.clock import Clock
 from tangy_bt.world import Feature, Schema, WorldState
-from tangy_plugins.activities.bingo.behaviors import DEFAULT_BEHAVIORS
-from tangy_plugins.activities.bingo.card import CARD_STATES
-from tangy_plugins.activities.bingo.game import BingoGame
-from tangy_plugins.activities.bingo.patterns import PATTERNS
-from tangy_plugins.activities.bingo.residents import BingoResidents
 
 BEHAVIORS = tuple(b.name for b in DEFAULT_BEHAVIORS)
 

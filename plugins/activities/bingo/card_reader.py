@@ -20,14 +20,20 @@ from typing import Any
 
 import cv2
 import numpy as np
-
-from tangy_bt.errors import TangyError
 from tangy_plugins.activities.bingo.card import BingoCard, CardReading, read_card
 from tangy_plugins.activities.bingo.numbers import labels
 from tangy_plugins.activities.bingo.patterns import Pattern
 from tangy_plugins.activities.bingo.printed_cards import (
-    CELL, GRID_LEFT, GRID_TOP, HEIGHT, WIDTH, dictionary, marker_corners,
+    CELL,
+    GRID_LEFT,
+    GRID_TOP,
+    HEIGHT,
+    WIDTH,
+    dictionary,
+    marker_corners,
 )
+
+from tangy_bt.errors import TangyError
 
 MIN_MARKERS = 2
 SCALE = 0.5  # the card is rectified at half its print resolution: plenty for markers, 4x faster

@@ -6,7 +6,6 @@ from __future__ import annotations
 from typing import Any
 
 
-
 class SimCardView:
     def __init__(self, robot: Any) -> None:
         self.room = robot.env

@@ -7,9 +7,10 @@ import argparse
 import json
 from pathlib import Path
 
+from tangy_plugins.activities.bingo.patterns import PATTERNS
+
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
-from tangy_plugins.activities.bingo.patterns import PATTERNS
 
 
 def configure(cards: argparse.ArgumentParser) -> None:

@@ -13,15 +13,15 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
+from tangy_plugins.activities.bingo.card import BingoCard
+from tangy_plugins.activities.bingo.numbers import BALLS, label
+from tangy_plugins.activities.bingo.patterns import Pattern
 
 from tangy_bt.activity import Game, NotApplicable, Player
 from tangy_bt.behaviors.spec import BehaviorSpec, Command, join_labels
 from tangy_bt.events import EventLog
 from tangy_bt.runtime.clock import Clock
 from tangy_bt.world import RobotState, UserState, WorldState
-from tangy_plugins.activities.bingo.card import BingoCard
-from tangy_plugins.activities.bingo.numbers import BALLS, label
-from tangy_plugins.activities.bingo.patterns import Pattern
 
 #: What a card in view must show for a card behavior to make sense (celebrating a card that has
 #: not won would be a false win in front of the residents).

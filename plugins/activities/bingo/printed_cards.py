@@ -16,10 +16,10 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-
-from tangy_bt.errors import TangyError
 from tangy_plugins.activities.bingo.card import BingoCard
 from tangy_plugins.activities.bingo.numbers import FREE, LETTERS
+
+from tangy_bt.errors import TangyError
 
 DPI = 200
 WIDTH, HEIGHT = 1200, 1500

@@ -14,16 +14,17 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from tangy_plugins.activities.bingo.card import BingoCard, CardReading, read_card
 
 from tangy_bt.activity import Game, Player
 from tangy_bt.behaviors.spec import Command
 from tangy_bt.errors import TangyError
 from tangy_bt.sim.participants import SimulatedGroup
-from tangy_plugins.activities.bingo.card import BingoCard, CardReading, read_card
 
 if TYPE_CHECKING:
-    from tangy_bt.sim.room import SimRoom
     from tangy_plugins.activities.bingo.game import BingoGame
+
+    from tangy_bt.sim.room import SimRoom
 
 NAMES = ("Margaret", "Harold", "Dorothy", "Walter", "Betty", "Frank",
          "Joan", "Albert", "Irene", "George", "Edith", "Stanley")

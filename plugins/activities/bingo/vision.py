@@ -12,10 +12,9 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-
+from tangy_plugins.activities.bingo.card_reader import CardReader, RegisteredCard, Registry
 from tangy_plugins.activities.bingo.card_scenes import Distortion, scene
 from tangy_plugins.activities.bingo.printed_cards import cell_box
-from tangy_plugins.activities.bingo.card_reader import CardReader, RegisteredCard, Registry
 
 HAND_RATE = 0.05
 

@@ -4,11 +4,11 @@ import shutil
 import wave
 
 import pytest
+from tangy_plugins.behaviors import sim_speech
 
 from tangy_bt.behaviors.spec import Command
 from tangy_bt.runtime.clock import SimClock
 from tangy_bt.runtime.robot import Robot
-from tangy_plugins.behaviors import sim_speech
 
 
 @pytest.fixture

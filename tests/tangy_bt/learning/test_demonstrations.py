@@ -2,8 +2,8 @@ from __future__ import annotations
 
 import pytest
 
-from tangy_bt.learning.demonstrations import read_file
 from tangy_bt.errors import TangyError
+from tangy_bt.learning.demonstrations import read_file
 
 HEADER = "robot_behavior,robot_location,help,card,behavior,count\n"
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.errors import PolicyError
+from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.learning.policy import ActivityPolicy, train
 
 # Table 3's rows where one behavior was always demonstrated in that state.

@@ -7,8 +7,8 @@ import pickle
 
 import pytest
 
-from tangy_bt.learning import policy_file
 from tangy_bt.errors import PolicyError
+from tangy_bt.learning import policy_file
 from tangy_bt.world import Feature, Schema
 
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from tangy_bt.runtime.session import Session, SessionSettings
 from tangy_bt.learning.support_guard import SupportGuard
+from tangy_bt.runtime.session import Session, SessionSettings
 
 UNTAUGHT = {"robot_behavior": "navigate_to_front", "robot_location": "front", "help": "requested", "card": "occluded"}
 UNTAUGHT_AT_USER = {"robot_behavior": "ask_show_card", "robot_location": "at_user", "help": "requested", "card": "bingo"}

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from tangy_plugins.activities.bingo.behaviors import CELEBRATE, GIGGLE, POINT_TO_TABLET, WAVE
 
 from tangy_bt.behaviors.spec import ARM_JOINTS
 from tangy_bt.motion.body import Body
@@ -17,7 +18,6 @@ from tangy_bt.motion.learn import gesture_trajectory, learn_gesture, retargeted_
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import JOINTS, SkeletonClip, read_clip
 from tangy_bt.motion.time_parameterisation import JointTrajectory
-from tangy_plugins.activities.bingo.behaviors import CELEBRATE, GIGGLE, POINT_TO_TABLET, WAVE
 
 MOCAP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap"
 CLIPS = sorted(MOCAP.glob("*.bvh"))

@@ -7,10 +7,10 @@ from collections import Counter
 
 import py_trees
 import pytest
+from tangy_plugins.behaviors.sim_speech import speech_seconds
 
 from tangy_bt.runtime.session import Session, SessionSettings
 from tangy_bt.safety import CONTROL_RATE_HZ
-from tangy_plugins.behaviors.sim_speech import speech_seconds
 
 
 @pytest.fixture

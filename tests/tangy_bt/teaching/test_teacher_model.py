@@ -5,9 +5,9 @@ from importlib import resources
 
 import pytest
 
-from tangy_bt.teaching.scripted import demonstrate_games
 from tangy_bt.errors import TangyError
 from tangy_bt.learning.store import DemonstrationStore
+from tangy_bt.teaching.scripted import demonstrate_games
 from tangy_bt.teaching.teacher_model import TeacherModel
 
 SCRIPTED = resources.files("tangy_plugins.activities.bingo") / "data" / "scripted_teacher.json"
