@@ -18,12 +18,11 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-
 from tangy_plugins.activities.bingo.card import CARD_STATES, read_card
+from tangy_plugins.activities.bingo.card_reader import CardReader, Registry
 from tangy_plugins.activities.bingo.card_scenes import Distortion, scene
 from tangy_plugins.activities.bingo.patterns import PATTERNS
 from tangy_plugins.activities.bingo.printed_cards import Player, make_cards
-from tangy_plugins.activities.bingo.card_reader import CardReader, Registry
 
 
 def main() -> None:

@@ -13,7 +13,6 @@ import statistics
 import time
 from pathlib import Path
 
-
 from tangy_bt.motion.body import Body
 from tangy_bt.motion.filtering import clean
 from tangy_bt.motion.learn import learn_gesture, resample
