@@ -16,11 +16,11 @@ from collections import Counter
 from importlib import resources
 from pathlib import Path
 
-from tangy_bt.learning.coverage import total_variation
 from tangy_bt.learning.policy import train
 from tangy_bt.learning.store import DemonstrationStore
 from tangy_bt.registry import load_plugins
 from tangy_bt.runtime.session import Session, SessionSettings
+from tangy_bt.teaching.coverage import total_variation
 from tangy_bt.teaching.scripted import demonstrate_games
 from tangy_bt.teaching.teacher_model import TeacherModel
 

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from tangy_bt.behaviors.spec import BehaviorSpec, Command
+from tangy_bt.behavior import BehaviorSpec, Command
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, EventLog
 from tangy_bt.world import Position, RobotState, Schema, WorldState

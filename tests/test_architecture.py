@@ -59,3 +59,18 @@ def test_the_activity_api_does_not_import_the_simulation_at_run_time():
     tree = ast.parse((ROOT / "tangy_bt" / "activity.py").read_text(encoding="utf-8"))
     runtime_imports = [n.module for n in tree.body if isinstance(n, ast.ImportFrom)]
     assert not [m for m in runtime_imports if m and m.startswith("tangy_bt.sim")]
+
+
+def test_the_core_packages_import_each_other_in_one_direction():
+    """No two of the core's packages import each other (runtime-time imports, not type hints)."""
+    def runtime_imports(path: Path) -> set[str]:
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        hidden = {id(m) for n in ast.walk(tree) if isinstance(n, ast.If) and "TYPE_CHECKING" in ast.unparse(n.test)
+                  for m in ast.walk(n)}
+        return {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module and id(n) not in hidden}
+
+    packages = [p for p in (ROOT / "tangy_bt").iterdir() if p.is_dir() and (p / "__init__.py").exists()]
+    uses = {pkg.name: {m.split(".")[1] for f in pkg.rglob("*.py") for m in runtime_imports(f)
+                       if m.startswith("tangy_bt.") and m.split(".")[1] != pkg.name} for pkg in packages}
+    cycles = sorted(f"{a} <-> {b}" for a in uses for b in uses[a] if b in uses and a in uses[b] and a < b)
+    assert cycles == []

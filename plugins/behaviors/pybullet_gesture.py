@@ -13,7 +13,7 @@ from __future__ import annotations
 import json
 from typing import TYPE_CHECKING, Any
 
-from tangy_bt.behaviors.spec import Command, Gesture
+from tangy_bt.behavior import Command, Gesture
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.safety import SafetyLimits
 

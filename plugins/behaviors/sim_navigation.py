@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.safety import CONTROL_RATE_HZ
 from tangy_bt.world import Position

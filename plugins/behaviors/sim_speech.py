@@ -18,7 +18,7 @@ import wave
 from pathlib import Path
 from typing import Any
 
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.sim.timed import TimedExecutor
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.hookspecs import hookimpl
 
 

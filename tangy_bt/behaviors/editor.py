@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from tangy_bt.behavior import BehaviorSpec, Gesture
 from tangy_bt.behaviors.library import BehaviorLibrary
-from tangy_bt.behaviors.spec import BehaviorSpec, Gesture
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.body import Body, planning_body
 from tangy_bt.motion.learn import gesture_trajectory, learn_gesture

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from tangy_bt.activity import Activity
-from tangy_bt.behaviors.spec import BehaviorSpec, Gesture
+from tangy_bt.behavior import BehaviorSpec, Gesture
 from tangy_bt.errors import TangyError
 
 FACILITY_ENV = "TANGY_FACILITY"

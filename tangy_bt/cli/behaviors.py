@@ -72,7 +72,7 @@ def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
         return 0
     import numpy as np
 
-    from tangy_bt.behaviors.spec import ARM_JOINTS
+    from tangy_bt.behavior import ARM_JOINTS
     from tangy_bt.motion import preview
     from tangy_bt.motion.body import planning_body
     from tangy_bt.motion.learn import gesture_trajectory

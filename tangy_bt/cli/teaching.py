@@ -161,7 +161,7 @@ def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
 
 def cmd_coverage(args: argparse.Namespace, registry: PluginRegistry) -> int:
-    from tangy_bt.learning.coverage import gaps, reachable_states
+    from tangy_bt.teaching.coverage import gaps, reachable_states
 
     activity = registry.activity(args.activity)
     options = activity.resolve_options(args.activity_options)

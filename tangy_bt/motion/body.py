@@ -19,7 +19,7 @@ from importlib import resources
 
 import numpy as np
 
-from tangy_bt.behaviors.spec import ARM_JOINTS
+from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.motion.quiet import silenced_output
 
 with silenced_output():

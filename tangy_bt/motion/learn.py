@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from tangy_bt.behaviors.spec import ARM_JOINTS, Gesture
+from tangy_bt.behavior import ARM_JOINTS, Gesture
 from tangy_bt.motion.body import Body, planning_body
 from tangy_bt.motion.collision import repair
 from tangy_bt.motion.filtering import clean

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tangy_bt.behaviors.spec import ARM_JOINTS
+from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.motion.skeleton import SkeletonClip
 
 SINGULAR = 1e-3
@@ -82,7 +82,7 @@ def arm_angles(upper: np.ndarray, fore: np.ndarray, side: str, previous: np.ndar
 
 
 def retarget(clip: SkeletonClip) -> np.ndarray:
-    """frames x 8 joint angles (radians) in the order of :data:`tangy_bt.behaviors.spec.ARM_JOINTS`."""
+    """frames x 8 joint angles (radians) in the order of :data:`tangy_bt.behavior.ARM_JOINTS`."""
     frames = body_frames(clip)
     p = clip.positions
     out = np.zeros((clip.frames, len(ARM_JOINTS)))

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
 
-from tangy_bt.behaviors.spec import ARM_JOINTS
+from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.body import PLANNING_MARGIN, Body
 from tangy_bt.motion.collision import nearest_free

@@ -15,7 +15,7 @@ import py_trees
 from py_trees.common import Access, Status
 
 from tangy_bt.activity import NotApplicable
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.nodes import DECISION, STATE, WATCH, WORLD
 from tangy_bt.nodes.setup_args import require
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol
 
 from tangy_bt.activity import Activity, Game, Player
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.world import Position
 
 if TYPE_CHECKING:

@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any, Protocol
 
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.errors import PluginError
 from tangy_bt.registry import BUILTIN_MODALITIES, PluginRegistry
 from tangy_bt.runtime.clock import Clock

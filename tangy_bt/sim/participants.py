@@ -13,7 +13,7 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING
 
 from tangy_bt.activity import Game, Player
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
 
 if TYPE_CHECKING:

@@ -13,7 +13,7 @@ import math
 from collections.abc import Callable, Sequence
 
 from tangy_bt.activity import Game, Player
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.runtime.clock import Clock

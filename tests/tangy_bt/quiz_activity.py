@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 
 from tangy_bt.activity import Activity, Game, NotApplicable, Option, Player
-from tangy_bt.behaviors.spec import BehaviorSpec, Command, waiting
+from tangy_bt.behavior import BehaviorSpec, Command, waiting
 from tangy_bt.events import Event, EventLog
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.learning.demonstrations import Demonstrations

@@ -15,7 +15,7 @@ from tangy_plugins.activities.bingo.patterns import PATTERNS
 from tangy_plugins.activities.bingo.residents import BingoResidents
 
 from tangy_bt.activity import Activity, Option, Player
-from tangy_bt.behaviors.spec import BehaviorSpec
+from tangy_bt.behavior import BehaviorSpec
 from tangy_bt.events import Event, EventLog
 from tangy_bt.learning.demonstrations import Demonstrations, read_file
 from tangy_bt.runtime.clock import Clock

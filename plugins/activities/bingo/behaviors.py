@@ -6,7 +6,7 @@ speed limit, so a gesture's length follows from its amplitude.
 
 from __future__ import annotations
 
-from tangy_bt.behaviors.spec import BehaviorSpec, Gesture
+from tangy_bt.behavior import BehaviorSpec, Gesture
 
 WAVE = Gesture("wave", (
     {"right_shoulder_roll": 80, "right_shoulder_yaw": -85, "right_elbow": 70},

@@ -18,7 +18,7 @@ from tangy_plugins.activities.bingo.numbers import BALLS, label
 from tangy_plugins.activities.bingo.patterns import Pattern
 
 from tangy_bt.activity import Game, NotApplicable, Player
-from tangy_bt.behaviors.spec import BehaviorSpec, Command, join_labels
+from tangy_bt.behavior import BehaviorSpec, Command, join_labels
 from tangy_bt.events import EventLog
 from tangy_bt.runtime.clock import Clock
 from tangy_bt.world import RobotState, UserState, WorldState

@@ -17,7 +17,7 @@ import numpy as np
 from tangy_plugins.activities.bingo.card import BingoCard, CardReading, read_card
 
 from tangy_bt.activity import Game, Player
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
 from tangy_bt.sim.participants import SimulatedGroup
 

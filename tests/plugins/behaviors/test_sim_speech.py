@@ -6,7 +6,7 @@ import wave
 import pytest
 from tangy_plugins.behaviors import sim_speech
 
-from tangy_bt.behaviors.spec import Command
+from tangy_bt.behavior import Command
 from tangy_bt.runtime.clock import SimClock
 from tangy_bt.runtime.robot import Robot
 

@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from tangy_plugins.activities.bingo.behaviors import CELEBRATE, GIGGLE, POINT_TO_TABLET, WAVE
 
-from tangy_bt.behaviors.spec import ARM_JOINTS
+from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.motion.body import Body
 from tangy_bt.motion.collision import nearest_free
 from tangy_bt.motion.learn import gesture_trajectory, learn_gesture, retargeted_poses

@@ -2,8 +2,8 @@ from __future__ import annotations
 
 import pytest
 
-from tangy_bt.learning.coverage import gaps, reachable_states, total_variation
 from tangy_bt.learning.demonstrations import Demonstrations
+from tangy_bt.teaching.coverage import gaps, reachable_states, total_variation
 
 RETURNED_TO_HELP = {"robot_behavior": "navigate_to_front", "robot_location": "front", "help": "requested",
                     "card": "occluded"}
