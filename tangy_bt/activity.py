@@ -158,10 +158,6 @@ class Game(abc.ABC):
     def interrupted(self, command: Command) -> None:
         """The robot was stopped during ``command`` (emergency stop, pause, a change it watches)."""
 
-    def end_message(self) -> tuple[str, str] | None:
-        """(outcome, message) once the game has ended by its own rules, else None."""
-        return None
-
 
 class Activity(abc.ABC):
     """A group activity the robot can be taught and can facilitate."""

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from tangy_bt.activity import Activity, Game, Player
 from tangy_bt.behavior import Command
@@ -60,5 +60,3 @@ class Environment(Protocol):
         """Release what the room holds (connections, devices)."""
         ...
 
-
-EnvironmentFactory = Any  # Callable[[EnvironmentRequest], Environment]
