@@ -22,7 +22,9 @@ from tangy_plugins.activities.bingo.card import CARD_STATES, read_card
 from tangy_plugins.activities.bingo.card_reader import CardReader, Registry
 from tangy_plugins.activities.bingo.card_scenes import Distortion, scene
 from tangy_plugins.activities.bingo.patterns import PATTERNS
-from tangy_plugins.activities.bingo.printed_cards import Player, make_cards
+from tangy_plugins.activities.bingo.printed_cards import make_cards
+
+from tangy_bt.roster import RosterEntry
 
 
 def main() -> None:
@@ -32,7 +34,7 @@ def main() -> None:
     cv2.setNumThreads(1)
     line = PATTERNS["line"]
     with tempfile.TemporaryDirectory() as folder:
-        registry = Registry.load(make_cards([Player(f"Player {i}", i + 1) for i in range(12)], Path(folder)))
+        registry = Registry.load(make_cards([RosterEntry(f"Player {i}", i + 1) for i in range(12)], Path(folder)))
     reader = CardReader(registry)
     rng = np.random.default_rng(2026)
     confusion: collections.Counter[tuple[str, str]] = collections.Counter()

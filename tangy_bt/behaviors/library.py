@@ -10,25 +10,13 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import os
 from pathlib import Path
 from typing import Any
 
 from tangy_bt.activity import Activity
 from tangy_bt.behavior import BehaviorSpec, Gesture
 from tangy_bt.errors import TangyError
-
-FACILITY_ENV = "TANGY_FACILITY"
-
-
-def default_facility() -> Path:
-    """``$TANGY_FACILITY``, else the user's data folder."""
-    given = os.environ.get(FACILITY_ENV)
-    if given:
-        return Path(given)
-    base = Path(os.environ.get("XDG_DATA_HOME") or Path.home() / ".local" / "share")
-    return base / "tangy_bt" / "facility"
-
+from tangy_bt.facility import default_facility
 
 def gesture_to_json(gesture: Gesture | None) -> dict[str, Any] | None:
     return None if gesture is None else {"name": gesture.name, "keyframes": [dict(k) for k in gesture.keyframes]}

@@ -6,7 +6,8 @@ import argparse
 import json
 from pathlib import Path
 
-from tangy_bt.behaviors.library import FACILITY_ENV, BehaviorLibrary
+from tangy_bt.behaviors.library import BehaviorLibrary
+from tangy_bt.facility import FACILITY_HELP
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -40,7 +41,7 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     for parser in (listing, show, speech, reset, preview, learn):
         parser.add_argument("--activity", help="whose behaviors (default: the installed activity, if only one)")
         parser.add_argument("--facility", type=Path,
-                            help=f"the facility folder (default ${FACILITY_ENV} or ~/.local/share/tangy_bt/facility)")
+                            help=FACILITY_HELP)
 
 
 def _library(args: argparse.Namespace, registry: PluginRegistry) -> BehaviorLibrary:

@@ -19,7 +19,7 @@ from tangy_bt.behavior import BehaviorSpec
 from tangy_bt.events import Event, EventLog
 from tangy_bt.learning.demonstrations import Demonstrations, read_file
 from tangy_bt.runtime.clock import Clock
-from tangy_bt.world import Feature, Schema, WorldState
+from tangy_bt.world import HELP_FEATURE, Feature, Schema, WorldState, robot_and_help_values, robot_features
 
 BEHAVIORS = tuple(b.name for b in DEFAULT_BEHAVIORS)
 
@@ -27,11 +27,8 @@ SCHEMA = Schema(
     activity="bingo",
     version=1,
     features=(
-        Feature("robot_behavior", ("none", *BEHAVIORS), "the behavior the robot is executing or last executed"),
-        Feature("robot_location", ("front", "at_user"),
-                "at the front of the room, or at the seat of the player it is helping"),
-        Feature("help", ("requested", "not_requested"),
-                "whether a player (at the front: any player) is asking for help"),
+        *robot_features(BEHAVIORS),
+        HELP_FEATURE,
         Feature("card", CARD_STATES, "the card of the player the robot is at, as seen; occluded when not visible"),
     ),
     behaviors=BEHAVIORS,
@@ -56,21 +53,9 @@ class BingoActivity(Activity):
     def features(self, world: WorldState) -> dict[str, str]:
         """At a seat the robot sees that player's help light and card; from the front it sees
         every help light and no card (Table 3's columns)."""
-        behavior = world.robot.behavior or "none"
         focus = world.focus
-        if focus is not None:
-            return {
-                "robot_behavior": behavior,
-                "robot_location": "at_user",
-                "help": "requested" if focus.help_requested else "not_requested",
-                "card": focus.activity_state or "occluded",
-            }
-        return {
-            "robot_behavior": behavior,
-            "robot_location": "front",
-            "help": "requested" if world.help_queue else "not_requested",
-            "card": "occluded",
-        }
+        return {**robot_and_help_values(world),
+                "card": (focus.activity_state or "occluded") if focus is not None else "occluded"}
 
     def safe_behavior(self, state: Mapping[str, str]) -> str:
         """Untaught situation: back to the front; at the front, carry on calling numbers."""
@@ -86,7 +71,8 @@ class BingoActivity(Activity):
             return read_file(path, SCHEMA)
 
     def new_game(self, *, players: Sequence[Player], rng: np.random.Generator, events: EventLog, clock: Clock,
-                 options: Mapping[str, Any], behaviors: Mapping[str, BehaviorSpec]) -> BingoGame:
+                 options: Mapping[str, Any], behaviors: Mapping[str, BehaviorSpec],
+                 facility: Path | None = None) -> BingoGame:
         return BingoGame(players=players, rng=rng, events=events, clock=clock,
                          pattern=PATTERNS[self.resolve_options(options)["pattern"]], behaviors=behaviors)
 

@@ -29,9 +29,10 @@ from tangy_plugins.activities.bingo.printed_cards import (
     GRID_TOP,
     HEIGHT,
     WIDTH,
-    dictionary,
+    DICTIONARY,
     marker_corners,
 )
+from tangy_plugins.sensors.fiducials import MarkerDetector
 
 from tangy_bt.errors import TangyError
 
@@ -94,9 +95,7 @@ class CardView:
 class CardReader:
     def __init__(self, registry: Registry) -> None:
         self.registry = registry
-        parameters = cv2.aruco.DetectorParameters()
-        parameters.cornerRefinementMethod = cv2.aruco.CORNER_REFINE_SUBPIX
-        self.detector = cv2.aruco.ArucoDetector(dictionary(), parameters)
+        self.markers = MarkerDetector(DICTIONARY)
 
     def read(self, image: Any, called: set[int], pattern: Pattern) -> CardView:
         if not isinstance(image, np.ndarray) or image.ndim != 3 or image.shape[2] != 3 or image.dtype != np.uint8:
@@ -113,27 +112,13 @@ class CardReader:
         reading = read_card(registered.card, marked, called, pattern)
         return CardView(reading.state, registered.card_id, registered.player, tuple(sorted(marked)), reading)
 
-    def _markers(self, gray: np.ndarray) -> tuple[list[np.ndarray], np.ndarray | None]:
-        """Markers found on a half-size image (4x less work), corners refined at full size."""
-        small = cv2.resize(gray, (gray.shape[1] // 2, gray.shape[0] // 2), interpolation=cv2.INTER_AREA)
-        corners, ids, _ = self.detector.detectMarkers(small)
-        if ids is None or len(ids) == 0:
-            corners, ids, _ = self.detector.detectMarkers(gray)  # small or far cards
-            return list(corners), ids
-        criteria = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 20, 0.05)
-        refined = []
-        for found in corners:
-            points = (found.reshape(-1, 1, 2) * 2.0).astype(np.float32)
-            refined.append(cv2.cornerSubPix(gray, points, (5, 5), (-1, -1), criteria).reshape(1, 4, 2))
-        return refined, ids
-
     def _rectify(self, image: np.ndarray) -> tuple[RegisteredCard, tuple[np.ndarray, np.ndarray]] | str:
-        corners, ids = self._markers(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY))
-        if ids is None or len(ids) == 0:
+        corners, ids = self.markers.detect(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY))
+        if not ids:
             return "no card marker in view"
         by_card: dict[int, list[tuple[int, np.ndarray]]] = {}
-        for marker_id, found in zip(ids.flatten(), corners):
-            by_card.setdefault(int(marker_id) // 4, []).append((int(marker_id) % 4, found.reshape(4, 2)))
+        for marker_id, found in zip(ids, corners):
+            by_card.setdefault(marker_id // 4, []).append((marker_id % 4, found))
         card_id, seen = max(by_card.items(), key=lambda kv: len({c for c, _ in kv[1]}))
         if len({c for c, _ in seen}) < MIN_MARKERS:
             return "too few card markers in view"

@@ -40,10 +40,12 @@ def _called(text: str) -> set[int]:
 
 def run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_plugins.activities.bingo.card_reader import CardReader, Registry, load_image
-    from tangy_plugins.activities.bingo.printed_cards import make_cards, read_players
+    from tangy_plugins.activities.bingo.printed_cards import make_cards
+
+    from tangy_bt.roster import read_roster
 
     if args.cards_command == "make":
-        players = read_players(args.players)
+        players = read_roster(args.players)
         written = make_cards(players, args.out, seed=args.seed)
         print(f"{len(players)} cards written to {args.out} (print at 200 dpi: 6 x 7.5 inches); registry {written}")
         return 0

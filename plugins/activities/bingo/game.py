@@ -17,7 +17,7 @@ from tangy_plugins.activities.bingo.card import BingoCard
 from tangy_plugins.activities.bingo.numbers import BALLS, label
 from tangy_plugins.activities.bingo.patterns import Pattern
 
-from tangy_bt.activity import Game, NotApplicable, Player
+from tangy_bt.activity import Game, NotApplicable, Player, return_to_front, visit_next_asking_for_help
 from tangy_bt.behavior import BehaviorSpec, Command, join_labels
 from tangy_bt.events import EventLog
 from tangy_bt.runtime.clock import Clock
@@ -114,15 +114,9 @@ class BingoGame(Game):
             number = self.balls.pop()
             return Command.from_spec(spec, values={"number": label(number), "value": number})
         if behavior == "navigate_to_player":
-            waiting = [u for u in world.help_queue if focus is None or u != focus.id]
-            if not waiting:
-                raise NotApplicable("nobody else is asking for help")
-            target = self.player(waiting[0])
-            return Command.from_spec(spec, destination=target.id, user=target.id, user_name=target.name)
+            return visit_next_asking_for_help(spec, world)
         if behavior == "navigate_to_front":
-            if world.robot.place == "front":
-                raise NotApplicable("already at the front")
-            return Command.from_spec(spec, destination="front")
+            return return_to_front(spec, world)
         if behavior == "say_goodbye" and self.winner is None:
             raise NotApplicable("nobody has won yet")
         needs_card = NEEDS_CARD.get(behavior)

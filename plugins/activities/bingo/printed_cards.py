@@ -11,15 +11,16 @@ the card image's pixels.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
 from pathlib import Path
 
 import cv2
 import numpy as np
 from tangy_plugins.activities.bingo.card import BingoCard
 from tangy_plugins.activities.bingo.numbers import FREE, LETTERS
+from tangy_plugins.sensors.fiducials import marker_image
 
 from tangy_bt.errors import TangyError
+from tangy_bt.roster import RosterEntry
 
 DPI = 200
 WIDTH, HEIGHT = 1200, 1500
@@ -29,16 +30,11 @@ CELL = 190
 GRID_LEFT, GRID_TOP = (WIDTH - 5 * CELL) // 2, 310
 LETTER_ROW = 250
 GRID_LINE = 8
-DICTIONARY = cv2.aruco.DICT_4X4_1000
-MAX_CARDS = 250
+DICTIONARY = "DICT_4X4_1000"
 
 #: Top-left corner of each marker on the card: top-left, top-right, bottom-right, bottom-left.
 MARKER_ORIGINS = ((MARGIN, MARGIN), (WIDTH - MARGIN - MARKER, MARGIN),
                   (WIDTH - MARGIN - MARKER, HEIGHT - MARGIN - MARKER), (MARGIN, HEIGHT - MARGIN - MARKER))
-
-
-def dictionary() -> cv2.aruco.Dictionary:
-    return cv2.aruco.getPredefinedDictionary(DICTIONARY)
 
 
 def marker_corners(corner: int) -> np.ndarray:
@@ -64,7 +60,7 @@ def render(card: BingoCard, index: int, player: str) -> np.ndarray:
     """The printable card, BGR."""
     image = np.full((HEIGHT, WIDTH, 3), 255, np.uint8)
     for corner, (x, y) in enumerate(MARKER_ORIGINS):
-        marker = cv2.aruco.generateImageMarker(dictionary(), 4 * index + corner, MARKER)
+        marker = marker_image(DICTIONARY, 4 * index + corner, MARKER)
         image[y:y + MARKER, x:x + MARKER] = marker[:, :, None]
     for column, letter in enumerate(LETTERS):
         _centred(image, letter, (GRID_LEFT + column * CELL + CELL // 2, LETTER_ROW), 3.0, 9)
@@ -82,32 +78,7 @@ def render(card: BingoCard, index: int, player: str) -> np.ndarray:
     return image
 
 
-@dataclass(frozen=True)
-class Player:
-    name: str
-    seat: int
-
-
-def read_players(path: Path) -> list[Player]:
-    """A players file: one ``name,seat`` per line (a header line ``name,seat`` is allowed)."""
-    try:
-        lines = [line.strip() for line in Path(path).read_text(encoding="utf-8").splitlines() if line.strip()]
-    except OSError as exc:
-        raise TangyError(f"cannot read players {path}: {exc.strerror}") from None
-    if lines and lines[0].lower().replace(" ", "") == "name,seat":
-        lines = lines[1:]
-    players = []
-    for number, line in enumerate(lines, start=1):
-        name, _, seat = line.rpartition(",")
-        if not name.strip() or not seat.strip().isdigit():
-            raise TangyError(f"{path}, line {number}: expected 'name,seat', got {line!r}")
-        players.append(Player(name.strip(), int(seat)))
-    if not players or len(players) > MAX_CARDS:
-        raise TangyError(f"{path}: list 1 to {MAX_CARDS} players")
-    return players
-
-
-def make_cards(players: list[Player], out: Path, seed: int = 0) -> Path:
+def make_cards(players: list[RosterEntry], out: Path, seed: int = 0) -> Path:
     """Write card-<n>.png for each player and registry.json; returns the registry's path."""
     out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
@@ -124,6 +95,6 @@ def make_cards(players: list[Player], out: Path, seed: int = 0) -> Path:
         })
     registry = out / "registry.json"
     registry.write_text(json.dumps({"format": "tangy_bt.bingo_cards", "version": 1, "dpi": DPI,
-                                    "size": [WIDTH, HEIGHT], "dictionary": "DICT_4X4_1000", "cards": cards},
+                                    "size": [WIDTH, HEIGHT], "dictionary": DICTIONARY, "cards": cards},
                                    indent=1), encoding="utf-8")
     return registry

@@ -22,7 +22,7 @@ def tangy(*args: str, cwd=None) -> subprocess.CompletedProcess:
     (["run", "bingo", "--option", "colour=red"], "Bingo has no option 'colour'; its options: pattern"),
     (["run", "bingo", "--pattern", "zigzag"], "unknown pattern 'zigzag'; choose one of: line, four_corners, x, blackout"),
     (["run", "bingo", "--policy", "/nonexistent/policy.json"], "cannot read policy file /nonexistent/policy.json"),
-    (["run", "trivia"], "no activity named 'trivia'; installed activities: bingo"),
+    (["run", "charades"], "no activity named 'charades'; installed activities: bingo, trivia"),
     (["run", "bingo", "--driver", "speech=loud"], "no executor driver 'loud' for speech; available: sim"),
 ])
 def test_bad_input_is_one_line_exit_2_and_no_traceback(args, says):
@@ -123,7 +123,7 @@ def test_policy_show_query_and_tree(tmp_path):
 def test_behavior_show_json_gives_the_trajectory_at_the_control_rate():
     import math
 
-    result = tangy("behavior", "show", "celebrate", "--json")
+    result = tangy("behavior", "show", "celebrate", "--json", "--activity", "bingo")
     shown = json.loads(result.stdout)
     trajectory = shown["trajectory"]
     assert trajectory["dt"] == pytest.approx(1 / 30)
@@ -137,12 +137,12 @@ def test_gesture_learn_then_the_behavior_shows_it(tmp_path):
     from pathlib import Path
 
     clip = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap" / "111_37.bvh"
-    learned = tangy("gesture", "learn", str(clip), "--behavior", "greet", "--facility", str(tmp_path))
+    learned = tangy("gesture", "learn", str(clip), "--behavior", "greet", "--activity", "bingo", "--facility", str(tmp_path))
     assert learned.returncode == 0, learned.stderr
     assert "within 15 deg/s" in learned.stdout
-    listing = tangy("behavior", "list", "--facility", str(tmp_path))
+    listing = tangy("behavior", "list", "--activity", "bingo", "--facility", str(tmp_path))
     assert "* greet" in listing.stdout
-    bad = tangy("gesture", "learn", str(tmp_path / "missing.bvh"), "--behavior", "greet")
+    bad = tangy("gesture", "learn", str(tmp_path / "missing.bvh"), "--behavior", "greet", "--activity", "bingo")
     assert bad.returncode == 2 and "cannot read" in bad.stderr
 
 
@@ -150,7 +150,7 @@ def test_behavior_preview_writes_an_animated_gif_of_the_gesture(tmp_path):
     from PIL import Image, ImageChops
 
     out = tmp_path / "celebrate.gif"
-    result = tangy("behavior", "preview", "celebrate", "--out", str(out))
+    result = tangy("behavior", "preview", "celebrate", "--activity", "bingo", "--out", str(out))
     assert result.returncode == 0, result.stderr
     gif = Image.open(out)
     assert gif.n_frames > 100

@@ -10,7 +10,9 @@ from tangy_plugins.activities.bingo.card import read_card
 from tangy_plugins.activities.bingo.card_reader import CardReader, Registry
 from tangy_plugins.activities.bingo.card_scenes import Distortion, scene
 from tangy_plugins.activities.bingo.patterns import PATTERNS
-from tangy_plugins.activities.bingo.printed_cards import Player, make_cards
+from tangy_plugins.activities.bingo.printed_cards import make_cards
+
+from tangy_bt.roster import RosterEntry
 
 LINE = PATTERNS["line"]
 
@@ -18,7 +20,7 @@ LINE = PATTERNS["line"]
 @pytest.fixture(scope="module")
 def registry(tmp_path_factory):
     folder = tmp_path_factory.mktemp("cards")
-    return Registry.load(make_cards([Player(f"Player {i}", i + 1) for i in range(6)], folder, seed=3))
+    return Registry.load(make_cards([RosterEntry(f"Player {i}", i + 1) for i in range(6)], folder, seed=3))
 
 
 @pytest.fixture(scope="module")
