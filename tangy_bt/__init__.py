@@ -6,3 +6,22 @@ Group-Based Activity from Non-expert Caregivers". Module docstrings name the sec
 """
 
 __version__ = "0.1.0"
+
+#: What an activity plugin may import from the core (``docs/activity-guide.md``). The rest of
+#: the core may change between releases without breaking activities; tests check that the
+#: shipped activities keep to this list.
+PLUGIN_API = (
+    "tangy_bt.activity",  # Activity, Game, Option, Player, NotApplicable
+    "tangy_bt.behavior",  # BehaviorSpec, Gesture, Command, waiting
+    "tangy_bt.world",  # Schema, Feature, WorldState, RobotState, UserState
+    "tangy_bt.events",  # EventLog, Event
+    "tangy_bt.errors",  # TangyError: a one-line message for the user
+    "tangy_bt.hookspecs",  # hookimpl
+    "tangy_bt.registry",  # PluginRegistry, for commands a plugin adds
+    "tangy_bt.roster",  # read_roster: the players file
+    "tangy_bt.facility",  # default_facility: where a facility's files live
+    "tangy_bt.runtime.clock",  # Clock
+    "tangy_bt.learning.demonstrations",  # Demonstrations, read_file: starter demonstrations
+    "tangy_bt.sim.participants",  # SimulatedGroup
+    "tangy_bt.sim.room",  # SimRoom, for type hints of simulated participants
+)

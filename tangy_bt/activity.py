@@ -106,6 +106,24 @@ class Player:
     position: Position
 
 
+def visit_next_asking_for_help(spec: BehaviorSpec, world: WorldState) -> Command:
+    """Bind a behavior that goes to the player who has waited longest for help (not the one the
+    robot is already with): the paper's help-request navigation, for any activity."""
+    focus = world.focus
+    waiting = [u for u in world.help_queue if focus is None or u != focus.id]
+    if not waiting:
+        raise NotApplicable("nobody else is asking for help")
+    target = world.user(waiting[0])
+    return Command.from_spec(spec, destination=target.id, user=target.id, user_name=target.name)
+
+
+def return_to_front(spec: BehaviorSpec, world: WorldState) -> Command:
+    """Bind a behavior that takes the robot back to the front of the room."""
+    if world.robot.place == "front":
+        raise NotApplicable("already at the front")
+    return Command.from_spec(spec, destination="front")
+
+
 class Game(abc.ABC):
     """One run of an activity with a group of players: the activity's state and its rules."""
 
@@ -193,9 +211,12 @@ class Activity(abc.ABC):
 
     @abc.abstractmethod
     def new_game(self, *, players: Sequence[Player], rng: np.random.Generator, events: EventLog, clock: Clock,
-                 options: Mapping[str, Any], behaviors: Mapping[str, BehaviorSpec]) -> Game:
+                 options: Mapping[str, Any], behaviors: Mapping[str, BehaviorSpec],
+                 facility: Path | None = None) -> Game:
         """Start a game with these players; ``options`` are resolved (every declared option has
-        a checked value) and ``behaviors`` are the facility's (customised) behavior specs."""
+        a checked value) and ``behaviors`` are the facility's (customised) behavior specs.
+        ``facility`` is the facility's folder, for content it added to the activity (Trivia's
+        imported questions); None means the activity's own content only."""
 
     def simulated_group(self, *, players: int, rng: np.random.Generator, staged: bool) -> SimulatedGroup | None:
         """Simulated participants for the simulated room (None: the activity cannot be simulated).

@@ -108,7 +108,7 @@ class TranscriptSink:
         if event.get("gesture"):
             parts.append(f"({event['gesture']})")
         if event.get("tablet"):
-            parts.append(f"[tablet: {event['tablet']}]")
+            parts.append(f"[tablet: {' / '.join(event['tablet'].splitlines())}]")  # one event, one line
         if event.get("wait") and not parts:
             return f"{self.robot} waits and watches the room ({event['name']}, up to {event['wait']:g} s)"
         return " ".join(parts) or f"{self.robot}: {event['name']}"

@@ -120,6 +120,28 @@ class Schema:
         }
 
 
+def robot_features(behaviors: Sequence[str]) -> tuple[Feature, Feature]:
+    """R = {b, l_r} as two features an activity's schema can start with: the behavior the robot
+    is carrying out (or last carried out) and whether it is at the front or at a player's seat."""
+    return (Feature("robot_behavior", ("none", *behaviors), "the behavior the robot is executing or last executed"),
+            Feature("robot_location", ("front", "at_user"),
+                    "at the front of the room, or at the seat of the player it is helping"))
+
+
+#: s_h, a player asking for help, as a feature: at a seat, that player; at the front, anyone.
+HELP_FEATURE = Feature("help", ("requested", "not_requested"),
+                       "whether a player (at the front: any player) is asking for help")
+
+
+def robot_and_help_values(world: WorldState) -> dict[str, str]:
+    """The values of :func:`robot_features` and :data:`HELP_FEATURE` in ``world``."""
+    focus = world.focus
+    asking = focus.help_requested if focus is not None else bool(world.help_queue)
+    return {"robot_behavior": world.robot.behavior or "none",
+            "robot_location": "at_user" if focus is not None else "front",
+            "help": "requested" if asking else "not_requested"}
+
+
 @dataclass(frozen=True)
 class RobotState:
     """R = {b, l_r}: the behavior the robot is executing (or last executed) and where it is.

@@ -10,9 +10,10 @@ from tangy_plugins.activities.bingo.patterns import PATTERNS
 
 ROOT = Path(__file__).resolve().parents[1]
 CORE = [*sorted((ROOT / "tangy_bt").rglob("*.py")), *sorted((ROOT / "trees").rglob("*.py"))]
-#: Core words Bingo shares: the core's percept of where the robot is, the room's front (the
-#: paper's place every activity starts from) and an option's help text.
-SHARED = {"robot_location", "front", "help", "none"}
+#: Core words Bingo shares: the paper's R = {b, l_r} and s_h (robot behavior and location,
+#: a player asking for help: features any activity can use), the room's front (the place
+#: every activity starts from) and an option's help text.
+SHARED = {"robot_behavior", "robot_location", "front", "at_user", "help", "requested", "not_requested", "none"}
 #: Bingo's own words: what the core would use if it were still shaped around Bingo.
 BINGO_WORDS = {*BINGO.behaviors, *BINGO.feature_names, *(v for f in BINGO.features for v in f.values),
                "card", "win", "call", "pattern", *PATTERNS, "help_requests", "user_view", "bingo"} - SHARED
@@ -74,3 +75,21 @@ def test_the_core_packages_import_each_other_in_one_direction():
                        if m.startswith("tangy_bt.") and m.split(".")[1] != pkg.name} for pkg in packages}
     cycles = sorted(f"{a} <-> {b}" for a in uses for b in uses[a] if b in uses and a in uses[b] and a < b)
     assert cycles == []
+
+
+ACTIVITIES = ROOT / "plugins" / "activities"
+
+
+def test_trivia_imports_nothing_from_bingo_and_bingo_nothing_from_trivia():
+    for mine, theirs in (("trivia", "bingo"), ("bingo", "trivia")):
+        found = {str(p.relative_to(ROOT)): m for p in (ACTIVITIES / mine).rglob("*.py") for m in imports(p)
+                 if m.startswith(f"tangy_plugins.activities.{theirs}")}
+        assert found == {}
+
+
+def test_activities_import_from_the_core_only_its_plugin_api():
+    from tangy_bt import PLUGIN_API
+
+    found = {f"{p.relative_to(ROOT)}: {m}" for p in ACTIVITIES.rglob("*.py") for m in imports(p)
+             if m.startswith("tangy_bt") and m not in PLUGIN_API}
+    assert found == set()

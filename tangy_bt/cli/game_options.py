@@ -1,4 +1,5 @@
-"""An activity's declared options on every command that builds a game (run, teach, coverage).
+"""An activity's declared options on every command that builds a game (run, teach, coverage,
+demos starter).
 
 ``--option NAME=VALUE`` works for any activity; each declared option is also accepted as its
 own flag (``--pattern line`` for Bingo), so the activity's words are on the command line
@@ -11,9 +12,6 @@ import argparse
 
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
-
-GAME_COMMANDS = ("run", "teach", "coverage")
-
 
 def _pair(text: str) -> tuple[str, str]:
     name, sep, value = text.partition("=")
@@ -29,7 +27,7 @@ def add_option_argument(parser: argparse.ArgumentParser) -> None:
 
 def collect(args: argparse.Namespace, extra: list[str], registry: PluginRegistry) -> None:
     """Set ``args.activity_options`` from --option and the activity's own flags in ``extra``."""
-    if args.command not in GAME_COMMANDS:
+    if not hasattr(args, "option"):  # a command that builds no game
         if extra:
             raise TangyError(f"unrecognized arguments: {' '.join(extra)}")
         return

@@ -44,6 +44,16 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     export.add_argument("--out", type=Path, required=True, help="the .csv or .jsonl file to write")
     export.add_argument("--store", type=Path, required=True)
     export.add_argument("--teacher", action="append", metavar="NAME", help="only this teacher's pairs")
+    starter = demos_sub.add_parser(
+        "starter", help="an activity's starter demonstrations: its scripted teacher's seeded games, as counts")
+    starter.add_argument("activity")
+    starter.add_argument("--out", type=Path, required=True, help="the .csv file to write")
+    starter.add_argument("--teacher", type=Path, default=Path("scripted"),
+                         help="a teacher model file (default: the activity's own scripted teacher)")
+    starter.add_argument("--games", type=int, default=200, help="how many games (default 200)")
+    starter.add_argument("--players", type=int, default=6)
+    starter.add_argument("--seed", type=seed, default=0)
+    add_option_argument(starter)
     listing = demos_sub.add_parser("list", help="the pairs taught, grouped by world state")
     disagree = demos_sub.add_parser("disagreements", help="world states where teachers chose differently")
     undo = demos_sub.add_parser("undo", help="remove one pair by its number")
@@ -129,6 +139,8 @@ def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
     activity = registry.activity(args.activity)
     schema = activity.schema
+    if args.demos_command == "starter":
+        return _starter(activity, args, registry)
     with _store(args.store) as store:
         action = args.demos_command
         if action == "import":
@@ -157,6 +169,26 @@ def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
                 print(f"  {_situation(d.state)}")
                 for teacher, shares in d.by_teacher.items():
                     print(f"      {teacher} ({d.counts[teacher]}): {format_distribution(shares)}")
+    return 0
+
+
+def _starter(activity: Activity, args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.learning.files import write_counts
+    from tangy_bt.teaching.scripted import starter_demonstrations
+    from tangy_bt.teaching.teacher_model import TeacherModel
+
+    if args.out.suffix != ".csv":
+        raise TangyError(f"starter demonstrations are written as .csv, not {args.out.name}")
+    if args.games < 1:
+        raise TangyError("--games must be at least 1")
+    model = TeacherModel.load(_teacher_model_path(activity, args.teacher), activity.schema)
+    demos = starter_demonstrations(
+        activity, registry, model, games=args.games, seed=args.seed, players=args.players,
+        options=activity.resolve_options(args.activity_options),
+        on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr))
+    pairs = write_counts(args.out, schema=activity.schema, counts=demos.canonical(), teacher=f"{model.name} (project)")
+    print(f"{model.name} demonstrated {args.games} games: {pairs} pairs in {len(demos.by_state())} world states "
+          f"written to {args.out}")
     return 0
 
 

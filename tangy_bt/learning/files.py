@@ -110,6 +110,20 @@ def read(path: Path, schema: Schema) -> list[Row]:
     return rows
 
 
+def write_counts(path: Path, schema: Schema, counts: Iterable[tuple[dict[str, str], str, int]], *,
+                 teacher: str) -> int:
+    """Write pairs as CSV with a ``count`` column (one line per distinct pair, as Table 3 is):
+    the compact form an activity ships its starter demonstrations in. Returns the pairs."""
+    total = 0
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow([*schema.feature_names, "behavior", "teacher", "count"])
+        for state, behavior, n in counts:
+            writer.writerow([*(state[f] for f in schema.feature_names), behavior, teacher, n])
+            total += n
+    return total
+
+
 def write(path: Path, schema: Schema, rows: Iterable[Row]) -> int:
     """Write rows as .csv or .jsonl (one line per pair); returns how many pairs were written."""
     path = Path(path)

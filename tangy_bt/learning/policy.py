@@ -17,8 +17,9 @@ from tangy_bt.world import Schema
 
 DEFAULT_TREES = 100
 Progress = Callable[[int, int], None]
-#: Schemas with at most this many feature combinations get every answer precomputed.
-TABLE_LIMIT = 100_000
+#: Schemas with at most this many feature combinations get every answer precomputed (Bingo has
+#: 240; Trivia's 19 968 take longer to precompute than a game has decisions, so they fill lazily).
+TABLE_LIMIT = 5_000
 
 
 class PolicyAnswer(dict):

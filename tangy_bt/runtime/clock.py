@@ -72,6 +72,12 @@ class SimClock(Clock):
     def now(self) -> float:
         return self._now
 
+    def skip(self, seconds: float) -> None:
+        """Let ``seconds`` of simulated time pass at once, running what falls due: a teacher
+        staging "nobody answers for a minute" should not have to sit through the minute."""
+        self._now += max(0.0, seconds)
+        self._run_due(self._now)
+
     def advance(self) -> None:
         deadline = self.next_deadline()
         self._now = max(self._now, deadline) if deadline is not None else self._now + self.idle_step

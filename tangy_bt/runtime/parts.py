@@ -66,7 +66,8 @@ class GameParts:
         library = BehaviorLibrary(activity, settings.facility) if settings.facility is not None else None
         behaviors = library.behaviors() if library else {b.name: b for b in activity.behaviors()}
         self.game: Game = activity.new_game(players=list(self.env.players()), rng=rng, events=self.events,
-                                            clock=self.clock, options=options, behaviors=behaviors)
+                                            clock=self.clock, options=options, behaviors=behaviors,
+                                            facility=settings.facility)
         self.env.begin(self.game)
         self.robot = Robot.from_registry(registry, clock=self.clock, env=self.env, percepts=all_percepts(activity),
                                          modalities=activity.modalities, limits=settings.limits,

@@ -57,11 +57,11 @@ class TeachPrompt(cmd.Cmd):
         self._say("  " + ", ".join(self.session.activity.schema.behaviors))
 
     def do_stage(self, arg: str) -> None:
-        """stage SCENARIO PLAYER: set up a situation, e.g. 'stage press_help p1'"""
+        """stage SCENARIO [PLAYER]: set up a situation ('scenarios' lists them), e.g. 'stage SCENARIO p1'"""
         words = shlex.split(arg)
-        if len(words) != 2:
-            raise TangyError("stage takes a scenario and a player, e.g. 'stage press_help p1'")
-        state = self.session.stage(words[0], words[1])
+        if len(words) not in (1, 2):
+            raise TangyError("stage takes a scenario and, for most, a player: e.g. 'stage SCENARIO p1'")
+        state = self.session.stage(words[0], words[1] if len(words) == 2 else None)
         self._say("  now: " + ", ".join(f"{k}={v}" for k, v in state.items()))
 
     def do_do(self, arg: str) -> None:

@@ -6,10 +6,13 @@ the teacher model and every executed behavior is stored as that teacher's demons
 
 from __future__ import annotations
 
+import tempfile
 from collections.abc import Callable, Mapping
+from pathlib import Path
 from typing import Any
 
 from tangy_bt.activity import Activity
+from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.learning.store import DemonstrationStore
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.runtime.session import Session, SessionSettings
@@ -33,3 +36,14 @@ def demonstrate_games(activity: Activity, registry: PluginRegistry, store: Demon
         if on_game is not None:
             on_game(index + 1, count)
     return stored
+
+
+def starter_demonstrations(activity: Activity, registry: PluginRegistry, model: TeacherModel, *, games: int,
+                           seed: int = 0, players: int = 6, options: Mapping[str, Any] | None = None,
+                           on_game: Callable[[int, int], None] | None = None) -> Demonstrations:
+    """What ``model`` demonstrates in ``games`` seeded games: how an activity nobody has taught
+    yet gets the demonstrations a fresh install plays from (``tangy demos starter``)."""
+    with tempfile.TemporaryDirectory() as folder, DemonstrationStore(Path(folder) / "starter.db") as store:
+        demonstrate_games(activity, registry, store, model, games=games, seed=seed, players=players,
+                          options=options, on_game=on_game)
+        return store.demonstrations(activity.schema)

@@ -142,7 +142,8 @@ class QuizActivity(Activity):
         ])
 
     def new_game(self, *, players: Sequence[Player], rng: np.random.Generator, events: EventLog, clock: Clock,
-                 options: Mapping[str, Any], behaviors: Mapping[str, BehaviorSpec]) -> QuizGame:
+                 options: Mapping[str, Any], behaviors: Mapping[str, BehaviorSpec],
+                 facility: Any = None) -> QuizGame:
         return QuizGame(players, events, clock, options["rounds"])
 
     def simulated_group(self, *, players: int, rng: np.random.Generator, staged: bool) -> QuizPlayers:
