@@ -27,13 +27,14 @@ def good_executors(register):
 def test_the_built_ins_register_through_the_entry_point_group(registry):
     registry.load_all()
     assert registry.failures == []
-    assert registry.activity_names == ["bingo"]
+    assert registry.activity_names == ["bingo", "trivia"]
     slots = {(p.kind, p.slot) for p in registry.provided}
     for modality in ("speech", "gesture", "tablet", "navigation"):
         assert ("executor", modality) in slots
-    for percept in ("robot_location", "help_requests", "user_view", "console"):
+    for percept in ("robot_location", "help_requests", "user_view", "paddles", "console"):
         assert ("sensor", percept) in slots
     assert ("environment", "sim") in slots and ("tree", "activity") in slots and ("command", "cards") in slots
+    assert ("command", "trivia") in slots
     assert all(p.origin.distribution.startswith("tangy-bt ") for p in registry.provided)
 
 

@@ -1,0 +1,220 @@
+"""Trivia questions: the bank the plugin ships, the ones a facility imports, and a game's draw.
+
+A question file is CSV with the columns ``id, category, question, a, b, c, d, correct, hint``
+(``correct`` is the letter A-D; ``hint`` may be blank). A file is checked whole before anything
+is kept, and the first problem is reported with its line and column, so a facilitator can fix
+it in a spreadsheet; an import either adds every question or none. The facility's questions
+live in ``<facility>/trivia/questions.csv``, beside the facility's other files.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import re
+import tempfile
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+
+from tangy_bt.errors import TangyError
+
+LETTERS = ("A", "B", "C", "D")
+COLUMNS = ("id", "category", "question", "a", "b", "c", "d", "correct", "hint")
+ALL = "all"
+#: What still reads well on the robot's chest tablet and in one breath of speech.
+MAX_QUESTION, MAX_ANSWER, MAX_HINT, MAX_NAME = 240, 60, 160, 40
+MAX_QUESTIONS = 5000
+_NAME = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
+
+
+@dataclass(frozen=True)
+class Question:
+    id: str
+    category: str
+    text: str
+    answers: tuple[str, str, str, str]
+    correct: str  # A-D
+    hint: str = ""
+    source: str = "built-in"
+
+    @property
+    def correct_answer(self) -> str:
+        return self.answers[LETTERS.index(self.correct)]
+
+    def answer(self, letter: str) -> str:
+        return self.answers[LETTERS.index(letter)]
+
+    def row(self) -> list[str]:
+        return [self.id, self.category, self.text, *self.answers, self.correct, self.hint]
+
+
+def category_title(category: str) -> str:
+    """How the robot says a category: ``general`` is general knowledge, ``films`` films."""
+    return {"general": "general knowledge"}.get(category, category.replace("_", " ").replace("-", " "))
+
+
+def _problem(where: str, line: int, column: str | int, what: str) -> TangyError:
+    return TangyError(f"{where}, line {line}, column {column}: {what}")
+
+
+def _decode(data: bytes, where: str) -> str:
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise TangyError(f"{where}, line {line}, column {column}: not UTF-8 text (save the sheet as CSV UTF-8)") \
+            from None
+
+
+def parse(data: bytes, where: str, *, source: str, taken: Iterable[str] = ()) -> list[Question]:
+    """Every question in a CSV file's bytes, or a one-line error naming the first bad cell.
+
+    ``taken`` are ids already in use (the built-in bank, the facility's earlier imports).
+    """
+    text = _decode(data, where)
+    if "\x00" in text:
+        line = text.count("\n", 0, text.index("\x00")) + 1
+        raise TangyError(f"{where}, line {line}: not a text file (it holds NUL bytes)")
+    rows = csv.reader(io.StringIO(text, newline=""))
+    try:
+        header = [h.strip().lower() for h in next(rows, [])]
+    except csv.Error as exc:
+        raise TangyError(f"{where}, line 1: not a CSV header ({exc})") from None
+    for number, name in enumerate(header, start=1):
+        if name not in COLUMNS:
+            shown = name if len(name) <= 30 else name[:30] + "..."
+            raise _problem(where, 1, number, f"unknown column {shown!r}; the columns are {', '.join(COLUMNS)}")
+    missing = [c for c in COLUMNS if c not in header]
+    if missing:
+        raise TangyError(f"{where}, line 1: missing column(s) {', '.join(missing)}; "
+                         f"the columns are {', '.join(COLUMNS)}")
+    if len(set(header)) != len(header):
+        repeated = next(h for h in header if header.count(h) > 1)
+        raise _problem(where, 1, header.index(repeated) + 1, f"column {repeated!r} appears twice")
+    seen = {qid: "an earlier import or the built-in questions" for qid in taken}
+    questions = []
+    try:
+        for cells in rows:
+            line = rows.line_num
+            if not any(c.strip() for c in cells):
+                continue
+            if len(cells) != len(header):
+                raise TangyError(f"{where}, line {line}: {len(cells)} cells, but the header has {len(header)}")
+            row = {name: cell.strip() for name, cell in zip(header, cells)}
+            questions.append(_question(row, header, where, line, source, seen))
+            if len(questions) > MAX_QUESTIONS:
+                raise TangyError(f"{where}, line {line}: more than {MAX_QUESTIONS} questions in one file")
+    except csv.Error as exc:
+        raise TangyError(f"{where}, line {rows.line_num}: not valid CSV ({exc})") from None
+    if not questions:
+        raise TangyError(f"{where}: no questions (only a header)")
+    return questions
+
+
+def _question(row: dict[str, str], header: list[str], where: str, line: int, source: str,
+              seen: dict[str, str]) -> Question:
+    def column(name: str) -> str:
+        return f"{header.index(name) + 1} ({name})"
+
+    def need(name: str, limit: int, what: str) -> str:
+        value = row[name]
+        if not value:
+            raise _problem(where, line, column(name), f"{what} is empty")
+        if len(value) > limit:
+            raise _problem(where, line, column(name), f"{what} has {len(value)} characters; at most {limit} fit")
+        return value
+
+    qid = need("id", MAX_NAME, "the id")
+    if qid in seen:
+        raise _problem(where, line, column("id"), f"id {qid!r} is already used by {seen[qid]}")
+    seen[qid] = f"line {line}"
+    category = need("category", MAX_NAME, "the category").lower().replace(" ", "_")
+    if not _NAME.match(category):
+        raise _problem(where, line, column("category"),
+                       f"category {row['category']!r}: use letters, digits, spaces, '-' or '_'")
+    text = need("question", MAX_QUESTION, "the question")
+    answers = tuple(need(letter.lower(), MAX_ANSWER, f"answer {letter}") for letter in LETTERS)
+    if len({a.lower() for a in answers}) < 4:
+        raise _problem(where, line, column("a"), "two of the answers A-D are the same")
+    correct = row["correct"].upper()
+    if correct not in LETTERS:
+        raise _problem(where, line, column("correct"), f"{row['correct'][:20]!r} is not A, B, C or D")
+    hint = row["hint"]
+    if len(hint) > MAX_HINT:
+        raise _problem(where, line, column("hint"), f"the hint has {len(hint)} characters; at most {MAX_HINT} fit")
+    return Question(qid, category, text, answers, correct, hint, source)  # type: ignore[arg-type]
+
+
+def _read(path: Path, *, source: str, taken: Iterable[str] = ()) -> list[Question]:
+    try:
+        data = Path(path).read_bytes()
+    except OSError as exc:
+        raise TangyError(f"cannot read {path}: {exc.strerror}") from None
+    return parse(data, str(path), source=source, taken=taken)
+
+
+def built_in() -> list[Question]:
+    """The project's own questions (``data/questions.csv``; see ``data/README.md``)."""
+    data = (resources.files("tangy_plugins.activities.trivia") / "data" / "questions.csv").read_bytes()
+    return parse(data, "built-in questions", source="built-in")
+
+
+def facility_file(facility: Path) -> Path:
+    return Path(facility) / "trivia" / "questions.csv"
+
+
+def bank(facility: Path | None) -> list[Question]:
+    """The built-in questions and, with a facility, the ones it imported."""
+    questions = built_in()
+    path = facility_file(facility) if facility is not None else None
+    if path is not None and path.exists():
+        questions += _read(path, source="facility", taken=[q.id for q in questions])
+    return questions
+
+
+def import_file(path: Path, facility: Path) -> list[Question]:
+    """Add a file's questions to the facility's: all of them, or none (the file is written whole
+    to a temporary file and moved into place, so a crash never leaves half a bank)."""
+    current = bank(facility)
+    added = _read(path, source="facility", taken=[q.id for q in current])
+    own = [q for q in current if q.source == "facility"] + added
+    target = facility_file(facility)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.NamedTemporaryFile("w", encoding="utf-8", newline="", dir=target.parent, delete=False,
+                                     suffix=".tmp") as out:
+        writer = csv.writer(out)
+        writer.writerow(COLUMNS)
+        writer.writerows(q.row() for q in own)
+    os.replace(out.name, target)
+    return added
+
+
+def categories(questions: Sequence[Question]) -> list[str]:
+    return sorted({q.category for q in questions})
+
+
+def draw(questions: Sequence[Question], count: int, chosen: Sequence[str], rng: np.random.Generator) -> list[Question]:
+    """``count`` different questions from the chosen categories (``all``: every one), taking the
+    categories in turn so a game has variety."""
+    known = categories(questions)
+    wanted = known if ALL in chosen else list(dict.fromkeys(chosen))
+    unknown = [c for c in wanted if c not in known]
+    if unknown:
+        raise TangyError(f"no trivia category {unknown[0]!r}; categories: {', '.join(known)}")
+    pools = {c: [questions[i] for i in rng.permutation(len(questions)) if questions[i].category == c] for c in wanted}
+    available = sum(len(p) for p in pools.values())
+    if available < count:
+        raise TangyError(f"only {available} questions in {', '.join(wanted)}; ask for fewer or add categories")
+    order = [wanted[i] for i in rng.permutation(len(wanted))]
+    picked: list[Question] = []
+    while len(picked) < count:
+        for category in order:
+            if pools[category] and len(picked) < count:
+                picked.append(pools[category].pop())
+    return picked
