@@ -19,6 +19,7 @@ from typing import NoReturn
 from tangy_bt import __version__
 from tangy_bt.cli import behaviors as cli_behaviors
 from tangy_bt.cli import game_options
+from tangy_bt.cli import new_activity as cli_new
 from tangy_bt.cli import teaching as cli_teaching
 from tangy_bt.cli.arguments import seed
 from tangy_bt.errors import PluginFault, TangyError
@@ -125,6 +126,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     train_cmd.add_argument("--seed", type=seed, default=0, help="the forest's seed (default 0)")
     cli_teaching.add_parsers(sub, OneLineParser)
     cli_behaviors.add_parsers(sub, OneLineParser)
+    cli_new.add_parsers(sub, OneLineParser)
     if registry is not None:
         for provided in registry.of_kind("command"):
             spec = provided.value
@@ -142,7 +144,7 @@ def _vision_drivers(activity: object, registry: PluginRegistry) -> dict[str, str
 
 
 def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
-    from tangy_bt.behaviors.library import default_facility
+    from tangy_bt.facility import default_facility
     from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
     from tangy_bt.runtime.session import Session, SessionSettings, load_policy
 
@@ -296,6 +298,7 @@ def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
 COMMANDS = {
     "run": cmd_run, "schema": cmd_schema, "tree": cmd_tree, "policy": cmd_policy, "train": cmd_train,
     "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
+    "new": cli_new.cmd_new,
     "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
 }
 
