@@ -56,7 +56,7 @@ def _clock(t: float) -> str:
 EventFormatter = Callable[[Event], "str | None"]
 
 #: Fields every event has, left out of the generic line.
-_ENVELOPE = ("t", "type")
+_ENVELOPE = ("t", "type", "wall")
 
 
 def generic_line(event: Event) -> str:
@@ -65,10 +65,15 @@ def generic_line(event: Event) -> str:
     return f"{event['type']}" + (f": {fields}" if fields else "")
 
 
+#: What the facilitator's console did, as the transcript says it (``console`` events).
+CONSOLE_ACTIONS = {"pause": "pause", "resume": "resume", "emergency_stop": "EMERGENCY STOP",
+                   "release_stop": "emergency stop released"}
+
+
 class TranscriptSink:
     """A readable live transcript: what the robot says and does, to whom, and what it sees.
 
-    The core formats its own events (behavior, interrupted, end); ``formatter`` (the
+    The core formats its own events (behavior, interrupted, console, supervision, end); ``formatter`` (the
     activity's ``format_event``) formats the activity's. An event neither formats, or whose
     formatter fails, is shown generically: never dropped, never a crash. A formatter that
     returns ``""`` hides its event on purpose (it repeats what a behavior line said).
@@ -93,6 +98,11 @@ class TranscriptSink:
                 return f"{self.robot} stops {event['name']} ({event['reason']})"
             if kind == "end":
                 return f"Game over: {event['message']}"
+            if kind == "console":
+                return f"The facilitator: {CONSOLE_ACTIONS.get(event['action'], event['action'])}"
+            if kind == "supervision":
+                did = f"picks {event['picked']}" if event["verdict"] == "pick" else "skips it"
+                return f"{event.get('caregiver') or 'The caregiver'} stops {event['drawn']} before it starts and {did}"
             line = self.formatter(event) if self.formatter is not None else None
         except Exception:  # a plugin's formatter or an odd event: show it as it is
             line = None

@@ -32,7 +32,7 @@ from tangy_bt.nodes import percept_key
 from tangy_bt.nodes.execute_behavior import ExecuteBehavior
 from tangy_bt.nodes.guards import GameFinished
 from tangy_bt.nodes.sensing import BuildWorldState, SensorToBlackboard, all_percepts
-from tangy_bt.nodes.stochastic_selector import DistributionFn, StochasticSelector
+from tangy_bt.nodes.stochastic_selector import DistributionFn, Review, StochasticSelector
 
 Decider = Callable[[Sequence[py_trees.behaviour.Behaviour]], py_trees.behaviour.Behaviour]
 
@@ -70,10 +70,12 @@ def create_root(activity: Activity, decide: Decider) -> py_trees.behaviour.Behav
 
 
 def create_facilitation_root(
-    activity: Activity, *, policy: DistributionFn, rng: np.random.Generator
+    activity: Activity, *, policy: DistributionFn, rng: np.random.Generator, review: Review | None = None
 ) -> py_trees.behaviour.Behaviour:
-    """The tree that runs a game on its own, every decision sampled from ``policy``."""
+    """The tree that runs a game on its own, every decision sampled from ``policy`` (and, when
+    supervised, let go by ``review``)."""
     return create_root(
         activity,
-        lambda children: StochasticSelector("Facilitate (learned policy)", policy=policy, rng=rng, children=children),
+        lambda children: StochasticSelector("Facilitate (learned policy)", policy=policy, rng=rng, children=children,
+                                            review=review),
     )

@@ -10,6 +10,10 @@ non-zero probability is left, the selector fails.
 An interruptible child (a wait, say) whose room has changed is preempted the way a memoryless
 ``Selector`` preempts a running child: stopped with INVALID, and a fresh draw is made from the
 new state in the same tick.
+
+With a ``review`` (supervised facilitation, after SPARC), a drawn child is not started until
+the review lets it go: the selector stays RUNNING while the review answers ``WAIT``, redraws
+without the child on ``SKIP``, or starts another child the review names instead.
 """
 
 from __future__ import annotations
@@ -27,6 +31,9 @@ from tangy_bt.nodes.choosing import room_changed, start_fresh
 
 Distribution = Mapping[str, float]
 DistributionFn = Callable[[Mapping[str, str]], Distribution]
+#: A review's answers besides a behavior's name (start that one instead).
+GO, WAIT, SKIP = "go", "wait", "skip"
+Review = Callable[[Mapping[str, object]], str]
 
 
 class StochasticSelector(py_trees.composites.Selector):
@@ -50,6 +57,7 @@ class StochasticSelector(py_trees.composites.Selector):
         rng: np.random.Generator,
         children: Sequence[py_trees.behaviour.Behaviour] | None = None,
         state_key: str = STATE,
+        review: Review | None = None,
     ) -> None:
         super().__init__(name, memory=False, children=children)
         self.distribution = policy  # not ``policy``: py_trees' renderers read that name
@@ -59,6 +67,8 @@ class StochasticSelector(py_trees.composites.Selector):
         self.blackboard.register_key(key=state_key, access=Access.READ)
         self.blackboard.register_key(key=DECISION, access=Access.WRITE)
         self._excluded: set[str] = set()
+        self.review = review
+        self._approved = False  # the review has let the current child go
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING or room_changed(self.current_child):
@@ -76,6 +86,19 @@ class StochasticSelector(py_trees.composites.Selector):
                     self.stop(Status.FAILURE)
                     yield self
                     return
+            if self.review is not None and not self._approved:
+                verdict = self.review(self.blackboard.get(DECISION))
+                if verdict == WAIT:
+                    self.status = Status.RUNNING
+                    yield self
+                    return
+                if verdict == SKIP:
+                    self._excluded.add(self.current_child.name)
+                    self.current_child = None
+                    continue
+                if verdict != GO:
+                    self.current_child = self._replace(verdict)
+                self._approved = True
             child = self.current_child
             yield from child.tick()
             if child.status == Status.RUNNING:
@@ -88,6 +111,24 @@ class StochasticSelector(py_trees.composites.Selector):
                 return
             self._excluded.add(child.name)
             self.current_child = None
+            self._approved = False
+
+    def tip(self) -> py_trees.behaviour.Behaviour | None:
+        """While a draw waits for its review, the selector itself is what runs (so simulated
+        time passes while the caregiver thinks)."""
+        if self.review is not None and self.current_child is not None and not self._approved:
+            return self if self.status == Status.RUNNING else None
+        return super().tip()
+
+    def _replace(self, behavior: str) -> py_trees.behaviour.Behaviour:
+        """The child the review chose instead of the draw; the decision records who chose."""
+        chosen = next((c for c in self.children if c.name == behavior), None)
+        if chosen is None:
+            raise PolicyError(f"the review chose {behavior!r}, which selector '{self.name}' has no child for")
+        decision = dict(self.blackboard.get(DECISION))
+        decision.update(behavior=behavior, source="caregiver", drawn=decision["behavior"])
+        self.blackboard.set(DECISION, decision)
+        return chosen
 
     def _checked(self, distribution: Distribution) -> dict[str, float]:
         names = [child.name for child in self.children]
@@ -125,4 +166,5 @@ class StochasticSelector(py_trees.composites.Selector):
     def stop(self, new_status: Status = Status.INVALID) -> None:
         if new_status == Status.INVALID:
             self._excluded = set()
+        self._approved = False
         super().stop(new_status)

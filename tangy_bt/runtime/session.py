@@ -6,6 +6,8 @@ the session reproduces the room and the robot's draws (:mod:`tangy_bt.runtime.pa
 
 from __future__ import annotations
 
+import queue
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -16,7 +18,7 @@ from tangy_bt.activity import Activity
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Sink
 from tangy_bt.learning.support_guard import DEFAULT_MIN_SUPPORT, AskCaregiver, SupportGuard
-from tangy_bt.nodes.stochastic_selector import DistributionFn
+from tangy_bt.nodes.stochastic_selector import DistributionFn, Review
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.runtime.parts import GameParts, GameSettings
 from tangy_bt.safety import CONTROL_RATE_HZ
@@ -53,12 +55,13 @@ class Session:
 
     ``decide`` replaces the guarded forest as the source of distributions (a scripted teacher,
     an exploring policy); by default the forest decides, guarded by :class:`SupportGuard`.
+    ``review`` supervises every draw before it starts (:mod:`tangy_bt.runtime.supervision`).
     A session is a context manager: leaving it closes the robot's drivers and the room.
     """
 
     def __init__(self, activity: Activity, policy: ActivityPolicy | None, registry: PluginRegistry,
                  settings: SessionSettings, sinks: list[Sink] | None = None,
-                 decide: DistributionFn | None = None) -> None:
+                 decide: DistributionFn | None = None, review: Review | None = None) -> None:
         if settings.limits.speed_factor != 1.0 or settings.staged:
             raise TangyError("faster motion and staged players are for teaching only, never with residents")
         if decide is None:
@@ -72,11 +75,32 @@ class Session:
         self.clock, self.events, self.env = self.parts.clock, self.parts.events, self.parts.env
         self.game, self.robot = self.parts.game, self.parts.robot
         trees = registry.trees()
-        self.root = trees.create_facilitation_root(activity, policy=decide, rng=self.parts.decider_rng)
+        extra = {"review": review} if review is not None else {}  # a tree plugin without supervision still works
+        self.root = trees.create_facilitation_root(activity, policy=decide, rng=self.parts.decider_rng, **extra)
         self.tree = self.parts.build_tree(self.root)
         self.timed_out = False
+        self._between_ticks: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
+        self._stopping = False
+
+    def between_ticks(self, action: Callable[[], None]) -> None:
+        """Run ``action`` in the tree's thread right after the current tick. Another thread (the
+        app) changes the game only this way, so a tick never sees half a change."""
+        self._between_ticks.put(action)
+
+    def stop(self) -> None:
+        """End the game from another thread (the app's "End game"): after the current tick the
+        running behavior is cancelled the usual way (logged as interrupted) and the tree stops."""
+        def stop_now() -> None:
+            self._stopping = True
+        self.between_ticks(stop_now)
 
     def _after_tick(self, tree: py_trees.trees.BehaviourTree) -> None:
+        while not self._between_ticks.empty():
+            self._between_ticks.get()()
+        if self._stopping:
+            tree.root.stop(py_trees.common.Status.INVALID)
+            tree.interrupt()
+            return
         if self.root.status != py_trees.common.Status.RUNNING:
             return
         if self.clock.now() > self.settings.max_minutes * 60:

@@ -165,3 +165,39 @@ def test_a_policy_giving_an_impossible_probability_is_a_clear_error(bad):
 
 def test_it_is_a_real_py_trees_composite():
     assert issubclass(StochasticSelector, py_trees.composites.Composite)
+
+
+def supervised(children, policy, answers):
+    """A selector whose review answers from ``answers`` in turn, recording what it was asked."""
+    asked = []
+
+    def review(decision):
+        asked.append(decision["behavior"])
+        return answers.pop(0)
+
+    write_state({"x": "a"})
+    root = StochasticSelector("Pick", policy=policy, rng=np.random.default_rng(0), children=children, review=review)
+    return root, asked
+
+
+def test_a_reviewed_draw_waits_without_starting_until_it_is_let_go():
+    greet = Recorder("greet")
+    root, asked = supervised([greet], lambda s: {"greet": 1.0}, ["wait", "wait", "go"])
+    root.tick_once()
+    root.tick_once()
+    assert root.status == Status.RUNNING and greet.started == 0 and root.tip() is root
+    root.tick_once()
+    assert greet.started == 1 and root.status == Status.SUCCESS and asked == ["greet"] * 3
+
+
+def test_a_skipped_draw_is_drawn_again_without_it_and_a_pick_replaces_it():
+    joke, call = Recorder("joke"), Recorder("call")
+    root, asked = supervised([joke, call], lambda s: {"joke": 0.5, "call": 0.5}, ["skip", "go"])
+    root.tick_once()
+    assert len(asked) == 2 and asked[0] != asked[1] and (joke.started, call.started).count(1) == 1
+    joke, call = Recorder("joke"), Recorder("call")
+    root, _ = supervised([joke, call], lambda s: {"call": 1.0}, ["joke"])
+    root.tick_once()
+    decision = root.blackboard.get(DECISION)
+    assert (joke.started, call.started) == (1, 0)
+    assert (decision["behavior"], decision["source"], decision["drawn"]) == ("joke", "caregiver", "call")
