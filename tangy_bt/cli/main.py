@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import NoReturn
 
 from tangy_bt import __version__
+from tangy_bt.cli import app as cli_app
 from tangy_bt.cli import behaviors as cli_behaviors
 from tangy_bt.cli import game_options
 from tangy_bt.cli import new_activity as cli_new
@@ -127,6 +128,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     cli_teaching.add_parsers(sub, OneLineParser)
     cli_behaviors.add_parsers(sub, OneLineParser)
     cli_new.add_parsers(sub, OneLineParser)
+    cli_app.add_parser(sub)
     if registry is not None:
         for provided in registry.of_kind("command"):
             spec = provided.value
@@ -298,7 +300,7 @@ def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
 COMMANDS = {
     "run": cmd_run, "schema": cmd_schema, "tree": cmd_tree, "policy": cmd_policy, "train": cmd_train,
     "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
-    "new": cli_new.cmd_new,
+    "new": cli_new.cmd_new, "app": cli_app.cmd_app,
     "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
 }
 

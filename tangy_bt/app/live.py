@@ -1,0 +1,206 @@
+"""What the app runs: one live game on the wall clock, or one teaching session, at a time.
+
+The game's tree ticks in its own thread at the control rate and never waits for a browser:
+pages only read snapshots this module keeps (the transcript, the last decision and why, the
+room) and set the facilitator's console switches. Because the state lives here and not in a
+page, a closed or reloaded tab changes nothing and every tab shows the same game. One tree at
+a time, because the py_trees blackboard is process-global.
+"""
+
+from __future__ import annotations
+
+import io
+import threading
+import time
+from collections import deque
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from tangy_bt.activity import Activity
+from tangy_bt.errors import TangyError
+from tangy_bt.events import Event, JsonLinesSink, TranscriptSink
+from tangy_bt.registry import PluginRegistry
+from tangy_bt.runtime.session import Session, SessionSettings, load_policy
+from tangy_bt.nodes.stochastic_selector import GO, SKIP
+from tangy_bt.runtime.supervision import Supervisor
+
+TRANSCRIPT_LINES = 400
+
+
+@dataclass
+class Decision:
+    """Why the robot is doing what it does: the state it decided in and how."""
+
+    behavior: str
+    label: str
+    state: dict[str, str]
+    probabilities: dict[str, float] | None
+    source: str
+    support: int
+    speech: str = ""
+
+
+@dataclass
+class RoomView:
+    seats: list[tuple[str, str, tuple[float, float]]]  # (id, name, position)
+    robot: tuple[float, float]
+    asking: list[str]
+    tablet: str
+
+
+@dataclass
+class GameRequest:
+    activity: str
+    players: int = 6
+    seed: int = 0
+    options: Mapping[str, Any] = field(default_factory=dict)
+    policy: Path | None = None
+    vision: bool = False
+    events: Path | None = None
+    #: Supervised: each draw waits a few seconds for the caregiver, whose picks are saved as theirs.
+    supervised_by: str | None = None
+
+
+class _Lines(io.TextIOBase):
+    """The transcript as lines kept in memory, for every tab to read."""
+
+    def __init__(self) -> None:
+        self.lines: deque[str] = deque(maxlen=TRANSCRIPT_LINES)
+
+    def write(self, text: str) -> int:
+        self.lines.extend(line for line in text.splitlines() if line)
+        return len(text)
+
+
+class LiveGame:
+    """A game running on the wall clock in a thread of its own."""
+
+    def __init__(self, registry: PluginRegistry, request: GameRequest, facility: Path | None,
+                 drivers: Mapping[str, str], save_pick: Callable[[Activity, dict[str, str], str, str], None]
+                 | None = None) -> None:
+        self.registry = registry
+        self.request = request
+        self.activity: Activity = registry.activity(request.activity)
+        options = self.activity.resolve_options(request.options)  # a bad option: refused before starting
+        self.policy = load_policy(self.activity, request.policy)
+        self.settings = SessionSettings(players=request.players, seed=request.seed, options=options, realtime=True,
+                                        drivers=dict(drivers), facility=facility)
+        self.labels = {b.name: b.label for b in self.activity.behaviors()}
+        self._lines = _Lines()
+        self._transcript = TranscriptSink(self._lines, formatter=self.activity.format_event)
+        self._jsonl = JsonLinesSink(request.events) if request.events is not None else None
+        self.decision: Decision | None = None
+        self.status = "starting"
+        self.outcome = ""
+        self.session: Session | None = None
+        self.supervisor: Supervisor | None = None
+        self._save_pick = save_pick
+        self._ready = threading.Event()
+        self._sink_lock = threading.Lock()
+        self._thread = threading.Thread(target=self._run, name="tangy-game", daemon=True)
+
+    def start(self) -> None:
+        self._thread.start()
+        self._ready.wait(timeout=30)
+        if self.session is None:
+            raise TangyError(f"the game did not start: {self.outcome or 'unknown reason'}")
+
+    def _sink(self, event: Event) -> None:
+        """Events come from the tree's thread and from the facilitator's console: one at a time."""
+        with self._sink_lock:
+            event["wall"] = round(time.time(), 4)  # a live game's events also say when, for studies and latency
+            self._transcript(event)
+            if self._jsonl is not None:
+                self._jsonl(event)
+        if event["type"] == "behavior":
+            state = dict(event["state"])
+            self.decision = Decision(event["name"], self.labels.get(event["name"], event["name"]), state,
+                                     event.get("probabilities"), event.get("source", ""),
+                                     self.policy.support(state), event.get("speech", ""))
+        elif event["type"] == "end":
+            self.outcome = event.get("message", "")
+
+    def _review(self, decision: Mapping[str, Any]) -> str:
+        assert self.supervisor is not None
+        return self.supervisor.review(decision)
+
+    def _picked(self, state: Mapping[str, str], behavior: str) -> None:
+        if self._save_pick is not None and self.request.supervised_by:
+            self._save_pick(self.activity, dict(state), behavior, self.request.supervised_by)
+
+    def _verdict(self, verdict: str, decision: Mapping[str, Any]) -> None:
+        """Skips and picks go into the event log (a let-go is just the behavior that follows)."""
+        session = self.session
+        if session is None or verdict == GO:
+            return
+        fields = {"verdict": "skip"} if verdict == SKIP else {"verdict": "pick", "picked": verdict}
+        session.events.emit(session.clock.now(), "supervision", drawn=decision["behavior"],
+                            caregiver=self.request.supervised_by, **fields)
+
+    def _run(self) -> None:
+        review = self._review if self.request.supervised_by else None
+        try:
+            with Session(self.activity, self.policy, self.registry, self.settings, sinks=[self._sink],
+                         review=review) as session:
+                if review is not None:
+                    self.supervisor = Supervisor(session.clock, self._picked, on_verdict=self._verdict)
+                self.session = session
+                self.status = "running"
+                self._ready.set()
+                session.run()
+        except Exception as exc:  # the page shows it; the app keeps serving
+            self.outcome = f"{type(exc).__name__}: {exc}"
+        finally:
+            self.status = "over"
+            self._ready.set()
+            if self._jsonl is not None:
+                self._jsonl.close()
+
+    # what the pages show ------------------------------------------------------------------
+    @property
+    def running(self) -> bool:
+        return self.status == "running"
+
+    def transcript(self) -> list[str]:
+        return list(self._lines.lines)
+
+    def console(self) -> Any:
+        return getattr(self.session.env, "console", None) if self.session is not None else None
+
+    def room(self) -> RoomView | None:
+        session = self.session
+        if session is None:
+            return None
+        env = session.env
+        players = [(p.id, p.name, p.position) for p in session.game.players]
+        return RoomView(players, tuple(getattr(env, "robot_position", (0.0, 0.0))),
+                        sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""))
+
+    # what the facilitator does -----------------------------------------------------------
+    def _console(self, action: str, **switches: bool) -> None:
+        """Flip the facilitator's console switches now (the next tick senses them: an emergency
+        stop must not wait for a queue) and log a ``console`` event."""
+        session, console = self.session, self.console()
+        if session is None or console is None:
+            return
+        for name, value in switches.items():
+            setattr(console, name, value)
+        session.events.emit(session.clock.now(), "console", action=action)
+
+    def set_paused(self, paused: bool) -> None:
+        self._console("pause" if paused else "resume", paused=paused)
+
+    def emergency_stop(self) -> None:
+        self._console("emergency_stop", estop=True)
+
+    def release_stop(self) -> None:
+        self._console("release_stop", estop=False)
+
+    def end(self) -> None:
+        if self.session is not None:
+            self.session.stop()
+
+    def wait(self, timeout: float | None = None) -> None:
+        self._thread.join(timeout)

@@ -1,0 +1,477 @@
+"""The caregivers' pages: Facilitate (launch and watch a game) and Teach (the paper's activity
+demonstration interface: command centre, sensor views, information section).
+
+Pages hold no game state: they read the shared :class:`~tangy_bt.app.state.AppState` on a
+timer and send the caregiver's clicks to it, so every tab shows the same robot. Every control
+is a real button or input whose accessible name is its visible text; behavior buttons are
+named by the behavior's label, as ``tangy behavior list`` prints it.
+"""
+
+from __future__ import annotations
+
+import html
+from typing import Any
+
+from nicegui import run, ui
+
+from tangy_bt.app.live import GameRequest, LiveGame, RoomView
+from tangy_bt.app.state import AppState
+from tangy_bt.errors import TangyError
+
+REFRESH_SECONDS = 0.2
+STYLE = """
+body { font-size: 18px; }
+.tangy-title { font-size: 1.6rem; font-weight: 700; }
+.q-btn { min-height: 48px; min-width: 48px; font-size: 1rem; text-transform: none; }
+.tangy-estop { font-size: 1.25rem !important; font-weight: 800; min-height: 64px; padding: 0 28px;
+               border: 3px solid #fff; }
+.tangy-card { width: 100%; }
+.tangy-muted { color: #3b3b3b; }
+.tangy-bar-label { min-width: 13rem; }
+.tangy-panel { flex: 1 1 22rem; min-width: 20rem; }
+.nicegui-log, .nicegui-log * { white-space: pre-wrap !important; word-break: break-word; }
+"""
+
+
+def _notify_error(exc: Exception) -> None:
+    ui.notify(str(exc), type="negative", multi_line=True, close_button="OK", timeout=0)
+
+
+def header(state: AppState, current: str) -> None:
+    """Title, the two pages, and the emergency stop: on every page, large, also on the Escape key."""
+    ui.add_css(STYLE)
+    ui.colors(primary="#1f4e8c")  # white text on it: 8:1 (NiceGUI's default blue is 3:1, below WCAG AA)
+
+    def stop() -> None:
+        ui.notify(state.emergency_stop(), type="warning", close_button="OK")
+
+    with ui.header().classes("items-center justify-between bg-indigo-10 q-px-md"):
+        with ui.row().classes("items-center gap-4"):
+            ui.label("Tangy").classes("tangy-title")
+            for name, path in (("Facilitate", "/"), ("Teach", "/teach")):
+                link = ui.link(name, path).classes("text-white text-lg q-px-sm")
+                if name == current:
+                    link.props('aria-current="page"').classes("underline")
+        ui.button("Emergency stop (Esc)", on_click=stop).classes("tangy-estop").props(
+            "unelevated color=red-10 text-color=white")
+    ui.keyboard(on_key=lambda e: stop() if e.key.escape and e.action.keydown else None, ignore=[])
+
+
+# facilitate -------------------------------------------------------------------------------------
+def facilitate_page(state: AppState) -> None:
+    header(state, "Facilitate")
+    with ui.column().classes("w-full q-pa-md gap-4"):
+        setup = ui.column().classes("w-full")
+        live = ui.column().classes("w-full")
+    _setup_form(state, setup, live)
+    _live_view(state, live, setup)
+
+
+def _option_inputs(activity: Any, box: ui.element) -> dict[str, ui.element]:
+    box.clear()
+    inputs: dict[str, ui.element] = {}
+    with box:
+        for option in activity.options:
+            label = f"{option.name.replace('_', ' ').capitalize()}: {option.help}"
+            default = ",".join(map(str, option.default)) if option.many else option.default
+            if option.choices and not option.many:
+                inputs[option.name] = ui.select(list(option.choices), value=default, label=label).classes("w-96")
+            elif option.kind in ("int", "float") and not option.many:
+                inputs[option.name] = ui.number(label, value=default, min=option.minimum, max=option.maximum,
+                                                precision=0 if option.kind == "int" else None).classes("w-96")
+            else:
+                inputs[option.name] = ui.input(label, value=str(default)).classes("w-96")
+    return inputs
+
+
+def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
+    names = state.registry.activity_names
+    with setup, ui.card().classes("tangy-card"):
+        ui.label("Start a game").classes("text-h5")
+        with ui.row().classes("items-end gap-4"):
+            activity = ui.select({n: state.registry.activity(n).title for n in names}, value=names[0],
+                                 label="Activity").classes("w-64")
+            players = ui.number("Residents", value=6, min=1, max=12, precision=0).classes("w-40")
+            seed = ui.number("Seed (same seed, same game)", value=0, min=0, precision=0).classes("w-64")
+        options_box = ui.row().classes("gap-4")
+        inputs = _option_inputs(state.registry.activity(activity.value), options_box)
+        activity.on_value_change(lambda e: inputs.update(_option_inputs(state.registry.activity(e.value),
+                                                                         options_box)))
+        with ui.row().classes("items-end gap-4"):
+            policy = ui.input("Trained policy file (empty: the built-in demonstrations)").classes("w-96")
+            vision = ui.checkbox("Use the cameras (vision)")
+            events = ui.input("Save events to (JSON Lines file, optional)").classes("w-96")
+        with ui.row().classes("items-end gap-4"):
+            supervised = ui.checkbox("Supervise: show each behavior before it starts")
+            caregiver = ui.input("Your name (saved with every behavior you pick)").classes("w-96")
+
+        async def start() -> None:
+            try:
+                request = GameRequest(
+                    activity=activity.value, players=int(players.value or 6), seed=int(seed.value or 0),
+                    options={name: _value(field) for name, field in inputs.items()},
+                    policy=_path(policy.value), vision=bool(vision.value), events=_path(events.value),
+                    supervised_by=_supervisor(bool(supervised.value), caregiver.value))
+                await run.io_bound(_start_game, state, request)
+            except TangyError as exc:
+                _notify_error(exc)
+                return
+            ui.notify("The game has started", type="positive")
+
+        ui.button("Start game", on_click=start).props("color=primary size=lg")
+
+
+def _start_game(state: AppState, request: GameRequest) -> LiveGame:
+    if request.vision:
+        percepts = set(state.registry.activity(request.activity).percepts)
+        vision = {p.slot: "vision" for p in state.registry.of_kind("sensor")
+                  if p.name == "vision" and p.slot in percepts}
+        state.settings.drivers = {**state.settings.drivers, **vision}
+    return state.start_game(request)
+
+
+def _supervisor(supervised: bool, name: str | None) -> str | None:
+    if not supervised:
+        return None
+    if not (name or "").strip():
+        raise TangyError("type your name to supervise: the behaviors you pick are saved as your demonstrations")
+    return name.strip()
+
+
+def _value(field: ui.element) -> Any:
+    value = field.value
+    return int(value) if isinstance(value, float) and value.is_integer() else value
+
+
+def _path(text: str | None) -> Any:
+    from pathlib import Path
+
+    return Path(text.strip()) if text and text.strip() else None
+
+
+def _live_view(state: AppState, live: ui.column, setup: ui.column) -> None:
+    with live:
+        status = ui.label().classes("text-h6")
+        with ui.row().classes("gap-4"):
+            pause = ui.button("Pause").props("color=teal-10 size=lg")
+            end = ui.button("End game").props("color=dark size=lg")
+            release = ui.button("Release emergency stop").props("color=amber-5 text-color=black size=lg")
+        with ui.card().classes("tangy-card bg-amber-1") as proposal_card:
+            proposal = ui.label().classes("text-h6")
+            with ui.row().classes("items-end gap-4"):
+                let_go = ui.button("Let it go").props("color=primary size=lg")
+                skip = ui.button("Skip it (draw again)").props("color=teal-10 size=lg")
+                instead = ui.select({}, label="Or do this instead").classes("w-80")
+                do_instead = ui.button("Do this instead").props("color=dark size=lg")
+        with ui.row().classes("w-full gap-4 items-start"):
+            with ui.card().classes("tangy-panel"):
+                ui.label("What Tangy is doing, and why").classes("text-h6")
+                doing = ui.label().classes("text-lg")
+                said = ui.label().classes("tangy-muted")
+                why = ui.column().classes("w-full gap-1")
+            with ui.card().classes("tangy-panel"):
+                ui.label("The room").classes("text-h6")
+                plan = ui.html("", sanitize=False).classes("w-full")
+                tablet = ui.label().classes("text-lg")
+        with ui.card().classes("tangy-card"):
+            ui.label("Transcript").classes("text-h6")
+            transcript = ui.log(max_lines=200).classes("w-full h-64").props('aria-label="Transcript"')
+    shown = {"lines": 0, "game": None, "decision": None}
+
+    def toggle_pause() -> None:
+        game = state.game
+        if game is not None and game.running:
+            paused = pause.text == "Pause"
+            game.set_paused(paused)
+            pause.text = "Resume" if paused else "Pause"
+
+    def supervise(action: str) -> None:
+        supervisor = state.game.supervisor if state.game is not None else None
+        if supervisor is None:
+            return
+        if action == "go":
+            supervisor.let_go()
+        elif action == "skip":
+            supervisor.skip()
+        elif instead.value:
+            supervisor.pick(instead.value)
+            ui.notify(f"Saved as your demonstration: {state.game.labels.get(instead.value, instead.value)}",
+                      type="positive")
+
+    let_go.on_click(lambda: supervise("go"))
+    skip.on_click(lambda: supervise("skip"))
+    do_instead.on_click(lambda: supervise("pick"))
+    pause.on_click(toggle_pause)
+    end.on_click(lambda: state.game.end() if state.game is not None else None)
+    release.on_click(lambda: state.game.release_stop() if state.game is not None else None)
+
+    def refresh() -> None:
+        game = state.game
+        running = game is not None and game.running
+        live.visible = game is not None
+        setup.visible = not running
+        if game is None:
+            return
+        if shown["game"] is not game:
+            shown.update(game=game, lines=0, decision=None)
+            transcript.clear()
+        console = game.console()
+        paused = bool(console and console.paused)
+        stopped = bool(console and console.estop)
+        pause.text = "Resume" if paused else "Pause"
+        now = (f"over. {game.outcome}" if not running else "EMERGENCY STOP" if stopped else "paused" if paused
+               else "running")
+        status.text = f"{game.activity.title}: {now}"
+        for button in (pause, end, release):
+            button.enabled = running
+        release.visible = stopped
+        lines = game.transcript()
+        for line in lines[shown["lines"]:] if len(lines) >= shown["lines"] else lines:
+            transcript.push(line)
+        shown["lines"] = len(lines)
+        if game.decision is not shown["decision"]:
+            shown["decision"] = game.decision
+            _show_decision(game, doing, said, why)
+        waiting = game.supervisor.proposal if running and game.supervisor is not None else None
+        proposal_card.visible = waiting is not None
+        if waiting is not None:
+            seconds = max(0.0, waiting.deadline - game.session.clock.now())
+            label = game.labels.get(waiting.behavior, waiting.behavior)
+            proposal.text = f"Tangy is about to: {label} (in {seconds:.0f} s)"
+            if not instead.options:
+                instead.set_options(dict(game.labels))
+        room = game.room()
+        if room is not None:
+            plan.content = room_svg(room)
+            tablet.text = f"Tablet: {room.tablet}" if room.tablet else "Tablet: (blank)"
+
+    ui.timer(REFRESH_SECONDS, refresh)
+
+
+def _show_decision(game: LiveGame, doing: ui.label, said: ui.label, why: ui.column) -> None:
+    decision = game.decision
+    why.clear()
+    if decision is None:
+        doing.text = "Nothing yet"
+        said.text = ""
+        return
+    doing.text = decision.label
+    said.text = f'"{decision.speech}"' if decision.speech else ""
+    source = {"policy": "learned from demonstrations", "safe_behavior": "safe fallback (too few demonstrations)",
+              "caregiver": "chosen by the caregiver", "teacher": "the teacher's command"}
+    with why:
+        ui.label("Decided in: " + ", ".join(f"{k.replace('_', ' ')} = {v.replace('_', ' ')}"
+                                            for k, v in decision.state.items())).classes("tangy-muted")
+        ui.label(f"From: {source.get(decision.source, decision.source)}; "
+                 f"support: {decision.support} demonstrations of this situation")
+        for behavior, p in sorted((decision.probabilities or {}).items(), key=lambda kv: -kv[1]):
+            if p <= 0:
+                continue
+            with ui.row().classes("items-center w-full no-wrap"):
+                ui.label(game.labels.get(behavior, behavior)).classes("tangy-bar-label")
+                ui.linear_progress(value=round(p, 3), show_value=False, size="22px").props(
+                    f'aria-label="{html.escape(game.labels.get(behavior, behavior))}: {p:.0%}"').classes("w-48")
+                ui.label(f"{p:.0%}")
+
+
+def room_svg(room: RoomView) -> str:
+    """A plan of the room: the front, the seats (a ring on those asking for help), the robot."""
+    xs = [p[0] for _, _, p in room.seats] + [room.robot[0], 0.0]
+    ys = [p[1] for _, _, p in room.seats] + [room.robot[1], 0.0]
+    x0, x1, y0, y1 = min(xs) - 1.0, max(xs) + 1.0, min(ys) - 0.8, max(ys) + 0.8
+    scale = 60
+    width, height = (x1 - x0) * scale, (y1 - y0) * scale
+
+    def at(x: float, y: float) -> tuple[float, float]:
+        return (x - x0) * scale, (y - y0) * scale
+
+    parts = [f'<svg role="img" style="width:100%;max-width:{width:.0f}px;height:auto" '
+             f'viewBox="0 0 {width:.0f} {height:.0f}" '
+             f'aria-label="Room plan: the robot and {len(room.seats)} seats; asking for help: '
+             f'{html.escape(", ".join(n for i, n, _ in room.seats if i in room.asking) or "nobody")}">',
+             f'<rect width="{width:.0f}" height="{height:.0f}" fill="#f4f1ea" stroke="#555"/>']
+    fx, fy = at(0.0, 0.0)
+    parts.append(f'<text x="{fx:.0f}" y="{fy - 14:.0f}" font-size="14" text-anchor="middle" fill="#222">front</text>')
+    for user, name, (x, y) in room.seats:
+        cx, cy = at(x, y)
+        asking = user in room.asking
+        parts.append(f'<circle cx="{cx:.0f}" cy="{cy:.0f}" r="16" fill="{"#ffd54f" if asking else "#90a4ae"}" '
+                     f'stroke="{"#b00020" if asking else "#37474f"}" stroke-width="{4 if asking else 1}"/>')
+        parts.append(f'<text x="{cx:.0f}" y="{cy + 34:.0f}" font-size="14" text-anchor="middle" fill="#111">'
+                     f'{html.escape(name)}{" (help)" if asking else ""}</text>')
+    rx, ry = at(*room.robot)
+    parts.append(f'<rect x="{rx - 14:.0f}" y="{ry - 14:.0f}" width="28" height="28" rx="6" fill="#283593"/>')
+    parts.append(f'<text x="{rx:.0f}" y="{ry + 5:.0f}" font-size="13" text-anchor="middle" fill="#fff">T</text>')
+    parts.append("</svg>")
+    return "".join(parts)
+
+
+# teach -------------------------------------------------------------------------------------------
+def teach_page(state: AppState) -> None:
+    header(state, "Teach")
+    with ui.column().classes("w-full q-pa-md gap-4"):
+        start_box = ui.column().classes("w-full")
+        teaching_box = ui.column().classes("w-full")
+
+    def show() -> None:
+        start_box.visible = state.teaching is None
+        teaching_box.visible = state.teaching is not None
+        if state.teaching is not None:
+            _teaching_view(state, teaching_box, show)
+
+    _teach_form(state, start_box, show)
+    show()
+
+
+def _teach_form(state: AppState, box: ui.column, show: Any) -> None:
+    names = state.registry.activity_names
+    with box, ui.card().classes("tangy-card"):
+        ui.label("Teach Tangy an activity").classes("text-h5")
+        ui.label("You play the activity through Tangy: set up what the residents do, then press what Tangy "
+                 "should do. Every press is saved as a demonstration.").classes("tangy-muted")
+        with ui.row().classes("items-end gap-4"):
+            teacher = ui.input("Your name (saved with every demonstration)").classes("w-96")
+            activity = ui.select({n: state.registry.activity(n).title for n in names}, value=names[0],
+                                 label="Activity").classes("w-64")
+            players = ui.number("Residents", value=4, min=1, max=12, precision=0).classes("w-40")
+        with ui.row().classes("items-end gap-4"):
+            skip = ui.checkbox("Skip arm gestures (faster)", value=True)
+            speed = ui.number("Speed (1 to 3)", value=1.0, min=1.0, max=3.0, step=0.5).classes("w-40")
+
+        def start() -> None:
+            try:
+                state.start_teaching(activity.value, teacher.value or "", players=int(players.value or 4),
+                                     skip_motion=bool(skip.value), speed=float(speed.value or 1.0))
+            except TangyError as exc:
+                _notify_error(exc)
+                return
+            show()
+
+        ui.button("Start teaching", on_click=start).props("color=primary size=lg")
+
+
+def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
+    session = state.teaching
+    assert session is not None
+    activity = session.activity
+    labels = {b.name: b.label for b in activity.behaviors()}
+    box.clear()
+    with box:
+        ui.label(f"Teaching {activity.title} as {session.teacher}").classes("text-h5")
+        with ui.row().classes("w-full gap-4 items-start"):
+            with ui.card().classes("tangy-panel"):
+                ui.label("Robot command centre: what should Tangy do now?").classes("text-h6")
+                commands = ui.row().classes("gap-2")
+            with ui.card().classes("tangy-panel"):
+                ui.label("What Tangy perceives").classes("text-h6")
+                perceived = ui.column().classes("gap-0")
+                plan = ui.html("", sanitize=False).classes("w-full")
+        if session.scenarios:
+            with ui.card().classes("tangy-card"):
+                ui.label("Set up the room (the simulated residents do only what you set up)").classes("text-h6")
+                with ui.row().classes("items-end gap-2"):
+                    who = ui.select({pid: f"{name} ({pid})" for pid, name in session.players},
+                                    value=session.players[0][0], label="Resident").classes("w-56")
+                    for scenario, what in session.scenarios.items():
+                        ui.button(scenario.replace("_", " ").capitalize(), on_click=lambda s=scenario: stage(s)) \
+                            .props(f'color=teal-10 title="{html.escape(what)}"')
+        with ui.card().classes("tangy-card"):
+            ui.label("Information: the situations taught so far").classes("text-h6")
+            taught = ui.column().classes("w-full gap-1")
+            ui.label("Demonstrations of this session (newest first)").classes("text-subtitle1")
+            pairs = ui.column().classes("w-full gap-1")
+            with ui.row().classes("items-center gap-4"):
+                ui.button("Find what to teach next", on_click=lambda: teach_next()).props("color=teal-10")
+                ui.button("End teaching", on_click=lambda: (state.end_teaching(), show())).props("color=dark")
+            next_box = ui.column().classes("w-full gap-1")
+
+    def refresh() -> None:
+        perceived.clear()
+        with perceived:
+            for feature, value in session.state().items():
+                ui.label(f"{feature.replace('_', ' ')}: {value.replace('_', ' ')}").classes("text-lg")
+        room = _teaching_room(session)
+        if room is not None:
+            plan.content = room_svg(room)
+        taught.clear()
+        with taught:
+            for situation, counts in session.taught()[:12]:
+                ui.label(f"[{sum(counts.values())}] " + ", ".join(f"{k}={v}" for k, v in situation.items())
+                         + " → " + ", ".join(f"{labels.get(b, b)} ×{n}" for b, n in counts.most_common()))
+        pairs.clear()
+        with pairs:
+            recent = session.store.pairs(activity.name, session=session.session_id)[::-1][:15]
+            for pair in recent:
+                with ui.row().classes("items-center gap-2"):
+                    ui.label(f"#{pair.id}: {labels.get(pair.behavior, pair.behavior)}").classes("w-80")
+                    ui.button(f"Undo #{pair.id}", on_click=lambda p=pair.id: undo(p)).props("outline")
+                    ui.select({b: labels.get(b, b) for b in activity.schema.behaviors}, value=pair.behavior,
+                              label=f"Relabel #{pair.id}",
+                              on_change=lambda e, p=pair.id: relabel(p, e.value)).classes("w-72")
+
+    def command(behavior: str) -> None:
+        try:
+            pair = session.command(behavior)
+        except TangyError as exc:
+            _notify_error(exc)
+            return
+        ui.notify(f"Saved #{pair.id}: {labels.get(behavior, behavior)}", type="positive", position="bottom-right",
+                  timeout=1500)
+        refresh()
+
+    def stage(scenario: str) -> None:
+        try:
+            session.stage(scenario, who.value)
+        except TangyError as exc:
+            _notify_error(exc)
+            return
+        refresh()
+
+    def undo(pair_id: int) -> None:
+        session.undo(pair_id)
+        ui.notify(f"Removed #{pair_id}")
+        refresh()
+
+    def relabel(pair_id: int, behavior: str) -> None:
+        pair = session.relabel(pair_id, behavior)
+        if pair.behavior == behavior:
+            ui.notify(f"#{pair_id} now teaches {labels.get(behavior, behavior)}")
+        refresh()
+
+    async def teach_next() -> None:
+        demos = session.store.demonstrations(activity.schema)
+        if not len(demos):
+            ui.notify("Teach a few demonstrations first")
+            return
+        ui.notify("Playing simulated games to find the situations not taught yet ...")
+        found = await run.cpu_bound(coverage_gaps, activity.name, demos)  # own process: own blackboard
+        next_box.clear()
+        with next_box:
+            ui.label("Teach next (most likely first):").classes("text-subtitle1")
+            for gap in found[:10]:
+                ui.label(f"{gap.share:.0%} of decisions, taught {gap.support}×: "
+                         + ", ".join(f"{k}={v}" for k, v in gap.state.items()))
+
+    with commands:
+        for behavior in activity.schema.behaviors:
+            ui.button(labels.get(behavior, behavior), on_click=lambda b=behavior: command(b)).props("color=primary")
+    refresh()
+
+
+def coverage_gaps(activity_name: str, demos: Any, games: int = 10) -> list[Any]:
+    """The reachable situations taught fewer than twice (``tangy coverage``), in a process of
+    its own: its simulated games must not touch the teaching session's blackboard."""
+    from tangy_bt.registry import load_plugins
+    from tangy_bt.teaching.coverage import gaps, reachable_states
+
+    registry = load_plugins()
+    activity = registry.activity(activity_name)
+    return gaps(demos, reachable_states(activity, registry, demos, games=games))
+
+
+def _teaching_room(session: Any) -> RoomView | None:
+    env = session.parts.env
+    if not hasattr(env, "robot_position"):
+        return None
+    return RoomView([(p.id, p.name, p.position) for p in session.parts.game.players], env.robot_position,
+                    sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""))

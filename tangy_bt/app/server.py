@@ -1,0 +1,38 @@
+"""``tangy app``: the caregivers' app, served by NiceGUI (FastAPI and Vue underneath, its own
+assets bundled, so it works offline)."""
+
+from __future__ import annotations
+
+from nicegui import app, ui
+
+from tangy_bt.app.pages import facilitate_page, teach_page
+from tangy_bt.app.security import LOCAL_HOSTS, PassphraseGuard
+from tangy_bt.app.state import AppSettings, AppState
+from tangy_bt.errors import TangyError
+from tangy_bt.registry import PluginRegistry
+
+
+def address(settings: AppSettings) -> str:
+    host = "127.0.0.1" if settings.host in ("0.0.0.0", "::") else settings.host
+    key = f"/?key={settings.passphrase}" if settings.passphrase else "/"
+    return f"http://{host}:{settings.port}{key}"
+
+
+def check(settings: AppSettings) -> None:
+    if settings.host not in LOCAL_HOSTS and not settings.passphrase:
+        raise TangyError(f"listening on {settings.host} lets other computers reach Tangy: give --passphrase TEXT, "
+                         "or --passphrase generate")
+
+
+def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> None:
+    """Build the pages and serve until Ctrl-C."""
+    check(settings)
+    state = AppState(registry, settings)
+    ui.page("/", title="Tangy: facilitate")(lambda: facilitate_page(state))
+    ui.page("/teach", title="Tangy: teach")(lambda: teach_page(state))
+    if settings.passphrase:
+        app.add_middleware(PassphraseGuard, passphrase=settings.passphrase)
+    app.on_shutdown(state.close)
+    print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it)", flush=True)
+    ui.run(host=settings.host, port=settings.port, title="Tangy", reload=False, show=show,
+           show_welcome_message=False, favicon="🤖", uvicorn_logging_level="warning")

@@ -1,0 +1,95 @@
+"""A real app process and a real browser (Debian's Chromium driven by Playwright)."""
+
+from __future__ import annotations
+
+import os
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+CHROMIUM = Path("/usr/bin/chromium")
+#: The flags that work on this kind of machine (../shared/FACTS.md): no sandbox, no GPU, and no
+#: background networking, which otherwise keeps trying to reach hosts it cannot.
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class App:
+    def __init__(self, tmp: Path, *extra: str) -> None:
+        self.port = free_port()
+        self.store = tmp / "facility.db"
+        self.facility = tmp / "facility"
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "tangy_bt.cli", "app", "--no-browser", "--port", str(self.port),
+             "--store", str(self.store), "--facility", str(self.facility), *extra],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+            # NiceGUI takes a process with PYTEST_CURRENT_TEST for its own test harness
+            env={k: v for k, v in os.environ.items() if k != "PYTEST_CURRENT_TEST"})
+        self.url = f"http://127.0.0.1:{self.port}"
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            if self.process.poll() is not None:
+                raise RuntimeError(f"the app exited: {self.process.stdout.read()}")
+            try:
+                with socket.create_connection(("127.0.0.1", self.port), timeout=0.5):
+                    return
+            except OSError:
+                time.sleep(0.2)
+        raise RuntimeError("the app did not start listening")
+
+    def close(self) -> None:
+        self.process.terminate()
+        try:
+            self.process.wait(10)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+
+
+@pytest.fixture
+def app_factory(tmp_path):
+    """Start apps with extra arguments; each is stopped after the test."""
+    started: list[App] = []
+
+    def start(*extra: str) -> App:
+        started.append(App(tmp_path, *extra))
+        return started[-1]
+
+    yield start
+    for running in started:
+        running.close()
+
+
+@pytest.fixture
+def app(app_factory) -> App:
+    return app_factory()
+
+
+@pytest.fixture(scope="session")
+def browser():
+    if not CHROMIUM.exists():
+        pytest.fail("the browser tests need Debian's Chromium: apt-get install -y chromium (.ci/run does)")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        launched = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_FLAGS)
+        yield launched
+        launched.close()
+
+
+@pytest.fixture
+def page(browser):
+    context = browser.new_context(viewport={"width": 1280, "height": 800})
+    opened = context.new_page()
+    opened.set_default_timeout(20_000)
+    yield opened
+    context.close()

@@ -1,0 +1,134 @@
+"""The caregivers' app in a real browser: teaching by clicking, facilitating a live game, and
+what a reload, a second tab and the emergency stop do."""
+
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+import time
+
+from playwright.sync_api import expect
+
+TEN_CLICKS = ["Greet players", "Call out a Bingo number", "Call out a Bingo number", "Encourage a player",
+              "Call out a Bingo number", "Tell a joke", "Call out a Bingo number"]
+
+
+def start_teaching(page, app, teacher: str = "Ann") -> None:
+    page.goto(f"{app.url}/teach")
+    page.get_by_label("Your name (saved with every demonstration)").fill(teacher)
+    page.get_by_role("button", name="Start teaching").click()
+    expect(page.get_by_text(f"Teaching Bingo as {teacher}")).to_be_visible()
+
+
+def test_a_teacher_teaches_ten_pairs_undoes_one_relabels_one_and_the_store_has_nine(page, app):
+    start_teaching(page, app)
+    for label in TEN_CLICKS:
+        page.get_by_role("button", name=label, exact=True).click()
+    page.get_by_role("button", name="Press help").click()  # Margaret presses her help button
+    for label in ("Navigate to a player who requires help", "Encourage a player",
+                  "Navigate to the front of the room"):
+        page.get_by_role("button", name=label, exact=True).click()
+    expect(page.get_by_text("#10: Navigate to the front of the room")).to_be_visible()
+    page.get_by_role("button", name="Undo #4").click()
+    expect(page.get_by_role("button", name="Undo #4")).to_have_count(0)
+    page.get_by_label("Relabel #2").click()
+    page.get_by_role("option", name="Encourage a player").click()
+    expect(page.get_by_text("#2: Encourage a player")).to_be_visible()
+    listed = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "demos", "export", "bingo", "--store",
+                             str(app.store), "--out", str(app.store.with_suffix(".jsonl"))],
+                            capture_output=True, text=True, check=True)
+    assert "exported 9 pairs" in listed.stdout
+    pairs = [json.loads(line) for line in app.store.with_suffix(".jsonl").read_text().splitlines()]
+    assert {p["teacher"] for p in pairs} == {"Ann"}
+    assert [p["behavior"] for p in pairs][:3] == ["greet", "encourage", "call_number"]
+
+
+def test_every_control_has_a_name_and_is_big_enough_to_touch(page, app):
+    start_teaching(page, app)
+    buttons = page.get_by_role("button")
+    assert buttons.count() > 20
+    for i in range(buttons.count()):
+        button = buttons.nth(i)
+        if not button.is_visible():
+            continue
+        name = button.get_attribute("aria-label") or button.inner_text()
+        box = button.bounding_box()
+        assert name.strip(), button.evaluate("b => b.outerHTML")
+        assert box["height"] >= 44 and box["width"] >= 44, name
+    expect(page.get_by_role("button", name=re.compile("^Emergency stop"))).to_have_count(1)
+
+
+def start_game(page, app, events) -> None:
+    page.goto(app.url)
+    page.get_by_label("Save events to (JSON Lines file, optional)").fill(str(events))
+    page.get_by_role("button", name="Start game").click()
+    expect(page.get_by_text("Bingo: running")).to_be_visible()
+
+
+def events_of(path) -> list[dict]:
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
+def test_a_game_is_paused_resumed_and_emergency_stopped_from_the_page_and_the_events_say_so(page, app, tmp_path):
+    events = tmp_path / "game.jsonl"
+    start_game(page, app, events)
+    page.get_by_role("button", name="Pause").click()
+    expect(page.get_by_text("Bingo: paused")).to_be_visible()
+    page.get_by_role("button", name="Resume").click()
+    expect(page.get_by_text("Bingo: running")).to_be_visible()
+    time.sleep(1.5)  # the robot calls a number or two
+    page.keyboard.press("Escape")  # the emergency stop's key
+    expect(page.get_by_text("Bingo: EMERGENCY STOP")).to_be_visible()
+    page.get_by_role("button", name="End game").click()
+    expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
+    logged = events_of(events)
+    console = [e["action"] for e in logged if e["type"] == "console"]
+    assert console == ["pause", "resume", "emergency_stop"]
+    stop_at = next(i for i, e in enumerate(logged) if e.get("action") == "emergency_stop")
+    assert not [e for e in logged[stop_at:] if e["type"] == "behavior"], "nothing starts after the stop"
+    assert logged[-1]["type"] == "end" and logged[-1]["outcome"] == "stopped"
+
+
+def test_a_reload_and_a_second_tab_show_the_same_game_still_running(page, app, browser, tmp_path):
+    start_game(page, app, tmp_path / "game.jsonl")
+    first = page.get_by_label("Transcript").inner_text().splitlines()[0]
+    page.reload()
+    expect(page.get_by_text("Bingo: running")).to_be_visible()
+    expect(page.get_by_label("Transcript")).to_contain_text(first)
+    other = browser.new_page()
+    other.goto(app.url)
+    expect(other.get_by_text("Bingo: running")).to_be_visible()
+    expect(other.get_by_label("Transcript")).to_contain_text(first)
+    other.close()
+
+
+def test_a_supervised_game_waits_for_the_caregiver_and_saves_what_she_picks(page, app, tmp_path):
+    events = tmp_path / "game.jsonl"
+    page.goto(app.url)
+    page.get_by_label("Save events to (JSON Lines file, optional)").fill(str(events))
+    page.get_by_role("checkbox", name="Supervise: show each behavior before it starts").click()
+    page.get_by_label("Your name (saved with every behavior you pick)").fill("Bea")
+    page.get_by_role("button", name="Start game").click()
+    expect(page.get_by_text("Tangy is about to: Greet players")).to_be_visible()
+    page.get_by_role("button", name="Let it go").click()
+    expect(page.get_by_text(re.compile("Tangy is about to: (?!Greet)"))).to_be_visible(timeout=30_000)
+    page.get_by_label("Or do this instead").click()
+    page.get_by_role("option", name="Tell a joke").click()
+    page.get_by_role("button", name="Do this instead").click()
+    expect(page.get_by_text("Saved as your demonstration: Tell a joke")).to_be_visible()
+    page.get_by_role("button", name="End game").click()
+    expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
+    logged = events_of(events)
+    behaviors = [e for e in logged if e["type"] == "behavior"]
+    assert behaviors[0]["name"] == "greet" and behaviors[1]["name"] == "tell_joke"
+    assert behaviors[1]["source"] == "caregiver"
+    assert [e["verdict"] for e in logged if e["type"] == "supervision"] == ["pick"]
+    export = app.store.with_suffix(".jsonl")
+    subprocess.run([sys.executable, "-m", "tangy_bt.cli", "demos", "export", "bingo", "--store", str(app.store),
+                    "--out", str(export)], check=True, capture_output=True)
+    saved = [json.loads(line) for line in export.read_text().splitlines()]
+    assert [(p["behavior"], p["teacher"], p["session"]) for p in saved] == \
+        [("tell_joke", "Bea", "supervised-facilitation")]
+    assert saved[0]["robot_behavior"] == "greet"
