@@ -112,22 +112,13 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
                     options={name: _value(field) for name, field in inputs.items()},
                     policy=_path(policy.value), vision=bool(vision.value), events=_path(events.value),
                     supervised_by=_supervisor(bool(supervised.value), caregiver.value))
-                await run.io_bound(_start_game, state, request)
+                await run.io_bound(state.start_game, request)  # trains the forest: not on the event loop
             except TangyError as exc:
                 _notify_error(exc)
                 return
             ui.notify("The game has started", type="positive")
 
         ui.button("Start game", on_click=start).props("color=primary size=lg")
-
-
-def _start_game(state: AppState, request: GameRequest) -> LiveGame:
-    if request.vision:
-        percepts = set(state.registry.activity(request.activity).percepts)
-        vision = {p.slot: "vision" for p in state.registry.of_kind("sensor")
-                  if p.name == "vision" and p.slot in percepts}
-        state.settings.drivers = {**state.settings.drivers, **vision}
-    return state.start_game(request)
 
 
 def _supervisor(supervised: bool, name: str | None) -> str | None:

@@ -3,6 +3,8 @@ assets bundled, so it works offline)."""
 
 from __future__ import annotations
 
+import socket
+
 from nicegui import app, ui
 
 from tangy_bt.app.pages import facilitate_page, teach_page
@@ -19,9 +21,17 @@ def address(settings: AppSettings) -> str:
 
 
 def check(settings: AppSettings) -> None:
+    """Refuse, in one line, what would otherwise fail inside the web server."""
     if settings.host not in LOCAL_HOSTS and not settings.passphrase:
         raise TangyError(f"listening on {settings.host} lets other computers reach Tangy: give --passphrase TEXT, "
                          "or --passphrase generate")
+    try:
+        with socket.socket(socket.AF_INET6 if ":" in settings.host else socket.AF_INET) as probe:
+            probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as the web server will
+            probe.bind((settings.host, settings.port))
+    except OSError as exc:
+        raise TangyError(f"cannot listen on {settings.host}:{settings.port} ({exc.strerror}); is the app already "
+                         f"running there? Choose another with --port") from None
 
 
 def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> None:

@@ -48,11 +48,20 @@ class AppState:
                 raise TangyError("a teaching session is open: end it on the Teach page first")
             if self.game is not None and self.game.running:
                 raise TangyError("a game is already running")
-            game = LiveGame(self.registry, request, self.settings.facility, self.settings.drivers,
+            game = LiveGame(self.registry, request, self.settings.facility, self._drivers(request),
                             save_pick=self.save_pick)
             game.start()
             self.game = game
             return game
+
+    def _drivers(self, request: GameRequest) -> dict[str, str]:
+        """The app's drivers, and for a game with cameras every percept's ``vision`` driver."""
+        if not request.vision:
+            return dict(self.settings.drivers)
+        percepts = set(self.registry.activity(request.activity).percepts)
+        vision = {p.slot: "vision" for p in self.registry.of_kind("sensor")
+                  if p.name == "vision" and p.slot in percepts}
+        return {**self.settings.drivers, **vision}
 
     def save_pick(self, activity: Any, state: dict[str, str], behavior: str, caregiver: str) -> None:
         """A supervised game's override: a demonstration of that caregiver, its session marked."""

@@ -78,8 +78,9 @@ def app(app_factory) -> App:
 def browser():
     if not CHROMIUM.exists():
         pytest.fail("the browser tests need Debian's Chromium: apt-get install -y chromium (.ci/run does)")
-    from playwright.sync_api import sync_playwright
+    from playwright.sync_api import expect, sync_playwright
 
+    expect.set_options(timeout=20_000)  # a busy CI machine: the default 5 s is a race, not a check
     with sync_playwright() as playwright:
         launched = playwright.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_FLAGS)
         yield launched

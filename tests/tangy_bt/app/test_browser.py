@@ -30,12 +30,12 @@ def test_a_teacher_teaches_ten_pairs_undoes_one_relabels_one_and_the_store_has_n
     for label in ("Navigate to a player who requires help", "Encourage a player",
                   "Navigate to the front of the room"):
         page.get_by_role("button", name=label, exact=True).click()
-    expect(page.get_by_text("#10: Navigate to the front of the room")).to_be_visible()
+    expect(page.get_by_text("#10: Navigate to the front of the room", exact=True)).to_be_visible()
     page.get_by_role("button", name="Undo #4").click()
     expect(page.get_by_role("button", name="Undo #4")).to_have_count(0)
     page.get_by_label("Relabel #2").click()
     page.get_by_role("option", name="Encourage a player").click()
-    expect(page.get_by_text("#2: Encourage a player")).to_be_visible()
+    expect(page.get_by_text("#2: Encourage a player", exact=True)).to_be_visible()
     listed = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "demos", "export", "bingo", "--store",
                              str(app.store), "--out", str(app.store.with_suffix(".jsonl"))],
                             capture_output=True, text=True, check=True)

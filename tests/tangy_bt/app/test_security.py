@@ -49,3 +49,9 @@ def test_with_a_passphrase_nothing_is_served_without_it(guarded):
     assert status(f"{guarded.url}/?key=blue-teapot-42") == 200
     assert status(f"{guarded.url}/teach", {"Cookie": "tangy_key=blue-teapot-42"}) == 200
     assert websocket_handshake(guarded.port, "Cookie: tangy_key=blue-teapot-42\r\n").startswith(b"HTTP/1.1 101")
+
+
+def test_a_port_already_in_use_is_one_line_not_a_server_traceback(app, tmp_path):
+    done = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "app", "--no-browser", "--port", str(app.port),
+                           "--store", str(tmp_path / "other.db")], capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and "cannot listen on 127.0.0.1" in done.stderr and done.stderr.count("\n") == 1
