@@ -65,7 +65,7 @@ def _driver(text: str) -> tuple[str, str]:
 def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentParser:
     parser = OneLineParser(prog="tangy", description=(
         "Teach Tangy a group activity by demonstration and let it facilitate the activity. "
-        "Start with: tangy run bingo"))
+        "Start with: tangy app (in a browser), or tangy run ACTIVITY (tangy plugins lists the activities)"))
     parser.add_argument("--version", action="version", version=f"tangy_bt {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser, metavar="COMMAND")
 
