@@ -27,6 +27,7 @@ import cv2
 import numpy as np
 from tangy_plugins.activities.trivia.paddle_reader import PaddleReader
 from tangy_plugins.activities.trivia.paddle_scenes import OUT_H, OUT_W, RoomCamera
+from tangy_plugins.activities.trivia.paddles import markers_for
 
 from tangy_bt.registry import load_plugins
 from tangy_bt.runtime.session import Session, SessionSettings, default_policy
@@ -39,7 +40,7 @@ def frames(count: int) -> dict[str, float]:
     cv2.setNumThreads(1)
     rng = np.random.default_rng(2026)
     cameras = {n: RoomCamera(seat_positions(n)) for n in (6, 12)}
-    readers = {n: PaddleReader({4 * i + k: (i, letter) for i in range(n) for k, letter in enumerate("ABCD")},
+    readers = {n: PaddleReader(markers_for(range(n)),
                                zones={i: cameras[n].seat_zone(i) for i in range(n)}) for n in (6, 12)}
     readable = read_readable = raised_total = read_all = wrong = 0
     seconds = []

@@ -13,12 +13,12 @@ import io
 import threading
 import time
 from collections import deque
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from tangy_bt.activity import Activity
+from tangy_bt.activity import Activity, Player
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, JsonLinesSink, TranscriptSink
 from tangy_bt.registry import PluginRegistry
@@ -48,6 +48,15 @@ class RoomView:
     robot: tuple[float, float]
     asking: list[str]
     tablet: str
+
+
+def room_view(env: Any, players: Sequence[Player]) -> RoomView | None:
+    """The room plan's data, from any environment that says where the robot is (the simulated
+    room does; a hardware room without a position gives no plan)."""
+    if not hasattr(env, "robot_position"):
+        return None
+    return RoomView([(p.id, p.name, p.position) for p in players], tuple(env.robot_position),
+                    sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""))
 
 
 @dataclass
@@ -171,12 +180,7 @@ class LiveGame:
 
     def room(self) -> RoomView | None:
         session = self.session
-        if session is None:
-            return None
-        env = session.env
-        players = [(p.id, p.name, p.position) for p in session.game.players]
-        return RoomView(players, tuple(getattr(env, "robot_position", (0.0, 0.0))),
-                        sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""))
+        return room_view(session.env, session.game.players) if session is not None else None
 
     # what the facilitator does -----------------------------------------------------------
     def _console(self, action: str, **switches: bool) -> None:

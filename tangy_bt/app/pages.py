@@ -14,7 +14,7 @@ from typing import Any
 
 from nicegui import run, ui
 
-from tangy_bt.app.live import GameRequest, LiveGame, RoomView
+from tangy_bt.app.live import GameRequest, LiveGame, RoomView, room_view
 from tangy_bt.app.state import AppState
 from tangy_bt.errors import TangyError
 
@@ -381,7 +381,7 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
         with perceived:
             for feature, value in session.state().items():
                 ui.label(f"{feature.replace('_', ' ')}: {value.replace('_', ' ')}").classes("text-lg")
-        room = _teaching_room(session)
+        room = room_view(session.parts.env, session.parts.game.players)
         if room is not None:
             plan.content = room_svg(room)
         taught.clear()
@@ -458,11 +458,3 @@ def coverage_gaps(activity_name: str, demos: Any, games: int = 10) -> list[Any]:
     registry = load_plugins()
     activity = registry.activity(activity_name)
     return gaps(demos, reachable_states(activity, registry, demos, games=games))
-
-
-def _teaching_room(session: Any) -> RoomView | None:
-    env = session.parts.env
-    if not hasattr(env, "robot_position"):
-        return None
-    return RoomView([(p.id, p.name, p.position) for p in session.parts.game.players], env.robot_position,
-                    sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""))

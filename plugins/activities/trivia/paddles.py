@@ -15,6 +15,7 @@ player's answer. The registry (JSON) lists every paddle.
 from __future__ import annotations
 
 import json
+from collections.abc import Hashable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -37,6 +38,11 @@ COLOURS = {"A": (40, 40, 200), "B": (170, 90, 20), "C": (20, 140, 235), "D": (60
 
 def marker_id(player_index: int, letter: str) -> int:
     return 4 * player_index + LETTERS.index(letter)
+
+
+def markers_for(players: Sequence[Hashable]) -> dict[int, tuple[Hashable, str]]:
+    """marker id → (player, letter) for players in paddle order: what ``make_paddles`` prints."""
+    return {marker_id(i, letter): (player, letter) for i, player in enumerate(players) for letter in LETTERS}
 
 
 def marker_corners_m(*, with_margin: bool = False) -> np.ndarray:

@@ -10,6 +10,7 @@ live in ``<facility>/trivia/questions.csv``, beside the facility's other files.
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import os
 import re
@@ -159,10 +160,11 @@ def _read(path: Path, *, source: str, taken: Iterable[str] = ()) -> list[Questio
     return parse(data, str(path), source=source, taken=taken)
 
 
-def built_in() -> list[Question]:
-    """The project's own questions (``data/questions.csv``; see ``data/README.md``)."""
+@functools.cache
+def built_in() -> tuple[Question, ...]:
+    """The project's own questions (``data/questions.csv``; see ``data/README.md``), read once."""
     data = (resources.files("tangy_plugins.activities.trivia") / "data" / "questions.csv").read_bytes()
-    return parse(data, "built-in questions", source="built-in")
+    return tuple(parse(data, "built-in questions", source="built-in"))
 
 
 def facility_file(facility: Path) -> Path:
@@ -171,7 +173,7 @@ def facility_file(facility: Path) -> Path:
 
 def bank(facility: Path | None) -> list[Question]:
     """The built-in questions and, with a facility, the ones it imported."""
-    questions = built_in()
+    questions = list(built_in())
     path = facility_file(facility) if facility is not None else None
     if path is not None and path.exists():
         questions += _read(path, source="facility", taken=[q.id for q in questions])

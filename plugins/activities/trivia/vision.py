@@ -25,6 +25,7 @@ class SimPaddles:
 class PaddleCamera:
     def __init__(self, robot: Any) -> None:
         from tangy_plugins.activities.trivia.paddle_reader import PaddleReader
+        from tangy_plugins.activities.trivia.paddles import markers_for
         from tangy_plugins.activities.trivia.paddle_scenes import RoomCamera
 
         self.robot = robot
@@ -32,8 +33,7 @@ class PaddleCamera:
         self.rng = np.random.default_rng(20261)
         residents = self.room.group.residents
         self.camera = RoomCamera([r.player.position for r in residents])
-        self.reader = PaddleReader({4 * i + k: (r.id, letter) for i, r in enumerate(residents)
-                                    for k, letter in enumerate("ABCD")},
+        self.reader = PaddleReader(markers_for([r.id for r in residents]),
                                    zones={r.id: self.camera.seat_zone(i) for i, r in enumerate(residents)})
         self._last: tuple[Any, ...] | None = None
         self._view: dict[str, str] = {}

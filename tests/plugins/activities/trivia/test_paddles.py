@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from tangy_plugins.activities.trivia.paddle_reader import PaddleReader
 from tangy_plugins.activities.trivia.paddle_scenes import OUT_H, OUT_W, RoomCamera
-from tangy_plugins.activities.trivia.paddles import MAX_PLAYERS, load_registry, make_paddles
+from tangy_plugins.activities.trivia.paddles import MAX_PLAYERS, load_registry, make_paddles, markers_for
 
 from tangy_bt.errors import TangyError
 from tangy_bt.roster import RosterEntry
@@ -70,7 +70,7 @@ def rendered():
     """200 seeded frames of a full room (12 players, both table rows), about 70 % holding up."""
     camera = RoomCamera(seat_positions(12))
     rng = np.random.default_rng(11)
-    reader = PaddleReader({4 * i + k: (f"p{i + 1}", letter) for i in range(12) for k, letter in enumerate("ABCD")},
+    reader = PaddleReader(markers_for([f"p{i + 1}" for i in range(12)]),
                           zones={f"p{i + 1}": camera.seat_zone(i) for i in range(12)})
     frames = []
     for _ in range(200):
