@@ -1,17 +1,23 @@
 """Who takes part, as a facility writes it down: one ``name,seat`` per line.
 
-Every printed thing (Bingo cards, Trivia paddles) and every roster the app keeps starts from
-this file, so its rules and errors live in one place.
+Every printed thing (Bingo cards, Trivia paddles), the residents the app keeps for a facility
+(``FACILITY/residents.csv``) and the people of a simulated room start from this format, so its
+rules and errors live in one place.
 """
 
 from __future__ import annotations
 
+import os
+import tempfile
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from tangy_bt.errors import TangyError
 
 MAX_PLAYERS = 250
+MAX_NAME = 40
+RESIDENTS_FILE = "residents.csv"
 
 
 @dataclass(frozen=True)
@@ -36,6 +42,55 @@ def read_roster(path: Path, *, limit: int = MAX_PLAYERS) -> list[RosterEntry]:
         if not name.strip() or not seat.strip().isdigit():
             raise TangyError(f"{path}, line {number}: expected 'name,seat', got {line[:60]!r}")
         players.append(RosterEntry(name.strip(), int(seat)))
-    if not players or len(players) > limit:
-        raise TangyError(f"{path}: list 1 to {limit} players")
-    return players
+    try:
+        return check_roster(players, limit=limit)
+    except TangyError as exc:
+        raise TangyError(f"{path}: {exc}") from None
+
+
+def check_roster(entries: Sequence[RosterEntry], *, limit: int = MAX_PLAYERS) -> list[RosterEntry]:
+    """The same rules for a file and for what a caregiver typed: a name, a seat from 1, one
+    resident per seat."""
+    if not entries or len(entries) > limit:
+        raise TangyError(f"list 1 to {limit} players")
+    seen: dict[int, str] = {}
+    for entry in entries:
+        name = entry.name.strip()
+        if not name or "," in name or "\n" in name or len(name) > MAX_NAME:
+            raise TangyError(f"a resident's name must be 1 to {MAX_NAME} characters without commas, "
+                             f"not {entry.name[:60]!r}")
+        if entry.seat < 1:
+            raise TangyError(f"{name}: seats are numbered from 1, not {entry.seat}")
+        if entry.seat in seen:
+            raise TangyError(f"seat {entry.seat} is given to both {seen[entry.seat]} and {name}")
+        seen[entry.seat] = name
+    return [RosterEntry(e.name.strip(), e.seat) for e in entries]
+
+
+def residents_file(facility: Path) -> Path:
+    return Path(facility) / RESIDENTS_FILE
+
+
+def facility_residents(facility: Path) -> list[RosterEntry] | None:
+    """The facility's residents as the app keeps them; None when none were saved yet."""
+    path = residents_file(facility)
+    return read_roster(path) if path.exists() else None
+
+
+def write_roster(path: Path, entries: Sequence[RosterEntry]) -> list[RosterEntry]:
+    """Check, then replace the file in one step (a temporary file and a rename): a crash
+    halfway leaves the old list, never half a list."""
+    checked = check_roster(entries)
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=".residents-", suffix=".csv")
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:
+            out.write("name,seat\n" + "".join(f"{e.name},{e.seat}\n" for e in checked))
+            out.flush()
+            os.fsync(out.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        Path(temporary).unlink(missing_ok=True)
+        raise
+    return checked

@@ -14,7 +14,7 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 from tangy_bt import __version__
 from tangy_bt.cli import app as cli_app
@@ -25,6 +25,9 @@ from tangy_bt.cli import teaching as cli_teaching
 from tangy_bt.cli.arguments import seed
 from tangy_bt.errors import PluginFault, TangyError
 from tangy_bt.registry import PluginRegistry, load_plugins
+
+if TYPE_CHECKING:
+    from tangy_bt.roster import RosterEntry
 
 EXIT_USAGE = 2
 EXIT_GAME_FAILED = 1
@@ -74,6 +77,9 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
                                 "bingo; 'tangy schema ACTIVITY' lists them.")
     run.add_argument("activity", help="the activity to play, e.g. bingo")
     run.add_argument("--players", type=_players, default=6, help="residents at the tables (1-12, default 6)")
+    run.add_argument("--residents", metavar="FILE",
+                     help="who takes part: a 'name,seat' file, or 'facility' for the residents saved in the app "
+                          "(default: --players residents with default names)")
     run.add_argument("--seed", type=seed, default=0, help="seed for residents, cards and the robot's draws")
     game_options.add_option_argument(run)
     run.add_argument("--policy", type=Path,
@@ -162,9 +168,11 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
             raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
         sinks.append(jsonl)
     drivers = {**(_vision_drivers(activity, registry) if args.vision else {}), **dict(args.driver)}
+    facility = args.facility or default_facility()
     settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
                                max_minutes=args.max_minutes, drivers=drivers, environment=args.environment,
-                               min_support=max(0, args.min_support), facility=args.facility or default_facility())
+                               min_support=max(0, args.min_support), facility=facility,
+                               residents=_residents(args.residents, facility))
     try:
         with Session(activity, policy, registry, settings, sinks) as session:
             succeeded = session.run()
@@ -178,6 +186,20 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
         return 0
     print(f"tangy: the game did not reach its goal: {message}", file=sys.stderr)
     return EXIT_GAME_FAILED
+
+
+def _residents(given: str | None, facility: Path) -> list[RosterEntry] | None:
+    from tangy_bt.roster import facility_residents, read_roster, residents_file
+
+    if given is None:
+        return None
+    if given == "facility":
+        found = facility_residents(facility)
+        if found is None:
+            raise TangyError(f"no residents saved for this facility yet ({residents_file(facility)}): "
+                             "list them in the app (tangy app) or give a 'name,seat' file")
+        return found
+    return read_roster(Path(given))
 
 
 def cmd_plugins(registry: PluginRegistry) -> int:

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Protocol
 
 from tangy_bt.activity import Activity, Game, Player
 from tangy_bt.behavior import Command
+from tangy_bt.roster import RosterEntry
 from tangy_bt.world import Position
 
 if TYPE_CHECKING:
@@ -33,6 +34,8 @@ class EnvironmentRequest:
     clock: Clock
     #: Participants act only when a teacher stages something (teaching in simulation).
     staged: bool = False
+    #: Who takes part, by name and seat (the facility's residents); None: ``players`` unnamed ones.
+    residents: Sequence[RosterEntry] | None = None
 
 
 class Environment(Protocol):

@@ -7,7 +7,7 @@ tree's draws from another, so a seed reproduces a game exactly.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -20,6 +20,7 @@ from tangy_bt.behaviors.library import BehaviorLibrary
 from tangy_bt.events import EventLog, Sink
 from tangy_bt.nodes.sensing import all_percepts
 from tangy_bt.registry import PluginRegistry
+from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.clock import Clock, SimClock, WallClock
 from tangy_bt.runtime.environment import Environment, EnvironmentRequest
 from tangy_bt.runtime.robot import Robot
@@ -40,6 +41,12 @@ class GameSettings:
     facility: Path | None = None
     #: Where the game runs: ``sim`` (the simulated room) or an installed hardware environment.
     environment: str = "sim"
+    #: Who takes part by name and seat (the facility's residents); None: ``players`` default ones.
+    residents: Sequence[RosterEntry] | None = None
+
+    @property
+    def player_count(self) -> int:
+        return len(self.residents) if self.residents else self.players
 
 
 class GameParts:
@@ -51,7 +58,7 @@ class GameParts:
 
     def __init__(self, activity: Activity, registry: PluginRegistry, settings: GameSettings,
                  sinks: list[Sink] | None = None) -> None:
-        activity.check_players(settings.players)
+        activity.check_players(settings.player_count)
         options = activity.resolve_options(settings.options)
         game_seed, decider_seed = np.random.SeedSequence(settings.seed).spawn(2)
         rng = np.random.default_rng(game_seed)
@@ -60,8 +67,8 @@ class GameParts:
         self.options = options
         self.clock: Clock = WallClock() if settings.realtime else SimClock()
         self.events = EventLog(sinks)
-        request = EnvironmentRequest(activity=activity, players=settings.players, rng=rng, clock=self.clock,
-                                     staged=settings.staged)
+        request = EnvironmentRequest(activity=activity, players=settings.player_count, rng=rng, clock=self.clock,
+                                     staged=settings.staged, residents=settings.residents)
         self.env: Environment = registry.environment(settings.environment)(request)
         library = BehaviorLibrary(activity, settings.facility) if settings.facility is not None else None
         behaviors = library.behaviors() if library else {b.name: b for b in activity.behaviors()}

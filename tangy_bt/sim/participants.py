@@ -28,7 +28,8 @@ class SimulatedGroup(abc.ABC):
 
     @abc.abstractmethod
     def take_seats(self, room: SimRoom) -> Sequence[Player]:
-        """Sit down in ``room`` (its ``seats`` are the positions); returns who sat where."""
+        """Make the simulated person for each of ``room.people`` (the facility's residents, or
+        default names; ids, names, seats and positions); returns them as seated."""
 
     def join(self, game: Game) -> None:
         """The game has been set up (cards dealt, questions chosen)."""

@@ -16,6 +16,7 @@ from tangy_bt.activity import Game, Player
 from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
 from tangy_bt.hookspecs import hookimpl
+from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.clock import Clock
 from tangy_bt.runtime.environment import EnvironmentRequest
 from tangy_bt.sim.participants import SimulatedGroup
@@ -28,6 +29,11 @@ FIRST_ROW = 2.5  # m from the front
 ROW_SPACING = 1.6
 APPROACH = 0.7  # the robot stops this far in front of a seat
 AT_TOLERANCE = 0.05
+
+MAX_SEATS = 24  # four tables of six
+#: Who sits in a simulated room when the facility has not listed its residents.
+DEFAULT_NAMES = ("Margaret", "Harold", "Dorothy", "Walter", "Betty", "Frank",
+                 "Joan", "Albert", "Irene", "George", "Edith", "Stanley")
 
 MotionObserver = Callable[[float, Position, Position], None]
 
@@ -43,10 +49,30 @@ def seat_positions(count: int) -> list[Position]:
     return seats
 
 
+def default_residents(count: int) -> list[RosterEntry]:
+    return [RosterEntry(DEFAULT_NAMES[i] if i < len(DEFAULT_NAMES) else f"Player {i + 1}", i + 1)
+            for i in range(count)]
+
+
+def seat_people(residents: Sequence[RosterEntry]) -> list[Player]:
+    """The people of the room in the roster's order (ids ``p1``, ``p2`` ...), each at the
+    position of their seat number: seats fill rows of six from the front."""
+    highest = max(r.seat for r in residents)
+    if highest > MAX_SEATS:
+        raise TangyError(f"seat {highest}: the simulated room has seats 1 to {MAX_SEATS}")
+    positions = seat_positions(highest)  # seats are unique, so there are at least as many as people
+    return [Player(id=f"p{i + 1}", name=r.name, seat=r.seat, position=positions[r.seat - 1])
+            for i, r in enumerate(residents)]
+
+
 class SimRoom:
-    def __init__(self, clock: Clock, seats: int, group: SimulatedGroup) -> None:
+    """``people`` are who the simulated group seats (``seats[i]`` is where ``people[i]`` sits):
+    the facility's residents by name and seat, or default names in seats 1, 2, 3 ..."""
+
+    def __init__(self, clock: Clock, people: Sequence[Player], group: SimulatedGroup) -> None:
         self.clock = clock
-        self.seats = seat_positions(seats)
+        self.people = list(people)
+        self.seats = [p.position for p in self.people]
         self.group = group
         self.robot_position: Position = FRONT
         self.help_since: dict[str, float] = {}
@@ -111,10 +137,12 @@ class SimRoom:
 
 def simulated_room(request: EnvironmentRequest) -> SimRoom:
     """The simulated environment: the activity's simulated participants, seated."""
-    group = request.activity.simulated_group(players=request.players, rng=request.rng, staged=request.staged)
+    residents = request.residents or default_residents(request.players)
+    people = seat_people(residents)
+    group = request.activity.simulated_group(players=len(people), rng=request.rng, staged=request.staged)
     if group is None:
         raise TangyError(f"{request.activity.title} cannot be simulated: it provides no simulated participants")
-    return SimRoom(request.clock, request.players, group)
+    return SimRoom(request.clock, people, group)
 
 
 @hookimpl

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import uuid
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -27,6 +27,7 @@ from tangy_bt.nodes import WORLD
 from tangy_bt.nodes.execute_behavior import ExecuteBehavior
 from tangy_bt.nodes.teleoperated_selector import TeleoperatedSelector
 from tangy_bt.registry import PluginRegistry
+from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.parts import GameParts, GameSettings
 from tangy_bt.safety import SafetyLimits
 from tangy_bt.sim.participants import SimulatedGroup
@@ -58,6 +59,8 @@ class TeachingSettings:
     speed_factor: float = 1.0
     #: Do not play arm gestures during demonstrations (speech, tablet and travel still happen).
     skip_motion: bool = False
+    #: The facility's residents by name and seat (None: ``players`` with default names).
+    residents: Sequence[RosterEntry] | None = None
 
 
 class TeachingSession:
@@ -75,7 +78,7 @@ class TeachingSession:
         drivers = {"gesture": "none"} if settings.skip_motion else {}
         self.parts = GameParts(activity, registry, GameSettings(
             players=settings.players, seed=settings.seed, options=settings.options, drivers=drivers,
-            limits=SafetyLimits(speed_factor=settings.speed_factor), staged=True,
+            limits=SafetyLimits(speed_factor=settings.speed_factor), staged=True, residents=settings.residents,
         ), sinks=[self.recorder, *(sinks or [])])
         self.selector: TeleoperatedSelector | None = None
         self.root = registry.trees().create_root(activity, self._selector)

@@ -26,13 +26,7 @@ if TYPE_CHECKING:
 
     from tangy_bt.sim.room import SimRoom
 
-NAMES = ("Margaret", "Harold", "Dorothy", "Walter", "Betty", "Frank",
-         "Joan", "Albert", "Irene", "George", "Edith", "Stanley")
 REACTION_SECONDS = (2.0, 8.0)
-
-
-def resident_name(index: int) -> str:
-    return NAMES[index] if index < len(NAMES) else f"Player {index + 1}"
 
 
 @dataclass(frozen=True)
@@ -188,8 +182,7 @@ class BingoResidents(SimulatedGroup):
         self.game: BingoGame | None = None
 
     def take_seats(self, room: SimRoom) -> Sequence[Player]:
-        for i in range(self.count):
-            player = Player(id=f"p{i + 1}", name=resident_name(i), seat=i + 1, position=room.seats[i])
+        for player in room.people:
             self.residents.append(BingoResident(player=player, profile=ResidentProfile.draw(self.rng), rng=self.rng,
                                                 room=room, autonomous=not self.staged))
         return [r.player for r in self.residents]

@@ -26,8 +26,6 @@ if TYPE_CHECKING:
 
     from tangy_bt.sim.room import SimRoom
 
-NAMES = ("Margaret", "Harold", "Dorothy", "Walter", "Betty", "Frank",
-         "Joan", "Albert", "Irene", "George", "Edith", "Stanley")
 HINT_BOOST = 0.3  # how much likelier a resident knows the answer once the hint is given
 MIN_DELAY, MAX_DELAY = 3.0, 40.0
 
@@ -129,8 +127,7 @@ class TriviaResidents(SimulatedGroup):
 
     def take_seats(self, room: SimRoom) -> Sequence[Player]:
         self.room = room
-        for i in range(self.count):
-            player = Player(id=f"p{i + 1}", name=NAMES[i % len(NAMES)], seat=i + 1, position=room.seats[i])
+        for player in room.people:
             self.residents.append(TriviaResident(player, TriviaProfile.draw(self.rng, self.categories), self.rng,
                                                  room, autonomous=not self.staged))
         return [r.player for r in self.residents]

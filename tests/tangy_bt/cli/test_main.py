@@ -184,3 +184,13 @@ def test_run_with_vision_plays_a_whole_game():
     result = tangy("run", "bingo", "--vision", "--seed", "3", "--quiet")
     assert result.returncode == 0, result.stderr
     assert "the win was celebrated and goodbye said" in result.stdout
+
+
+def test_a_game_plays_with_the_facility_residents(tmp_path):
+    (tmp_path / "residents.csv").write_text("name,seat\nAda,3\nBert,8\nCleo,1\n")
+    result = tangy("run", "trivia", "--questions", "2", "--residents", "facility", "--facility", str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    said = result.stdout
+    assert all(name in said for name in ("Ada", "Bert", "Cleo")) and "Margaret" not in said
+    missing = tangy("run", "bingo", "--residents", "facility", "--facility", str(tmp_path / "new"))
+    assert missing.returncode == 2 and "no residents saved for this facility yet" in missing.stderr

@@ -1,0 +1,45 @@
+"""The residents file: one set of rules for a file, for the app's editor, and for a room."""
+
+from __future__ import annotations
+
+import pytest
+
+from tangy_bt.errors import TangyError
+from tangy_bt.roster import RosterEntry, facility_residents, read_roster, residents_file, write_roster
+
+
+def test_a_saved_list_reads_back_the_same(tmp_path):
+    entries = [RosterEntry("Ada Lovelace", 3), RosterEntry("Bert", 8)]
+    write_roster(residents_file(tmp_path), entries)
+    assert facility_residents(tmp_path) == entries
+    assert residents_file(tmp_path).read_text().splitlines()[0] == "name,seat"
+
+
+def test_no_list_saved_is_none_not_an_empty_room(tmp_path):
+    assert facility_residents(tmp_path) is None
+
+
+@pytest.mark.parametrize("entries, says", [
+    ([RosterEntry("Ada", 3), RosterEntry("Bo", 3)], "seat 3 is given to both Ada and Bo"),
+    ([RosterEntry("Ada", 0)], "Ada: seats are numbered from 1, not 0"),
+    ([RosterEntry("  ", 1)], "a resident's name must be 1 to 40 characters"),
+    ([RosterEntry("Smith, Ada", 1)], "without commas"),
+    ([], "list 1 to 250 players"),
+])
+def test_a_bad_list_is_refused_and_the_saved_one_kept(tmp_path, entries, says):
+    saved = [RosterEntry("Clara", 1)]
+    write_roster(residents_file(tmp_path), saved)
+    with pytest.raises(TangyError, match=says):
+        write_roster(residents_file(tmp_path), entries)
+    assert facility_residents(tmp_path) == saved
+    assert [p.name for p in tmp_path.iterdir()] == ["residents.csv"]  # no temporary file left behind
+
+
+def test_a_file_error_names_the_file_and_line(tmp_path):
+    path = tmp_path / "players.csv"
+    path.write_text("name,seat\nAda,3\nBert,x\n")
+    with pytest.raises(TangyError, match=r"players.csv, line 2: expected 'name,seat', got 'Bert,x'"):
+        read_roster(path)
+    path.write_text("Ada,3\nBo,3\n")
+    with pytest.raises(TangyError, match="players.csv: seat 3 is given to both Ada and Bo"):
+        read_roster(path)
