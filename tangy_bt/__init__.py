@@ -16,6 +16,7 @@ PLUGIN_API = (
     "tangy_bt.world",  # Schema, Feature, WorldState, RobotState, UserState
     "tangy_bt.events",  # EventLog, Event
     "tangy_bt.errors",  # TangyError: a one-line message for the user
+    "tangy_bt.camera",  # CameraView: what a camera driver shows the caregivers
     "tangy_bt.hookspecs",  # hookimpl
     "tangy_bt.registry",  # PluginRegistry, for commands a plugin adds
     "tangy_bt.roster",  # read_roster: the players file

@@ -98,6 +98,14 @@ class PluginRegistry:
         known = ", ".join(self.activity_names) or "none"
         raise PluginError(f"no activity named {name!r}; installed activities: {known}")
 
+    def vision_drivers(self, activity: Any) -> dict[str, str]:
+        """``--vision``: every percept of the activity that has a driver named 'vision' uses it."""
+        percepts = getattr(activity, "percepts", ())
+        found = {p.slot for p in self.of_kind("sensor") if p.name == "vision" and p.slot in percepts}
+        if not found:
+            raise PluginError(f"no vision drivers are installed for {getattr(activity, 'title', activity)}")
+        return {percept: "vision" for percept in sorted(found)}
+
     def origin_of(self, value: Any) -> Origin | None:
         """Which plugin provided ``value`` (an activity, a factory), to name it in errors."""
         for p in self.provided:

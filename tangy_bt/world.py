@@ -188,6 +188,8 @@ class WorldState:
     robot: RobotState
     users: tuple[UserState, ...]
     activity: Mapping[str, Any] = field(default_factory=dict)
+    #: Whom a teacher chose to go to: first in the help queue while they wait (teaching only).
+    chosen: str | None = None
 
     def user(self, user_id: str) -> UserState:
         for user in self.users:
@@ -202,6 +204,6 @@ class WorldState:
 
     @property
     def help_queue(self) -> tuple[str, ...]:
-        """Users requesting help, the longest-waiting first."""
+        """Users requesting help, the longest-waiting first (the teacher's choice before them)."""
         waiting = [u for u in self.users if u.help_since is not None]
-        return tuple(u.id for u in sorted(waiting, key=lambda u: (u.help_since, u.id)))
+        return tuple(u.id for u in sorted(waiting, key=lambda u: (u.id != self.chosen, u.help_since, u.id)))

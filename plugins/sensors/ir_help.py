@@ -8,6 +8,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
+from tangy_bt.camera import CameraView
 from tangy_bt.hookspecs import hookimpl
 
 if TYPE_CHECKING:
@@ -85,6 +86,7 @@ class InfraredHelp:
         self.rng = np.random.default_rng(20261)
         self.since: dict[str, float] = {}
         self._last: frozenset[str] | None = None
+        self.camera_view: CameraView | None = None
 
     def devices(self) -> dict[str, tuple[float, float]]:
         """Where each seat's device appears in the rear IR camera's image (fixed mounting)."""
@@ -98,7 +100,11 @@ class InfraredHelp:
         lit = frozenset(self.room.help_since)
         if lit != self._last:
             self._last = lit
-            seen = seats_requesting(render_ir(self.devices(), set(lit), self.rng, IR_SIZE), self.devices())
+            frame = render_ir(self.devices(), set(lit), self.rng, IR_SIZE)
+            seen = seats_requesting(frame, self.devices())
+            names = {p.id: p.name for p in self.room.players()}
+            asking = ", ".join(names.get(u, u) for u in sorted(seen))
+            self.camera_view = CameraView("Help camera (infrared)", frame, f"Asking for help: {asking or 'nobody'}")
             now = self.room.clock.now()
             self.since = {u: self.since.get(u, now) for u in seen}
         return dict(self.since)

@@ -19,9 +19,11 @@ from pathlib import Path
 from typing import Any
 
 from tangy_bt.activity import Activity, Player
+from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, JsonLinesSink, TranscriptSink
 from tangy_bt.registry import PluginRegistry
+from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.session import Session, SessionSettings, load_policy
 from tangy_bt.nodes.stochastic_selector import GO, SKIP
 from tangy_bt.runtime.supervision import Supervisor
@@ -40,6 +42,8 @@ class Decision:
     source: str
     support: int
     speech: str = ""
+    #: Who taught this situation, from the facility's store (empty for the built-in policy).
+    teachers: Mapping[str, int] = field(default_factory=dict)
 
 
 @dataclass
@@ -48,6 +52,8 @@ class RoomView:
     robot: tuple[float, float]
     asking: list[str]
     tablet: str
+    #: Where the robot is, in words: "at the front", "at Dorothy's seat", "on its way".
+    robot_at: str = "on its way"
 
 
 def room_view(env: Any, players: Sequence[Player]) -> RoomView | None:
@@ -55,14 +61,18 @@ def room_view(env: Any, players: Sequence[Player]) -> RoomView | None:
     room does; a hardware room without a position gives no plan)."""
     if not hasattr(env, "robot_position"):
         return None
+    beside = env.user_at_robot() if hasattr(env, "user_at_robot") else None
+    front = hasattr(env, "place_at_robot") and env.place_at_robot() == "front"
+    at = f"at {beside.name}'s seat" if beside else "at the front" if front else "on its way"
     return RoomView([(p.id, p.name, p.position) for p in players], tuple(env.robot_position),
-                    sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""))
+                    sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""), at)
 
 
 @dataclass
 class GameRequest:
     activity: str
-    players: int = 6
+    #: Who takes part, by name and seat (the facility's list); empty: six with default names.
+    residents: Sequence[RosterEntry] = ()
     seed: int = 0
     options: Mapping[str, Any] = field(default_factory=dict)
     policy: Path | None = None
@@ -88,14 +98,15 @@ class LiveGame:
 
     def __init__(self, registry: PluginRegistry, request: GameRequest, facility: Path | None,
                  drivers: Mapping[str, str], save_pick: Callable[[Activity, dict[str, str], str, str], None]
-                 | None = None) -> None:
+                 | None = None, teachers: Mapping[tuple[str, ...], Mapping[str, int]] | None = None) -> None:
         self.registry = registry
         self.request = request
         self.activity: Activity = registry.activity(request.activity)
         options = self.activity.resolve_options(request.options)  # a bad option: refused before starting
+        self.activity.check_players(len(request.residents) or 6)
         self.policy = load_policy(self.activity, request.policy)
-        self.settings = SessionSettings(players=request.players, seed=request.seed, options=options, realtime=True,
-                                        drivers=dict(drivers), facility=facility)
+        self.settings = SessionSettings(seed=request.seed, options=options, realtime=True, drivers=dict(drivers),
+                                        facility=facility, residents=list(request.residents) or None)
         self.labels = {b.name: b.label for b in self.activity.behaviors()}
         self._lines = _Lines()
         self._transcript = TranscriptSink(self._lines, formatter=self.activity.format_event)
@@ -106,6 +117,7 @@ class LiveGame:
         self.session: Session | None = None
         self.supervisor: Supervisor | None = None
         self._save_pick = save_pick
+        self._teachers = teachers if request.policy is not None else None  # the built-in policy has none
         self._ready = threading.Event()
         self._sink_lock = threading.Lock()
         self._thread = threading.Thread(target=self._run, name="tangy-game", daemon=True)
@@ -125,9 +137,10 @@ class LiveGame:
                 self._jsonl(event)
         if event["type"] == "behavior":
             state = dict(event["state"])
+            taught = (self._teachers or {}).get(self.activity.schema.key(state), {})
             self.decision = Decision(event["name"], self.labels.get(event["name"], event["name"]), state,
                                      event.get("probabilities"), event.get("source", ""),
-                                     self.policy.support(state), event.get("speech", ""))
+                                     self.policy.support(state), event.get("speech", ""), dict(taught))
         elif event["type"] == "end":
             self.outcome = event.get("message", "")
 
@@ -177,6 +190,9 @@ class LiveGame:
 
     def console(self) -> Any:
         return getattr(self.session.env, "console", None) if self.session is not None else None
+
+    def camera_views(self) -> dict[str, CameraView]:
+        return self.session.robot.camera_views() if self.session is not None else {}
 
     def room(self) -> RoomView | None:
         session = self.session

@@ -10,6 +10,8 @@ named by the behavior's label, as ``tangy behavior list`` prints it.
 from __future__ import annotations
 
 import html
+import itertools
+from collections.abc import Callable
 from typing import Any
 
 from nicegui import run, ui
@@ -17,6 +19,8 @@ from nicegui import run, ui
 from tangy_bt.app.live import GameRequest, LiveGame, RoomView, room_view
 from tangy_bt.app.state import AppState
 from tangy_bt.errors import TangyError
+from tangy_bt.roster import RosterEntry
+from tangy_bt.sim.room import MAX_SEATS
 
 REFRESH_SECONDS = 0.2
 STYLE = """
@@ -33,7 +37,7 @@ body { font-size: 18px; }
 """
 
 
-def _notify_error(exc: Exception) -> None:
+def notify_error(exc: Exception) -> None:
     ui.notify(str(exc), type="negative", multi_line=True, close_button="OK", timeout=0)
 
 
@@ -84,6 +88,61 @@ def _option_inputs(activity: Any, box: ui.element) -> dict[str, ui.element]:
     return inputs
 
 
+def residents_editor(state: AppState) -> Callable[[], list[RosterEntry]]:
+    """The facility's residents, one row each (name, seat), kept in ``FACILITY/residents.csv``.
+    Returns what the rows say now, checked and saved: a game or a teaching session starts with
+    exactly the people on the screen, and the list is there next time."""
+    saved, was_saved = state.residents()
+    rows: list[tuple[ui.input, ui.number]] = []
+    with ui.expansion(f"Residents taking part ({len(saved)})", icon="groups").classes("w-full text-lg") as panel:
+        if not was_saved:
+            ui.label("Example names: type your residents' names and seats; they are saved for next time.") \
+                .classes("tangy-muted")
+        table = ui.column().classes("gap-1")
+        with ui.row().classes("gap-4"):
+            ui.button("Add a resident", on_click=lambda: add("", _next_seat())).props("outline")
+            ui.button("Save residents", on_click=lambda: save_or_say()).props("color=teal-10")
+
+    def _next_seat() -> int:
+        seats = [int(seat.value or 0) for _, seat in rows]
+        return max(seats, default=0) + 1
+
+    added = itertools.count(1)  # row names stay unique after a removal
+
+    def add(name: str, seat_number: int) -> None:
+        number = next(added)
+        with table, ui.row().classes("items-end gap-2") as row:
+            name_field = ui.input(f"Resident {number}: name", value=name).classes("w-64")
+            seat = ui.number(f"Resident {number}: seat", value=seat_number, min=1, max=MAX_SEATS,
+                             precision=0).classes("w-40")
+            pair = (name_field, seat)
+            ui.button(f"Remove resident {number}", on_click=lambda: remove(row, pair)).props("flat color=dark")
+        rows.append(pair)
+        panel.text = f"Residents taking part ({len(rows)})"
+
+    def remove(row: ui.row, pair: tuple[ui.input, ui.number]) -> None:
+        rows.remove(pair)
+        row.delete()
+        panel.text = f"Residents taking part ({len(rows)})"
+
+    def save(*, announce: bool = False) -> list[RosterEntry]:
+        entries = [RosterEntry(str(name.value or ""), int(seat.value or 0)) for name, seat in rows]
+        checked = state.save_residents(entries)
+        if announce:
+            ui.notify(f"Saved {len(checked)} residents", type="positive")
+        return checked
+
+    def save_or_say() -> None:
+        try:
+            save(announce=True)
+        except TangyError as exc:
+            notify_error(exc)
+
+    for entry in saved:
+        add(entry.name, entry.seat)
+    return save
+
+
 def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
     names = state.registry.activity_names
     with setup, ui.card().classes("tangy-card"):
@@ -91,8 +150,8 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
         with ui.row().classes("items-end gap-4"):
             activity = ui.select({n: state.registry.activity(n).title for n in names}, value=names[0],
                                  label="Activity").classes("w-64")
-            players = ui.number("Residents", value=6, min=1, max=12, precision=0).classes("w-40")
             seed = ui.number("Seed (same seed, same game)", value=0, min=0, precision=0).classes("w-64")
+        residents = residents_editor(state)
         options_box = ui.row().classes("gap-4")
         inputs = _option_inputs(state.registry.activity(activity.value), options_box)
         activity.on_value_change(lambda e: inputs.update(_option_inputs(state.registry.activity(e.value),
@@ -108,13 +167,13 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
         async def start() -> None:
             try:
                 request = GameRequest(
-                    activity=activity.value, players=int(players.value or 6), seed=int(seed.value or 0),
+                    activity=activity.value, residents=residents(), seed=int(seed.value or 0),
                     options={name: _value(field) for name, field in inputs.items()},
                     policy=_path(policy.value), vision=bool(vision.value), events=_path(events.value),
                     supervised_by=_supervisor(bool(supervised.value), caregiver.value))
                 await run.io_bound(state.start_game, request)  # trains the forest: not on the event loop
             except TangyError as exc:
-                _notify_error(exc)
+                notify_error(exc)
                 return
             ui.notify("The game has started", type="positive")
 
@@ -164,6 +223,7 @@ def _live_view(state: AppState, live: ui.column, setup: ui.column) -> None:
                 ui.label("The room").classes("text-h6")
                 plan = ui.html("", sanitize=False).classes("w-full")
                 tablet = ui.label().classes("text-lg")
+        cameras = camera_panel(state)
         with ui.card().classes("tangy-card"):
             ui.label("Transcript").classes("text-h6")
             transcript = ui.log(max_lines=200).classes("w-full h-64").props('aria-label="Transcript"')
@@ -235,8 +295,37 @@ def _live_view(state: AppState, live: ui.column, setup: ui.column) -> None:
         if room is not None:
             plan.content = room_svg(room)
             tablet.text = f"Tablet: {room.tablet}" if room.tablet else "Tablet: (blank)"
+        cameras()
 
     ui.timer(REFRESH_SECONDS, refresh)
+
+
+def camera_panel(state: AppState) -> Callable[[], None]:
+    """The robot's sensor views (paper Fig. 3): each camera's last frame and what was read in
+    it. Returns the refresh to call on the page's timer; a frame is fetched only when new."""
+    with ui.card().classes("tangy-card") as card:
+        ui.label("What Tangy's cameras see").classes("text-h6")
+        views = ui.row().classes("w-full gap-4 items-start")
+    shown: dict[str, tuple[ui.image, ui.label, int]] = {}
+
+    def refresh() -> None:
+        current = state.camera_views()
+        card.visible = bool(current)
+        for percept, view in current.items():
+            if percept not in shown:
+                with views, ui.column().classes("gap-1"):
+                    ui.label(view.title).classes("text-subtitle1")
+                    image = ui.image().props(f'no-spinner no-transition alt="{html.escape(view.title)}"') \
+                        .classes("w-80")
+                    caption = ui.label().classes("tangy-muted")
+                shown[percept] = (image, caption, 0)
+            image, caption, number = shown[percept]
+            if view.number != number:
+                image.set_source(f"/camera/{percept}?frame={view.number}")
+                caption.text = view.caption
+                shown[percept] = (image, caption, view.number)
+
+    return refresh
 
 
 def _show_decision(game: LiveGame, doing: ui.label, said: ui.label, why: ui.column) -> None:
@@ -255,6 +344,11 @@ def _show_decision(game: LiveGame, doing: ui.label, said: ui.label, why: ui.colu
                                             for k, v in decision.state.items())).classes("tangy-muted")
         ui.label(f"From: {source.get(decision.source, decision.source)}; "
                  f"support: {decision.support} demonstrations of this situation")
+        if game.request.policy is None:
+            ui.label("Taught by: the activity's built-in demonstrations").classes("tangy-muted")
+        else:
+            taught = ", ".join(f"{name} ×{n}" for name, n in sorted(decision.teachers.items(), key=lambda kv: -kv[1]))
+            ui.label(f"Taught by (this facility's store): {taught or 'nobody here'}").classes("tangy-muted")
         for behavior, p in sorted((decision.probabilities or {}).items(), key=lambda kv: -kv[1]):
             if p <= 0:
                 continue
@@ -278,7 +372,8 @@ def room_svg(room: RoomView) -> str:
 
     parts = [f'<svg role="img" style="width:100%;max-width:{width:.0f}px;height:auto" '
              f'viewBox="0 0 {width:.0f} {height:.0f}" '
-             f'aria-label="Room plan: the robot and {len(room.seats)} seats; asking for help: '
+             f'aria-label="Room plan: {len(room.seats)} seats, the robot is {html.escape(room.robot_at)}; '
+             f'asking for help: '
              f'{html.escape(", ".join(n for i, n, _ in room.seats if i in room.asking) or "nobody")}">',
              f'<rect width="{width:.0f}" height="{height:.0f}" fill="#f4f1ea" stroke="#555"/>']
     fx, fy = at(0.0, 0.0)
@@ -324,17 +419,19 @@ def _teach_form(state: AppState, box: ui.column, show: Any) -> None:
             teacher = ui.input("Your name (saved with every demonstration)").classes("w-96")
             activity = ui.select({n: state.registry.activity(n).title for n in names}, value=names[0],
                                  label="Activity").classes("w-64")
-            players = ui.number("Residents", value=4, min=1, max=12, precision=0).classes("w-40")
+        residents = residents_editor(state)
         with ui.row().classes("items-end gap-4"):
             skip = ui.checkbox("Skip arm gestures (faster)", value=True)
             speed = ui.number("Speed (1 to 3)", value=1.0, min=1.0, max=3.0, step=0.5).classes("w-40")
+            vision = ui.checkbox("Use the cameras (vision)")
 
         def start() -> None:
             try:
-                state.start_teaching(activity.value, teacher.value or "", players=int(players.value or 4),
-                                     skip_motion=bool(skip.value), speed=float(speed.value or 1.0))
+                state.start_teaching(activity.value, teacher.value or "", residents=residents(),
+                                     skip_motion=bool(skip.value), speed=float(speed.value or 1.0),
+                                     vision=bool(vision.value))
             except TangyError as exc:
-                _notify_error(exc)
+                notify_error(exc)
                 return
             show()
 
@@ -352,11 +449,13 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
         with ui.row().classes("w-full gap-4 items-start"):
             with ui.card().classes("tangy-panel"):
                 ui.label("Robot command centre: what should Tangy do now?").classes("text-h6")
+                whom = ui.select({}, label="Go to whom (asking for help)").classes("w-80")
                 commands = ui.row().classes("gap-2")
             with ui.card().classes("tangy-panel"):
                 ui.label("What Tangy perceives").classes("text-h6")
                 perceived = ui.column().classes("gap-0")
                 plan = ui.html("", sanitize=False).classes("w-full")
+        cameras = camera_panel(state)
         if session.scenarios:
             with ui.card().classes("tangy-card"):
                 ui.label("Set up the room (the simulated residents do only what you set up)").classes("text-h6")
@@ -384,6 +483,11 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
         room = room_view(session.parts.env, session.parts.game.players)
         if room is not None:
             plan.content = room_svg(room)
+        asking = dict(session.asking_for_help())
+        whom.set_options({u: f"{name} ({u})" for u, name in asking.items()},
+                         value=whom.value if whom.value in asking else next(iter(asking), None))
+        whom.visible = bool(asking)
+        cameras()
         taught.clear()
         with taught:
             for situation, counts in session.taught()[:12]:
@@ -400,11 +504,13 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
                               label=f"Relabel #{pair.id}",
                               on_change=lambda e, p=pair.id: relabel(p, e.value)).classes("w-72")
 
+    goes_to_player = {b.name for b in activity.behaviors() if b.location == "user"}
+
     def command(behavior: str) -> None:
         try:
-            pair = session.command(behavior)
+            pair = session.command(behavior, whom.value if behavior in goes_to_player and whom.visible else None)
         except TangyError as exc:
-            _notify_error(exc)
+            notify_error(exc)
             return
         ui.notify(f"Saved #{pair.id}: {labels.get(behavior, behavior)}", type="positive", position="bottom-right",
                   timeout=1500)
@@ -414,7 +520,7 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
         try:
             session.stage(scenario, who.value)
         except TangyError as exc:
-            _notify_error(exc)
+            notify_error(exc)
             return
         refresh()
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import socket
 
+from fastapi import Response
 from nicegui import app, ui
 
 from tangy_bt.app.pages import facilitate_page, teach_page
@@ -40,6 +41,14 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
     state = AppState(registry, settings)
     ui.page("/", title="Tangy: facilitate")(lambda: facilitate_page(state))
     ui.page("/teach", title="Tangy: teach")(lambda: teach_page(state))
+
+    @app.get("/camera/{percept}")
+    def camera(percept: str) -> Response:
+        """A camera's last frame (the page asks again when the frame's number changes)."""
+        jpeg = state.camera_jpeg(percept)
+        if jpeg is None:
+            return Response(status_code=404)
+        return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
     if settings.passphrase:
         app.add_middleware(PassphraseGuard, passphrase=settings.passphrase)
     app.on_shutdown(state.close)

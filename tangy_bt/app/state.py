@@ -9,9 +9,12 @@ from pathlib import Path
 from typing import Any
 
 from tangy_bt.app.live import GameRequest, LiveGame
+from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
 from tangy_bt.learning.store import DemonstrationStore
 from tangy_bt.registry import PluginRegistry
+from tangy_bt.roster import RosterEntry, facility_residents, residents_file, write_roster
+from tangy_bt.sim.room import default_residents
 from tangy_bt.teaching.session import TeachingSession, TeachingSettings
 
 
@@ -33,6 +36,7 @@ class AppState:
         self.teaching: TeachingSession | None = None
         self._store: DemonstrationStore | None = None
         self.lock = threading.RLock()  # one teaching command or game start at a time
+        self._jpegs: dict[str, tuple[int, bytes]] = {}
 
     @property
     def store(self) -> DemonstrationStore:
@@ -41,6 +45,16 @@ class AppState:
             self._store = DemonstrationStore(self.settings.store)
         return self._store
 
+    # the residents ----------------------------------------------------------------------------
+    def residents(self) -> tuple[list[RosterEntry], bool]:
+        """The facility's residents and whether they were saved (else six example names)."""
+        saved = facility_residents(self.settings.facility)
+        return (saved, True) if saved is not None else (default_residents(6), False)
+
+    def save_residents(self, entries: list[RosterEntry]) -> list[RosterEntry]:
+        with self.lock:
+            return write_roster(residents_file(self.settings.facility), entries)
+
     # facilitating ---------------------------------------------------------------------------
     def start_game(self, request: GameRequest) -> LiveGame:
         with self.lock:
@@ -48,20 +62,20 @@ class AppState:
                 raise TangyError("a teaching session is open: end it on the Teach page first")
             if self.game is not None and self.game.running:
                 raise TangyError("a game is already running")
-            game = LiveGame(self.registry, request, self.settings.facility, self._drivers(request),
-                            save_pick=self.save_pick)
+            drivers = self._drivers(request.activity, request.vision)
+            schema = self.registry.activity(request.activity).schema
+            teachers = self.store.teachers_by_state(schema) if request.policy is not None else None
+            game = LiveGame(self.registry, request, self.settings.facility, drivers, save_pick=self.save_pick,
+                            teachers=teachers)
             game.start()
             self.game = game
             return game
 
-    def _drivers(self, request: GameRequest) -> dict[str, str]:
+    def _drivers(self, activity: str, vision: bool) -> dict[str, str]:
         """The app's drivers, and for a game with cameras every percept's ``vision`` driver."""
-        if not request.vision:
+        if not vision:
             return dict(self.settings.drivers)
-        percepts = set(self.registry.activity(request.activity).percepts)
-        vision = {p.slot: "vision" for p in self.registry.of_kind("sensor")
-                  if p.name == "vision" and p.slot in percepts}
-        return {**self.settings.drivers, **vision}
+        return {**self.settings.drivers, **self.registry.vision_drivers(self.registry.activity(activity))}
 
     def save_pick(self, activity: Any, state: dict[str, str], behavior: str, caregiver: str) -> None:
         """A supervised game's override: a demonstration of that caregiver, its session marked."""
@@ -69,8 +83,9 @@ class AppState:
                           t=0.0)
 
     # teaching ---------------------------------------------------------------------------------
-    def start_teaching(self, activity: str, teacher: str, *, players: int, skip_motion: bool, speed: float,
-                       options: dict[str, Any] | None = None) -> TeachingSession:
+    def start_teaching(self, activity: str, teacher: str, *, residents: list[RosterEntry], skip_motion: bool,
+                       speed: float, vision: bool = False, options: dict[str, Any] | None = None
+                       ) -> TeachingSession:
         with self.lock:
             if self.game is not None and self.game.running:
                 raise TangyError("a game is running: end it on the Facilitate page first")
@@ -79,8 +94,10 @@ class AppState:
             if self.teaching is not None:
                 self.teaching.close()
             chosen = self.registry.activity(activity)
-            settings = TeachingSettings(players=players, options=chosen.resolve_options(options or {}),
-                                        speed_factor=speed, skip_motion=skip_motion)
+            chosen.check_players(len(residents))
+            settings = TeachingSettings(residents=residents, options=chosen.resolve_options(options or {}),
+                                        speed_factor=speed, skip_motion=skip_motion,
+                                        drivers=self._drivers(activity, vision))
             self.teaching = TeachingSession(chosen, self.registry, self.store, teacher=teacher.strip(),
                                             settings=settings)
             return self.teaching
@@ -90,6 +107,29 @@ class AppState:
             if self.teaching is not None:
                 self.teaching.close()
                 self.teaching = None
+
+    # the sensor views ---------------------------------------------------------------------------
+    def camera_views(self) -> dict[str, CameraView]:
+        """What the robot's cameras last saw, in the game or the teaching session (vision on)."""
+        if self.teaching is not None:
+            return self.teaching.parts.robot.camera_views()
+        return self.game.camera_views() if self.game is not None else {}
+
+    def camera_jpeg(self, percept: str) -> bytes | None:
+        """One camera's last frame as JPEG, encoded once however many tabs look at it."""
+        view = self.camera_views().get(percept)
+        if view is None:
+            return None
+        cached = self._jpegs.get(percept)
+        if cached is None or cached[0] != view.number:
+            import cv2  # only once someone looks
+
+            ok, encoded = cv2.imencode(".jpg", view.image, [cv2.IMWRITE_JPEG_QUALITY, 80])
+            if not ok:
+                return None
+            cached = (view.number, encoded.tobytes())
+            self._jpegs[percept] = cached
+        return cached[1]
 
     # the emergency stop ------------------------------------------------------------------------
     def emergency_stop(self) -> str:

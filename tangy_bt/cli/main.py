@@ -142,15 +142,6 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     return parser
 
 
-def _vision_drivers(activity: object, registry: PluginRegistry) -> dict[str, str]:
-    """--vision: every percept of the activity that has a driver named 'vision' uses it."""
-    percepts = getattr(activity, "percepts", ())
-    found = {p.slot for p in registry.of_kind("sensor") if p.name == "vision" and p.slot in percepts}
-    if not found:
-        raise TangyError(f"no vision drivers are installed for {getattr(activity, 'title', activity)}")
-    return {percept: "vision" for percept in sorted(found)}
-
-
 def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.facility import default_facility
     from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
@@ -167,7 +158,7 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
         except OSError as exc:
             raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
         sinks.append(jsonl)
-    drivers = {**(_vision_drivers(activity, registry) if args.vision else {}), **dict(args.driver)}
+    drivers = {**(registry.vision_drivers(activity) if args.vision else {}), **dict(args.driver)}
     facility = args.facility or default_facility()
     settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
                                max_minutes=args.max_minutes, drivers=drivers, environment=args.environment,

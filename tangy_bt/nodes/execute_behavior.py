@@ -9,6 +9,8 @@ pause, or for an interruptible behavior a change the game watches — cancels th
 
 from __future__ import annotations
 
+import dataclasses
+
 from typing import Any
 
 import py_trees
@@ -46,15 +48,18 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
 
     def initialise(self) -> None:
         self.not_applicable = None
+        decision = self.blackboard.get(DECISION) if self.blackboard.exists(DECISION) else None
+        if not decision or decision.get("behavior") != self.name:
+            decision = {"state": self.blackboard.get(STATE), "probabilities": None}
+        world = self.blackboard.get(WORLD)
+        if decision.get("user"):  # a teacher's "go to this player"
+            world = dataclasses.replace(world, chosen=decision["user"])
         try:
-            command = self.game.bind(self.name, self.blackboard.get(WORLD))
+            command = self.game.bind(self.name, world)
         except NotApplicable as reason:
             self.not_applicable = str(reason)
             self.feedback_message = f"not applicable: {reason}"
             return
-        decision = self.blackboard.get(DECISION) if self.blackboard.exists(DECISION) else None
-        if not decision or decision.get("behavior") != self.name:
-            decision = {"state": self.blackboard.get(STATE), "probabilities": None}
         self.events.emit(
             self.robot.clock.now(), "behavior", name=self.name,
             state=decision["state"], probabilities=decision["probabilities"],

@@ -26,13 +26,15 @@ class TeleoperatedSelector(py_trees.composites.Composite):
         self.blackboard.register_key(key=state_key, access=Access.READ)
         self.blackboard.register_key(key=DECISION, access=Access.WRITE)
         self.pending: str | None = None
+        self.pending_user: str | None = None
 
-    def request(self, behavior: str) -> None:
-        """The teacher's command; carried out from the next tick."""
+    def request(self, behavior: str, user: str | None = None) -> None:
+        """The teacher's command, and for a behavior that goes to a player whom (else the one
+        who has waited longest); carried out from the next tick."""
         names = [c.name for c in self.children]
         if behavior not in names:
             raise TangyError(f"the robot has no behavior {behavior!r}; behaviors: {', '.join(names)}")
-        self.pending = behavior
+        self.pending, self.pending_user = behavior, user
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
         if self.status != Status.RUNNING:
@@ -47,8 +49,9 @@ class TeleoperatedSelector(py_trees.composites.Composite):
             self.pending = None
             self.blackboard.set(DECISION, {
                 "behavior": self.current_child.name, "state": dict(self.blackboard.get(self.state_key)),
-                "probabilities": None, "excluded": [], "source": "teacher",
+                "probabilities": None, "excluded": [], "source": "teacher", "user": self.pending_user,
             })
+            self.pending_user = None
         child = self.current_child
         yield from child.tick()
         if child.status == Status.RUNNING:

@@ -12,6 +12,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any, Protocol
 
 from tangy_bt.behavior import Command
+from tangy_bt.camera import CameraView
 from tangy_bt.errors import PluginError
 from tangy_bt.registry import BUILTIN_MODALITIES, PluginRegistry
 from tangy_bt.runtime.clock import Clock
@@ -36,7 +37,8 @@ class Executor(Protocol):
 
 
 class Sensor(Protocol):
-    """Reads one percept; must not block (a background thread may fill a cache)."""
+    """Reads one percept; must not block (a background thread may fill a cache). A camera
+    driver may also keep its last frame in ``camera_view`` (:class:`tangy_bt.camera.CameraView`)."""
 
     def read(self) -> Any: ...
 
@@ -114,6 +116,15 @@ class Robot:
             executor.cancel()
         if command is not None:
             self.env.robot_interrupted(command)
+
+    def camera_views(self) -> dict[str, CameraView]:
+        """Each camera's last frame, by percept: what the sensor views of the app show."""
+        views = {}
+        for percept, sensor in list(self.sensors.items()):
+            view = getattr(sensor, "camera_view", None)
+            if isinstance(view, CameraView):
+                views[percept] = view
+        return views
 
     def close(self) -> None:
         """End of the session: drivers release what they hold."""

@@ -65,8 +65,12 @@ class TeachPrompt(cmd.Cmd):
         self._say("  now: " + ", ".join(f"{k}={v}" for k, v in state.items()))
 
     def do_do(self, arg: str) -> None:
-        """do BEHAVIOR: the robot carries it out and the demonstration is saved"""
-        pair = self.session.command(arg.strip())
+        """do BEHAVIOR [PLAYER]: the robot carries it out and the demonstration is saved (PLAYER:
+        whom a behavior that goes to a player asking for help goes to, e.g. 'do navigate_help p3')"""
+        words = arg.split()
+        if len(words) not in (1, 2):
+            raise TangyError("do takes a behavior and, to choose whom to go to, a player: e.g. 'do BEHAVIOR p1'")
+        pair = self.session.command(words[0], words[1] if len(words) == 2 else None)
         self._say(f"  saved #{pair.id}: {pair.behavior} when " + ", ".join(f"{k}={v}" for k, v in pair.state.items()))
 
     def do_undo(self, arg: str) -> None:

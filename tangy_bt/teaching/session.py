@@ -61,6 +61,8 @@ class TeachingSettings:
     skip_motion: bool = False
     #: The facility's residents by name and seat (None: ``players`` with default names).
     residents: Sequence[RosterEntry] | None = None
+    #: Drivers by slot, as for a game (the cameras: every percept's ``vision`` driver).
+    drivers: Mapping[str, str] = field(default_factory=dict)
 
 
 class TeachingSession:
@@ -75,7 +77,7 @@ class TeachingSession:
         self.teacher = teacher
         self.session_id = session or uuid.uuid4().hex[:12]
         self.recorder = StoreRecorder(store, activity, teacher=teacher, session=self.session_id)
-        drivers = {"gesture": "none"} if settings.skip_motion else {}
+        drivers = {**settings.drivers, **({"gesture": "none"} if settings.skip_motion else {})}
         self.parts = GameParts(activity, registry, GameSettings(
             players=settings.players, seed=settings.seed, options=settings.options, drivers=drivers,
             limits=SafetyLimits(speed_factor=settings.speed_factor), staged=True, residents=settings.residents,
@@ -122,10 +124,22 @@ class TeachingSession:
         self.tree.tick()
         return self.state()
 
-    def command(self, behavior: str) -> Pair:
-        """Have the robot carry out ``behavior`` now and record (W, b). Durable on return."""
+    def asking_for_help(self) -> list[tuple[str, str]]:
+        """Who is asking for help now, the longest-waiting first: whom a teacher can send the robot to."""
+        world = self.world
+        return [(u, world.user(u).name) for u in world.help_queue]
+
+    def command(self, behavior: str, user: str | None = None) -> Pair:
+        """Have the robot carry out ``behavior`` now and record (W, b). Durable on return.
+
+        ``user`` chooses whom a behavior that goes to a player asking for help goes to (by
+        default the one who has waited longest); the pair recorded is the same either way.
+        """
         assert self.selector is not None
-        self.selector.request(behavior)
+        if user is not None and user not in dict(self.asking_for_help()):
+            asking = ", ".join(f"{u} {name}" for u, name in self.asking_for_help()) or "nobody"
+            raise TangyError(f"{user} is not asking for help; asking now: {asking}")
+        self.selector.request(behavior, user)
         self.recorder.last = None
         for _ in range(MAX_TICKS_PER_COMMAND):
             self.tree.tick()

@@ -16,6 +16,8 @@ from tangy_plugins.activities.bingo.card_reader import CardReader, RegisteredCar
 from tangy_plugins.activities.bingo.card_scenes import Distortion, scene
 from tangy_plugins.activities.bingo.printed_cards import cell_box
 
+from tangy_bt.camera import CameraView
+
 HAND_RATE = 0.05
 
 
@@ -33,6 +35,7 @@ class CardCamera:
         self._reader: CardReader | None = None
         self._last: tuple[Any, ...] | None = None
         self._view: dict[str, tuple[str, Any]] = {}
+        self.camera_view: CameraView | None = None
 
     def reader(self) -> CardReader:
         if self._reader is None:
@@ -56,6 +59,9 @@ class CardCamera:
             index = self.room.group.residents.index(resident)
             frame = scene(resident.card, index, resident.name, resident.marked, _distortion(self.rng), self.rng)
             view = self.reader().read(frame, set(game.called), game.pattern)
+            seen = (f"{resident.name}'s card: {len(view.marked)} marked, {view.state.replace('_', ' ')}"
+                    if view.state != "occluded" else f"{resident.name}'s card: not readable ({view.why})")
+            self.camera_view = CameraView("Card camera", frame, seen)
             self._view = {} if view.state == "occluded" else {
                 resident.id: (view.state, view.reading.details() if view.reading else {})}
         return self._view

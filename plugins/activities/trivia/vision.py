@@ -13,6 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from tangy_bt.camera import CameraView
+
 
 class SimPaddles:
     def __init__(self, robot: Any) -> None:
@@ -37,6 +39,7 @@ class PaddleCamera:
                                    zones={r.id: self.camera.seat_zone(i) for i, r in enumerate(residents)})
         self._last: tuple[Any, ...] | None = None
         self._view: dict[str, str] = {}
+        self.camera_view: CameraView | None = None
 
     def read(self) -> dict[str, str]:
         if self.room.place_at_robot() != "front":
@@ -49,4 +52,7 @@ class PaddleCamera:
             self._last = moment
             frame, _ = self.camera.render(raised, self.rng)
             self._view = self.reader.read(frame)
+            names = {r.id: r.name for r in group.residents}
+            seen = ", ".join(f"{names[u]} {letter}" for u, letter in sorted(self._view.items()))
+            self.camera_view = CameraView("Room camera (paddles)", frame, f"Paddles up: {seen or 'none'}")
         return self._view

@@ -132,3 +132,43 @@ def test_a_supervised_game_waits_for_the_caregiver_and_saves_what_she_picks(page
     assert [(p["behavior"], p["teacher"], p["session"]) for p in saved] == \
         [("tell_joke", "Bea", "supervised-facilitation")]
     assert saved[0]["robot_behavior"] == "greet"
+
+
+def test_the_residents_are_kept_for_the_facility_and_the_cameras_shown(page, app):
+    page.goto(app.url)
+    page.get_by_text("Residents taking part (6)").click()
+    page.get_by_label("Resident 1: name").fill("Ada")
+    page.get_by_label("Resident 2: seat").fill("3")  # Dorothy's seat
+    page.get_by_role("button", name="Save residents").click()
+    expect(page.get_by_text("seat 3 is given to both Harold and Dorothy")).to_be_visible()
+    page.get_by_role("button", name="Remove resident 3").click()
+    page.get_by_role("checkbox", name="Use the cameras (vision)").click()
+    page.get_by_role("button", name="Start game").click()
+    expect(page.get_by_text("Bingo: running")).to_be_visible()
+    assert (app.facility / "residents.csv").read_text().splitlines() == [
+        "name,seat", "Ada,1", "Harold,3", "Walter,4", "Betty,5", "Frank,6"]
+    expect(page.get_by_label("Room plan")).to_have_attribute("aria-label", re.compile("5 seats"))
+    help_view = page.get_by_role("img", name="Help camera (infrared)")
+    expect(help_view).to_be_visible()
+    source = help_view.evaluate("e => (e.querySelector('img') || e).getAttribute('src')")
+    frame = page.request.get(app.url + source)
+    assert frame.ok and frame.headers["content-type"] == "image/jpeg" and frame.body()[:2] == b"\xff\xd8"
+    page.get_by_role("button", name="End game").click()
+    expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
+    page.reload()  # the list is the facility's, not the tab's
+    page.get_by_text("Residents taking part (5)").click()
+    expect(page.get_by_label("Resident 1: name")).to_have_value("Ada")
+
+
+def test_the_teacher_chooses_whom_the_robot_goes_to(page, app):
+    start_teaching(page, app)
+    page.get_by_role("button", name="Greet players", exact=True).click()
+    page.get_by_role("button", name="Press help").click()  # Margaret
+    page.get_by_label("Resident", exact=True).click()
+    page.get_by_role("option", name="Dorothy (p3)").click()
+    page.get_by_role("button", name="Press help").click()
+    page.get_by_label("Go to whom (asking for help)").click()
+    page.get_by_role("option", name="Dorothy (p3)").last.click()  # the menu just opened (the other may be closing)
+    page.get_by_role("button", name="Navigate to a player who requires help", exact=True).click()
+    expect(page.get_by_text("robot location: at user")).to_be_visible()
+    expect(page.get_by_label("Room plan")).to_have_attribute("aria-label", re.compile("the robot is at Dorothy.s seat"))

@@ -7,6 +7,9 @@ import pytest
 from tangy_bt.app.live import GameRequest
 from tangy_bt.app.state import AppSettings, AppState
 from tangy_bt.errors import TangyError
+from tangy_bt.roster import RosterEntry
+
+TRIO = [RosterEntry("Ada", 3), RosterEntry("Bert", 8), RosterEntry("Cleo", 1)]
 
 
 @pytest.fixture
@@ -17,17 +20,55 @@ def state(registry, tmp_path):
 
 
 def test_the_cameras_are_used_only_by_the_game_that_asks_for_them(state):
-    assert state._drivers(GameRequest("bingo", vision=True)) == {"user_view": "vision", "help_requests": "vision"}
-    assert state._drivers(GameRequest("trivia", vision=True)) == {"paddles": "vision", "help_requests": "vision"}
-    assert state._drivers(GameRequest("bingo")) == {}
+    assert state._drivers("bingo", vision=True) == {"user_view": "vision", "help_requests": "vision"}
+    assert state._drivers("trivia", vision=True) == {"paddles": "vision", "help_requests": "vision"}
+    assert state._drivers("bingo", vision=False) == {}
 
 
 def test_teaching_needs_a_name_and_a_game_cannot_start_while_teaching(state):
     with pytest.raises(TangyError, match="type the teacher's name"):
-        state.start_teaching("bingo", "  ", players=3, skip_motion=True, speed=1.0)
-    state.start_teaching("bingo", "Ann", players=3, skip_motion=True, speed=1.0)
+        state.start_teaching("bingo", "  ", residents=TRIO, skip_motion=True, speed=1.0)
+    state.start_teaching("bingo", "Ann", residents=TRIO, skip_motion=True, speed=1.0)
+    assert [name for _, name in state.teaching.players] == ["Ada", "Bert", "Cleo"]
     with pytest.raises(TangyError, match="a teaching session is open"):
         state.start_game(GameRequest("bingo"))
     assert "Nothing is moving" in state.emergency_stop()
     state.end_teaching()
     assert state.teaching is None
+
+
+def test_the_residents_are_examples_until_saved_then_the_facility_list(state):
+    names, saved = state.residents()
+    assert not saved and len(names) == 6
+    state.save_residents(TRIO)
+    assert state.residents() == (TRIO, True)
+    with pytest.raises(TangyError, match="seat 3 is given to both Ada and Dee"):
+        state.save_residents([*TRIO, RosterEntry("Dee", 3)])
+    assert state.residents() == (TRIO, True)
+
+
+def test_a_game_needs_as_many_residents_as_the_activity_allows(state):
+    with pytest.raises(TangyError, match="Bingo needs 1 to 12 players, not 13"):
+        state.start_game(GameRequest("bingo", residents=[RosterEntry(f"R{i}", i + 1) for i in range(13)]))
+
+
+def test_a_decision_says_which_teachers_taught_its_situation(state, tmp_path):
+    import time
+
+    from tangy_bt.learning import policy_file
+    from tangy_bt.learning.policy import train
+
+    schema = state.registry.activity("bingo").schema
+    start = {"robot_behavior": "none", "robot_location": "front", "help": "not_requested", "card": "occluded"}
+    for teacher in ("Ann", "Ann", "Ben"):
+        state.store.record(schema, start, "greet", teacher=teacher, session="s", t=0.0)
+    state.store.record(schema, {**start, "robot_behavior": "greet"}, "call_number", teacher="Cy", session="s", t=1.0)
+    policy = tmp_path / "policy.json"
+    policy_file.save(train(state.store.demonstrations(schema)), policy)
+    game = state.start_game(GameRequest("bingo", policy=policy))
+    deadline = time.monotonic() + 10
+    while game.decision is None and time.monotonic() < deadline:
+        time.sleep(0.05)
+    game.end()
+    game.wait(10)
+    assert game.decision.behavior == "greet" and game.decision.teachers == {"Ann": 2, "Ben": 1}

@@ -151,3 +151,19 @@ def test_incremental_teaching_fills_a_gap_without_replaying_the_game(bingo, regi
     assert retrained.support(gap) == 2
     assert retrained.distribution(gap)["navigate_to_player"] >= 0.9
     assert len(store.pairs("bingo", teachers=["paper_caregivers"])) == 400
+
+
+def test_the_teacher_chooses_whom_to_go_to_and_the_pair_is_the_same(teaching, store):
+    teaching.command("greet")
+    teaching.stage("press_help", "p1")
+    teaching.parts.clock.skip(5)
+    teaching.stage("press_help", "p2")
+    assert [u for u, _ in teaching.asking_for_help()] == ["p1", "p2"]  # p1 has waited longest
+    with pytest.raises(TangyError, match="p3 is not asking for help; asking now: p1 .*, p2 "):
+        teaching.command("navigate_to_player", "p3")
+    chosen = teaching.command("navigate_to_player", "p2")
+    assert teaching.parts.robot.env.user_at_robot().id == "p2"
+    assert chosen.state["help"] == "requested" and chosen.behavior == "navigate_to_player"
+    teaching.command("navigate_to_front")
+    teaching.command("navigate_to_player")  # no choice: the longest-waiting
+    assert teaching.parts.robot.env.user_at_robot().id == "p1"
