@@ -62,6 +62,7 @@ def teaching_screenshots(browser, url: str, out: Path) -> None:
     page = browser.new_page(viewport={"width": 1280, "height": 800})
     page.goto(url + "/teach")
     page.get_by_label("Your name (saved with every demonstration)").fill("Ann")
+    page.get_by_role("checkbox", name="Use the cameras (vision)").click()
     page.get_by_role("button", name="Start teaching").click()
     for label in ("Greet players", "Call out a Bingo number", "Call out a Bingo number"):
         page.get_by_role("button", name=label, exact=True).click()
@@ -71,8 +72,26 @@ def teaching_screenshots(browser, url: str, out: Path) -> None:
         page.set_viewport_size({"width": width, "height": height})
         page.wait_for_timeout(500)
         page.screenshot(path=str(out / f"teach-{name}.png"))
+    page.set_viewport_size({"width": 1280, "height": 800})
+    page.get_by_role("button", name="Navigate to a player who requires help", exact=True).click()
+    page.get_by_role("img", name="Card camera").wait_for()
+    page.wait_for_timeout(2500)
+    page.get_by_text("What Tangy's cameras see").locator("..").screenshot(path=str(out / "teach-cameras.png"))
     page.get_by_role("button", name="End teaching").click()
     page.close()
+
+
+def study_screenshots(browser, url: str, out: Path) -> None:
+    """The Study page as a participant sees it: one question, large, on a tablet."""
+    for name, (width, height) in SIZES:
+        page = browser.new_page(viewport={"width": width, "height": height})
+        page.goto(url + "/study")
+        page.get_by_label("Participant id").fill("C1")
+        page.get_by_role("button", name="Begin").click()
+        page.get_by_role("radio", name="4: Agree").click()
+        page.wait_for_timeout(500)
+        page.screenshot(path=str(out / f"study-{name}.png"))
+        page.close()
 
 
 def game_screenshots(browser, url: str, out: Path) -> None:
@@ -97,6 +116,7 @@ def main() -> None:
             browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
             if args.screenshots:
                 teaching_screenshots(browser, url, args.screenshots)
+                study_screenshots(browser, url, args.screenshots)
             tab, other = (browser.new_page(viewport={"width": 1280, "height": 800}) for _ in range(2))
             log = folder / "game.jsonl"
             tab.goto(url)

@@ -52,7 +52,7 @@ def header(state: AppState, current: str) -> None:
     with ui.header().classes("items-center justify-between bg-indigo-10 q-px-md"):
         with ui.row().classes("items-center gap-4"):
             ui.label("Tangy").classes("tangy-title")
-            for name, path in (("Facilitate", "/"), ("Teach", "/teach")):
+            for name, path in (("Facilitate", "/"), ("Teach", "/teach"), ("Study", "/study")):
                 link = ui.link(name, path).classes("text-white text-lg q-px-sm")
                 if name == current:
                     link.props('aria-current="page"').classes("underline")

@@ -9,6 +9,7 @@ from fastapi import Response
 from nicegui import app, ui
 
 from tangy_bt.app.pages import facilitate_page, teach_page
+from tangy_bt.app.study_page import study_page
 from tangy_bt.app.security import LOCAL_HOSTS, PassphraseGuard
 from tangy_bt.app.state import AppSettings, AppState
 from tangy_bt.errors import TangyError
@@ -41,6 +42,7 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
     state = AppState(registry, settings)
     ui.page("/", title="Tangy: facilitate")(lambda: facilitate_page(state))
     ui.page("/teach", title="Tangy: teach")(lambda: teach_page(state))
+    ui.page("/study", title="Tangy: study")(lambda: study_page(state))
 
     @app.get("/camera/{percept}")
     def camera(percept: str) -> Response:

@@ -76,11 +76,11 @@ class BehaviorEditor:
         trajectory = gesture_trajectory(spec.gesture, self.body) if spec.gesture else None
         return Preview(spec.speech, spec.gesture, trajectory)
 
-    def save(self) -> BehaviorSpec:
-        """Step 5: keep it (in the facility's behavior files)."""
+    def save(self, by: str | None = None) -> BehaviorSpec:
+        """Step 5: keep it (in the facility's behavior files), with who changed it."""
         self._draft()
         assert self.name is not None
-        saved = self.library.save(self.name, speech=self.speech, gesture=self.gesture)
+        saved = self.library.save(self.name, speech=self.speech, gesture=self.gesture, by=by)
         self.redo()
         return saved
 

@@ -31,6 +31,9 @@ def gesture_from_json(data: Any, where: Path) -> Gesture | None:
         raise TangyError(f"{where}: 'gesture' needs a name and a list of keyframes") from None
 
 
+BY = "customised_by"
+
+
 class BehaviorLibrary:
     def __init__(self, activity: Activity, facility: Path | None = None) -> None:
         self.activity = activity
@@ -50,7 +53,7 @@ class BehaviorLibrary:
             changes = json.loads(path.read_text(encoding="utf-8"))
         except json.JSONDecodeError as exc:
             raise TangyError(f"{path} is not valid JSON ({exc.msg}, line {exc.lineno}); fix or delete it") from None
-        if not isinstance(changes, dict) or not set(changes) <= {"speech", "gesture"}:
+        if not isinstance(changes, dict) or not set(changes) <= {"speech", "gesture", BY}:
             raise TangyError(f"{path} may change only 'speech' and 'gesture'")
         return changes
 
@@ -67,8 +70,12 @@ class BehaviorLibrary:
         return {name: self.get(name) for name in self.defaults}
 
     def save(self, name: str, *, speech: str | None = None, gesture: Gesture | None = None,
-             clear_gesture: bool = False) -> BehaviorSpec:
+             clear_gesture: bool = False, by: str | None = None) -> BehaviorSpec:
+        """Keep a change; ``by`` (the caregiver's name) is kept with it, for the study toolkit's
+        count of behaviors each teacher customised."""
         changes = self.changes(name)
+        if by:
+            changes[BY] = by
         if speech is not None:
             changes["speech"] = speech
         if gesture is not None or clear_gesture:
@@ -85,4 +92,8 @@ class BehaviorLibrary:
         return self.get(name)
 
     def customised(self, name: str) -> bool:
-        return bool(self.changes(name))
+        return bool(set(self.changes(name)) - {BY})
+
+    def customised_by(self) -> dict[str, str]:
+        """Each customised behavior and who last changed it ("" when nobody said)."""
+        return {name: str(self.changes(name).get(BY, "")) for name in self.defaults if self.customised(name)}

@@ -23,6 +23,7 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     speech = actions.add_parser("set-speech", help="change what the robot says")
     speech.add_argument("name")
     speech.add_argument("text")
+    speech.add_argument("--teacher", help="who made the change (counted by 'tangy study objective')")
     reset = actions.add_parser("reset", help="back to the default speech and gesture")
     reset.add_argument("name")
     preview = actions.add_parser("preview", help="render the robot performing the behavior, as a GIF")
@@ -38,6 +39,7 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     learn.add_argument("--start", type=float, default=0.0, help="use the recording from this second")
     learn.add_argument("--end", type=float, help="... up to this second")
     learn.add_argument("--fps", type=float, help="the recording's real frame rate, if its header is wrong")
+    learn.add_argument("--teacher", help="who demonstrated it (counted by 'tangy study objective')")
     for parser in (listing, show, speech, reset, preview, learn):
         parser.add_argument("--activity", help="whose behaviors (default: the installed activity, if only one)")
         parser.add_argument("--facility", type=Path,
@@ -66,7 +68,7 @@ def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
         print("(* changed by this facility)")
         return 0
     if action == "set-speech":
-        print(f"{args.name} now says: {library.save(args.name, speech=args.text).speech}")
+        print(f"{args.name} now says: {library.save(args.name, speech=args.text, by=args.teacher).speech}")
         return 0
     if action == "reset":
         print(f"{args.name} is back to its default: {library.reset(args.name).speech or '(no speech)'}")
@@ -115,7 +117,7 @@ def cmd_gesture(args: argparse.Namespace, registry: PluginRegistry) -> int:
     editor.choose(speech=False, gesture=True)
     clip = registry.skeleton_reader(args.file)(args.file, args.fps)
     trajectory = editor.demonstrate(clip, start=args.start, end=args.end, label=f"learned from {args.file.name}")
-    saved = editor.save()
+    saved = editor.save(by=args.teacher)
     assert saved.gesture is not None
     print(f"{args.behavior} learned its gesture from {args.file.name}: {len(saved.gesture.keyframes)} key poses, "
           f"{trajectory.duration:.1f} s on Tangy (within 15 deg/s, joint limits, no self-collision)")

@@ -21,6 +21,7 @@ from tangy_bt.cli import app as cli_app
 from tangy_bt.cli import behaviors as cli_behaviors
 from tangy_bt.cli import game_options
 from tangy_bt.cli import new_activity as cli_new
+from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
 from tangy_bt.cli.arguments import seed
 from tangy_bt.errors import PluginFault, TangyError
@@ -135,6 +136,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     cli_behaviors.add_parsers(sub, OneLineParser)
     cli_new.add_parsers(sub, OneLineParser)
     cli_app.add_parser(sub)
+    cli_study.add_parsers(sub, OneLineParser)
     if registry is not None:
         for provided in registry.of_kind("command"):
             spec = provided.value
@@ -313,7 +315,7 @@ def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
 COMMANDS = {
     "run": cmd_run, "schema": cmd_schema, "tree": cmd_tree, "policy": cmd_policy, "train": cmd_train,
     "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
-    "new": cli_new.cmd_new, "app": cli_app.cmd_app,
+    "new": cli_new.cmd_new, "app": cli_app.cmd_app, "study": cli_study.cmd_study,
     "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
 }
 

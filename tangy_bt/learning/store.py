@@ -8,9 +8,11 @@ with one bad row adds nothing.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sqlite3
 import time
+from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -49,6 +51,8 @@ class Pair:
     teacher: str
     session: str
     t: float
+    #: When it was saved (seconds since the epoch): teaching time, for studies.
+    recorded_at: float = 0.0
 
     def as_row(self) -> demo_files.Row:
         return demo_files.Row(self.state, self.behavior, self.teacher, self.session, self.t)
@@ -97,20 +101,21 @@ class DemonstrationStore:
         """Store one pair; it is on disk when this returns."""
         state = schema.validate(state)
         schema.check_behavior(behavior)
+        now = time.time()
         with self._transaction():
             self._check_schema(schema)
             cursor = self._db.execute(
                 "INSERT INTO pairs (activity, state, behavior, teacher, session, t, recorded_at) "
                 "VALUES (?, ?, ?, ?, ?, ?, ?)",
-                (schema.activity, json.dumps(state), behavior, teacher, session, t, time.time()))
-        return Pair(int(cursor.lastrowid or 0), state, behavior, teacher, session, t)
+                (schema.activity, json.dumps(state), behavior, teacher, session, t, now))
+        return Pair(int(cursor.lastrowid or 0), state, behavior, teacher, session, t, now)
 
     def _transaction(self) -> _Transaction:
         return _Transaction(self._db)
 
     def pairs(self, activity: str, *, teachers: Sequence[str] | None = None,
               session: str | None = None) -> list[Pair]:
-        query = "SELECT id, state, behavior, teacher, session, t FROM pairs WHERE activity=?"
+        query = "SELECT id, state, behavior, teacher, session, t, recorded_at FROM pairs WHERE activity=?"
         args: list[object] = [activity]
         if teachers:
             query += f" AND teacher IN ({','.join('?' * len(teachers))})"
@@ -119,7 +124,7 @@ class DemonstrationStore:
             query += " AND session=?"
             args.append(session)
         rows = self._db.execute(query + " ORDER BY id", args).fetchall()
-        return [Pair(r[0], json.loads(r[1]), r[2], r[3], r[4], r[5]) for r in rows]
+        return [Pair(r[0], json.loads(r[1]), r[2], r[3], r[4], r[5], r[6]) for r in rows]
 
     def pair(self, activity: str, pair_id: int) -> Pair:
         for p in self.pairs(activity):
@@ -130,6 +135,13 @@ class DemonstrationStore:
     def teachers(self, activity: str) -> list[str]:
         rows = self._db.execute("SELECT DISTINCT teacher FROM pairs WHERE activity=? ORDER BY teacher", (activity,))
         return [r[0] for r in rows]
+
+    def teachers_by_state(self, schema: Schema) -> dict[tuple[str, ...], Counter[str]]:
+        """Who demonstrated in each state, and how often: the "from which teachers" of support."""
+        found: dict[tuple[str, ...], Counter[str]] = {}
+        for p in self.pairs(schema.activity):
+            found.setdefault(schema.key(p.state), Counter())[p.teacher] += 1
+        return found
 
     def demonstrations(self, schema: Schema, *, teachers: Sequence[str] | None = None) -> Demonstrations:
         return Demonstrations.from_pairs(schema, [(p.state, p.behavior, 1)
@@ -147,7 +159,7 @@ class DemonstrationStore:
         schema.check_behavior(behavior)
         with self._transaction():
             self._db.execute("UPDATE pairs SET behavior=? WHERE id=?", (behavior, pair_id))
-        return Pair(pair.id, pair.state, behavior, pair.teacher, pair.session, pair.t)
+        return dataclasses.replace(pair, behavior=behavior)
 
     def import_rows(self, schema: Schema, rows: Iterable[demo_files.Row]) -> int:
         """Add checked rows in one transaction; returns how many pairs were added."""

@@ -27,6 +27,16 @@ def test_changes_are_files_of_only_what_changed_and_reset_removes_them(bingo, tm
     assert library.reset("greet") == default and not library.customised("greet")
 
 
+def test_who_customised_a_behavior_is_kept_for_the_study_toolkit(bingo, tmp_path):
+    library = BehaviorLibrary(bingo, tmp_path)
+    library.save("greet", speech="Good afternoon!", by="Ann")
+    library.save("tell_joke", speech="Knock knock.")
+    assert BehaviorLibrary(bingo, tmp_path).customised_by() == {"greet": "Ann", "tell_joke": ""}
+    assert library.get("greet").speech == "Good afternoon!"
+    library.reset("greet")
+    assert library.customised_by() == {"tell_joke": ""}
+
+
 def test_a_broken_behavior_file_is_named(bingo, tmp_path):
     folder = tmp_path / "behaviors" / "bingo"
     folder.mkdir(parents=True)

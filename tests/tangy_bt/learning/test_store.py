@@ -31,6 +31,9 @@ def test_record_list_undo_any_pair_and_relabel(tmp_path, bingo):
         assert store.teachers("bingo") == ["ann", "bob"]
     with DemonstrationStore(tmp_path / "home.db") as store:
         assert len(store.pairs("bingo")) == 2
+        saved = store.pairs("bingo")
+        assert saved[0].recorded_at == second.recorded_at <= saved[1].recorded_at  # when, for teaching time
+        assert store.teachers_by_state(bingo.schema) == {bingo.schema.key(GREET): {"ann": 1, "bob": 1}}
 
 
 def test_a_bad_state_is_refused_before_anything_is_written(tmp_path, bingo):
