@@ -13,6 +13,9 @@ from dataclasses import dataclass
 
 from tangy_bt.world import Position
 
+#: A base pose: x, y (m) and heading (radians).
+Pose = tuple[float, float, float]
+
 #: Control rate of the simulated base (Hz).
 CONTROL_RATE_HZ = 10.0
 #: Control rate of the arms (Hz): a gesture trajectory is sampled and checked at this rate.
@@ -33,9 +36,13 @@ class SafetyLimits:
     base_speed: float = 0.5  # m/s
     joint_speed: float = 15.0  # deg/s
     speed_factor: float = 1.0
+    #: How fast the base may speed up or slow down (m/s²) and turn (rad/s) among residents.
+    base_acceleration: float = 0.5
+    base_turn_rate: float = 1.0
 
     def __post_init__(self) -> None:
-        if self.base_speed <= 0 or self.joint_speed <= 0 or self.speed_factor <= 0:
+        if min(self.base_speed, self.joint_speed, self.speed_factor, self.base_acceleration,
+               self.base_turn_rate) <= 0:
             raise ValueError("safety limits must be positive")
 
     @property
@@ -65,6 +72,29 @@ class SafetyLimits:
         speed = math.hypot(after[0] - before[0], after[1] - before[1]) / dt
         if speed > self.max_base_speed + 1e-9:
             raise SafetyViolation(f"base speed {speed:.3f} m/s exceeds {self.max_base_speed} m/s")
+
+    def base_command(self, speed: float, turn: float, current_speed: float, dt: float) -> tuple[float, float]:
+        """The wanted forward speed (m/s, never backwards) and turn rate (rad/s), clamped to the
+        base's speed, acceleration and turn-rate limits for one control step from ``current_speed``."""
+        change = self.base_acceleration * self.speed_factor * dt
+        speed = min(max(speed, current_speed - change, 0.0), current_speed + change, self.max_base_speed)
+        limit = self.base_turn_rate * self.speed_factor
+        return speed, min(max(turn, -limit), limit)
+
+    def check_base_motion(self, before: Pose, after: Pose, speed_before: float, dt: float) -> float:
+        """Refuse a base step (x, y, heading in radians) beyond the speed, acceleration or turn
+        limits; returns the step's speed (the next step's ``speed_before``)."""
+        speed = math.hypot(after[0] - before[0], after[1] - before[1]) / dt
+        turn = abs(math.remainder(after[2] - before[2], math.tau)) / dt
+        tolerance = 1e-6
+        if speed > self.max_base_speed + tolerance:
+            raise SafetyViolation(f"base speed {speed:.3f} m/s exceeds {self.max_base_speed} m/s")
+        if abs(speed - speed_before) / dt > self.base_acceleration * self.speed_factor + 1e-3:
+            raise SafetyViolation(f"base acceleration {abs(speed - speed_before) / dt:.3f} m/s² exceeds "
+                                  f"{self.base_acceleration * self.speed_factor} m/s²")
+        if turn > self.base_turn_rate * self.speed_factor + tolerance:
+            raise SafetyViolation(f"base turn rate {turn:.3f} rad/s exceeds {self.base_turn_rate * self.speed_factor}")
+        return speed
 
     def check_joint_step(self, before: Sequence[float], after: Sequence[float], dt: float) -> None:
         """Refuse an arm or neck step faster than the joint speed limit (angles in radians)."""

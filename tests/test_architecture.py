@@ -93,3 +93,16 @@ def test_activities_import_from_the_core_only_its_plugin_api():
     found = {f"{p.relative_to(ROOT)}: {m}" for p in ACTIVITIES.rglob("*.py") for m in imports(p)
              if m.startswith("tangy_bt") and m not in PLUGIN_API}
     assert found == set()
+
+
+def test_every_package_is_listed_for_a_non_editable_install():
+    """``pip install .`` ships only the packages pyproject lists: a new one left out works in an
+    editable checkout and fails on a caregiver's machine."""
+    import tomllib
+
+    listed = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"])
+    homes = {"tangy_bt": ROOT / "tangy_bt", "tangy_plugins": ROOT / "plugins", "tangy_trees": ROOT / "trees"}
+    found = {".".join([top, *init.parent.relative_to(home).parts])
+             for top, home in homes.items() for init in home.rglob("__init__.py")
+             if "templates" not in init.parts}
+    assert found - listed == set()

@@ -21,6 +21,7 @@ from tangy_bt.cli import app as cli_app
 from tangy_bt.cli import behaviors as cli_behaviors
 from tangy_bt.cli import game_options
 from tangy_bt.cli import new_activity as cli_new
+from tangy_bt.cli import room as cli_room
 from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
 from tangy_bt.cli.arguments import seed
@@ -137,6 +138,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     cli_new.add_parsers(sub, OneLineParser)
     cli_app.add_parser(sub)
     cli_study.add_parsers(sub, OneLineParser)
+    cli_room.add_parsers(sub, OneLineParser)
     if registry is not None:
         for provided in registry.of_kind("command"):
             spec = provided.value
@@ -315,7 +317,7 @@ def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
 COMMANDS = {
     "run": cmd_run, "schema": cmd_schema, "tree": cmd_tree, "policy": cmd_policy, "train": cmd_train,
     "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
-    "new": cli_new.cmd_new, "app": cli_app.cmd_app, "study": cli_study.cmd_study,
+    "new": cli_new.cmd_new, "app": cli_app.cmd_app, "study": cli_study.cmd_study, "room": cli_room.cmd_room,
     "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
 }
 

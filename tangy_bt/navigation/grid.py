@@ -1,0 +1,149 @@
+"""The room as an occupancy grid, in the ROS ``map_server`` format (a PGM image and a YAML
+file: resolution, origin, thresholds), so a map made here loads in ROS tools and a map made by
+a ROS robot (Gmapping, slam_toolbox) loads here.
+
+Cells hold 0 (free), 100 (occupied) or -1 (unknown), as a ROS ``OccupancyGrid``; row 0 is the
+smallest y, so ``cells[row, col]`` is at ``origin + (col, row) * resolution``. The PGM is
+written top row first (the largest y), as map_server expects.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from tangy_bt.errors import TangyError
+from tangy_bt.navigation.room import RESIDENT_RADIUS, Room
+
+FREE, OCCUPIED, UNKNOWN = 0, 100, -1
+DEFAULT_RESOLUTION = 0.05  # m per cell
+#: map_server's defaults: darker than occupied_thresh is occupied, lighter than free_thresh free.
+OCCUPIED_THRESH, FREE_THRESH = 0.65, 0.196
+
+
+@dataclass(frozen=True)
+class OccupancyGrid:
+    cells: np.ndarray  # int8, rows = y
+    resolution: float
+    origin: tuple[float, float, float]  # x, y, yaw of cell (0, 0)'s corner
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return self.cells.shape  # type: ignore[return-value]
+
+    def cell(self, x: float, y: float) -> tuple[int, int]:
+        """(row, col) of the cell holding the point."""
+        return (int(math.floor((y - self.origin[1]) / self.resolution)),
+                int(math.floor((x - self.origin[0]) / self.resolution)))
+
+    def centre(self, row: int, col: int) -> tuple[float, float]:
+        return (self.origin[0] + (col + 0.5) * self.resolution, self.origin[1] + (row + 0.5) * self.resolution)
+
+    def contains(self, row: int, col: int) -> bool:
+        return 0 <= row < self.shape[0] and 0 <= col < self.shape[1]
+
+    def blocked(self) -> np.ndarray:
+        """True where the robot must not be: occupied, and unknown (never drive into the unseen)."""
+        return self.cells != FREE
+
+    def with_circles(self, centres: list[tuple[float, float]], radius: float = RESIDENT_RADIUS) -> OccupancyGrid:
+        """The same map with round obstacles added (seated residents, a person standing)."""
+        cells = self.cells.copy()
+        for x, y in centres:
+            row, col = self.cell(x, y)
+            cv2.circle(cells, (col, row), max(1, round(radius / self.resolution)), OCCUPIED, -1)
+        return OccupancyGrid(cells, self.resolution, self.origin)
+
+    def clearance(self) -> np.ndarray:
+        """Each cell's distance (m) to the nearest blocked cell: inflation and the likelihood field."""
+        free = (~self.blocked()).astype(np.uint8)
+        return cv2.distanceTransform(free, cv2.DIST_L2, 5) * self.resolution
+
+
+def from_room(room: Room, resolution: float = DEFAULT_RESOLUTION) -> OccupancyGrid:
+    """Rasterise the room: the outline (less its doors), inner walls and tables are occupied.
+    Residents are not in the map: they move, and the robot sees them with its laser."""
+    (x0, y0), (width, depth) = room.origin, room.size
+    margin = 2  # cells of wall outside the outline
+    cols, rows = int(round(width / resolution)) + 2 * margin, int(round(depth / resolution)) + 2 * margin
+    origin = (x0 - margin * resolution, y0 - margin * resolution, 0.0)
+    grid = OccupancyGrid(np.full((rows, cols), FREE, dtype=np.int8), resolution, origin)
+    cells = grid.cells
+    thick = max(1, round(room.wall_thickness / resolution))
+
+    def px(point: tuple[float, float]) -> tuple[int, int]:
+        row, col = grid.cell(*point)
+        return (col, row)
+
+    corners = [(x0, y0), (x0 + width, y0), (x0 + width, y0 + depth), (x0, y0 + depth)]
+    outline = list(zip(corners, corners[1:] + corners[:1]))
+    for start, end in [*outline, *room.walls]:
+        cv2.line(cells, px(start), px(end), OCCUPIED, thick)
+    cells[:margin, :] = cells[-margin:, :] = OCCUPIED
+    cells[:, :margin] = cells[:, -margin:] = OCCUPIED
+    for door in room.doors:
+        half = door.width / 2
+        horizontal = min(abs(door.at[1] - y0), abs(door.at[1] - y0 - depth)) < min(abs(door.at[0] - x0),
+                                                                                    abs(door.at[0] - x0 - width))
+        a = (door.at[0] - half, door.at[1]) if horizontal else (door.at[0], door.at[1] - half)
+        b = (door.at[0] + half, door.at[1]) if horizontal else (door.at[0], door.at[1] + half)
+        cv2.line(cells, px(a), px(b), FREE, thick + 2)  # a doorway is open to the corridor beyond
+    for table in room.tables:
+        (cx, cy), (w, d) = table.centre, table.size
+        cv2.rectangle(cells, px((cx - w / 2, cy - d / 2)), px((cx + w / 2, cy + d / 2)), OCCUPIED, -1)
+    return grid
+
+
+# the ROS map_server format ------------------------------------------------------------------
+def write_ros(grid: OccupancyGrid, stem: Path) -> tuple[Path, Path]:
+    """Write ``stem.pgm`` and ``stem.yaml`` (trinary mode: 0 occupied, 254 free, 205 unknown)."""
+    import yaml
+
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    image = np.full(grid.shape, 205, dtype=np.uint8)
+    image[grid.cells == FREE] = 254
+    image[grid.cells == OCCUPIED] = 0
+    pgm, meta = stem.with_suffix(".pgm"), stem.with_suffix(".yaml")
+    if not cv2.imwrite(str(pgm), np.flipud(image)):
+        raise TangyError(f"cannot write {pgm}")
+    meta.write_text(yaml.safe_dump({
+        "image": pgm.name, "mode": "trinary", "resolution": grid.resolution,
+        "origin": [float(v) for v in grid.origin], "negate": 0,
+        "occupied_thresh": OCCUPIED_THRESH, "free_thresh": FREE_THRESH}, sort_keys=False), encoding="utf-8")
+    return pgm, meta
+
+
+def read_ros(meta: Path) -> OccupancyGrid:
+    """A map_server map (YAML beside its image), thresholds and ``negate`` applied as ROS does."""
+    import yaml
+
+    meta = Path(meta)
+    try:
+        document = yaml.safe_load(meta.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise TangyError(f"cannot read map {meta}: {exc.strerror}") from None
+    except yaml.YAMLError:
+        raise TangyError(f"{meta} is not a map YAML file") from None
+    if not isinstance(document, dict):
+        raise TangyError(f"{meta} is not a map YAML file")
+    for key in ("image", "resolution", "origin"):
+        if key not in document:
+            raise TangyError(f"{meta}: the map has no '{key}'")
+    image_path = (meta.parent / str(document["image"])).resolve()
+    image = cv2.imread(str(image_path), cv2.IMREAD_GRAYSCALE)
+    if image is None:
+        raise TangyError(f"{meta}: cannot read its image {image_path}")
+    resolution = float(document["resolution"])
+    origin = document["origin"]
+    if resolution <= 0 or not isinstance(origin, list) or len(origin) != 3:
+        raise TangyError(f"{meta}: resolution must be positive and origin [x, y, yaw]")
+    occupancy = image.astype(float) / 255.0 if document.get("negate", 0) else (255 - image.astype(float)) / 255.0
+    cells = np.full(image.shape, UNKNOWN, dtype=np.int8)
+    cells[occupancy > float(document.get("occupied_thresh", OCCUPIED_THRESH))] = OCCUPIED
+    cells[occupancy < float(document.get("free_thresh", FREE_THRESH))] = FREE
+    return OccupancyGrid(np.flipud(cells).copy(), resolution, (float(origin[0]), float(origin[1]), float(origin[2])))

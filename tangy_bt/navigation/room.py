@@ -1,0 +1,147 @@
+"""A facility's activity room, as an installer writes it down: a small TOML file of walls,
+doors, tables, seats and the robot's place at the front (metres, x to the right as seen from
+the front, y away from the front, headings in degrees with 90 facing the residents).
+
+The outline of the room is always a wall; ``doors`` are gaps in it. A mistake is one line
+naming what is wrong (a seat inside a table, the front position in a wall).
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from tangy_bt.errors import TangyError
+
+Point = tuple[float, float]
+#: How far a seated resident reaches from the seat's centre (m): an obstacle to the robot.
+RESIDENT_RADIUS = 0.3
+
+
+@dataclass(frozen=True)
+class Rectangle:
+    centre: Point
+    size: Point
+
+    def contains(self, point: Point, margin: float = 0.0) -> bool:
+        return (abs(point[0] - self.centre[0]) <= self.size[0] / 2 + margin
+                and abs(point[1] - self.centre[1]) <= self.size[1] / 2 + margin)
+
+
+@dataclass(frozen=True)
+class Door:
+    at: Point  # the door's centre, on the outline
+    width: float
+
+
+@dataclass(frozen=True)
+class Seat:
+    number: int
+    at: Point
+
+
+@dataclass(frozen=True)
+class Room:
+    name: str
+    origin: Point  # the corner with the smallest x and y
+    size: Point  # width (x) and depth (y)
+    front: tuple[float, float, float]  # x, y, heading (degrees)
+    tables: tuple[Rectangle, ...] = ()
+    walls: tuple[tuple[Point, Point], ...] = ()
+    doors: tuple[Door, ...] = ()
+    seats: tuple[Seat, ...] = field(default=())
+    wall_thickness: float = 0.1
+
+    def seat(self, number: int) -> Seat:
+        for seat in self.seats:
+            if seat.number == number:
+                return seat
+        raise TangyError(f"{self.name} has no seat {number}; seats: {', '.join(str(s.number) for s in self.seats)}")
+
+    def inside(self, point: Point, margin: float = 0.0) -> bool:
+        (x0, y0), (w, d) = self.origin, self.size
+        return x0 + margin < point[0] < x0 + w - margin and y0 + margin < point[1] < y0 + d - margin
+
+
+def _pair(value: Any, what: str) -> Point:
+    if (not isinstance(value, list) or len(value) != 2
+            or not all(isinstance(v, (int, float)) and math.isfinite(v) for v in value)):
+        raise TangyError(f"{what} must be two numbers [x, y] in metres, not {value!r}")
+    return (float(value[0]), float(value[1]))
+
+
+def parse(document: dict[str, Any], where: str) -> Room:
+    """A room from its TOML document; every mistake names ``where`` and the entry."""
+    try:
+        size = _pair(document.get("size"), "size")
+        if min(size) <= 0:
+            raise TangyError(f"size must be positive, not {list(size)}")
+        origin = _pair(document.get("origin", [-size[0] / 2, -1.0]), "origin")
+        front_raw = document.get("front")
+        if not isinstance(front_raw, list) or len(front_raw) != 3:
+            raise TangyError("front must be [x, y, heading in degrees]")
+        fx, fy = _pair(front_raw[:2], "front")
+        front = (fx, fy, float(front_raw[2]))
+        tables = tuple(Rectangle(_pair(t.get("centre"), f"table {i + 1} centre"),
+                                 _pair(t.get("size"), f"table {i + 1} size"))
+                       for i, t in enumerate(document.get("tables", [])))
+        walls = tuple((_pair(w.get("from"), f"wall {i + 1} from"), _pair(w.get("to"), f"wall {i + 1} to"))
+                      for i, w in enumerate(document.get("walls", [])))
+        doors = tuple(Door(_pair(d.get("at"), f"door {i + 1} at"), float(d.get("width", 0.9)))
+                      for i, d in enumerate(document.get("doors", [])))
+        seats = tuple(Seat(int(s["number"]), _pair(s.get("at"), f"seat {s.get('number')} at"))
+                      for s in document.get("seats", []))
+    except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        raise TangyError(f"{where}: an entry is incomplete ({exc})") from None
+    except TangyError as exc:
+        raise TangyError(f"{where}: {exc}") from None
+    room = Room(str(document.get("name", Path(where).stem)), origin, size, front, tables, walls, doors, seats)
+    check(room, where)
+    return room
+
+
+def check(room: Room, where: str) -> None:
+    """What would make the room unusable, refused before any map is made."""
+    numbers = [s.number for s in room.seats]
+    if len(set(numbers)) != len(numbers):
+        raise TangyError(f"{where}: two seats share a number")
+    for seat in room.seats:
+        if not room.inside(seat.at, RESIDENT_RADIUS):
+            raise TangyError(f"{where}: seat {seat.number} at {list(seat.at)} is outside the room or in a wall")
+        for i, table in enumerate(room.tables):
+            if table.contains(seat.at):
+                raise TangyError(f"{where}: seat {seat.number} at {list(seat.at)} is inside table {i + 1}")
+    front = room.front[:2]
+    if not room.inside(front, 0.3):
+        raise TangyError(f"{where}: the front position {list(front)} is in a wall or outside the room")
+    for i, table in enumerate(room.tables):
+        if table.contains(front, 0.3):
+            raise TangyError(f"{where}: the front position {list(front)} is in table {i + 1}")
+
+
+def load(path: Path) -> Room:
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise TangyError(f"cannot read room {path}: {exc.strerror}") from None
+    try:
+        document = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise TangyError(f"{path} is not a room file (TOML): {exc}") from None
+    return parse(document, str(path))
+
+
+DEFAULT_ROOM = "default_room.toml"
+
+
+def default_room_text() -> str:
+    return (resources.files("tangy_bt.navigation") / DEFAULT_ROOM).read_text(encoding="utf-8")
+
+
+def default_room() -> Room:
+    """The simulation's room: two tables of six, an aisle behind each row, a door at the back."""
+    return parse(tomllib.loads(default_room_text()), DEFAULT_ROOM)
