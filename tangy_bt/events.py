@@ -73,7 +73,7 @@ CONSOLE_ACTIONS = {"pause": "pause", "resume": "resume", "emergency_stop": "EMER
 class TranscriptSink:
     """A readable live transcript: what the robot says and does, to whom, and what it sees.
 
-    The core formats its own events (behavior, interrupted, console, supervision, end); ``formatter`` (the
+    The core formats its own events (behavior, interrupted, console, supervision, navigation, end); ``formatter`` (the
     activity's ``format_event``) formats the activity's. An event neither formats, or whose
     formatter fails, is shown generically: never dropped, never a crash. A formatter that
     returns ``""`` hides its event on purpose (it repeats what a behavior line said).
@@ -100,6 +100,11 @@ class TranscriptSink:
                 return f"Game over: {event['message']}"
             if kind == "console":
                 return f"The facilitator: {CONSOLE_ACTIONS.get(event['action'], event['action'])}"
+            if kind == "navigation":
+                if event["status"] == "arrived":
+                    return (f"{self.robot} arrives at {event['destination']} ({event['path_length']:.1f} m in "
+                            f"{event['seconds']:.0f} s)")
+                return f"{self.robot} cannot get to {event['destination']}: {event['reason']}"
             if kind == "supervision":
                 did = f"picks {event['picked']}" if event["verdict"] == "pick" else "skips it"
                 return f"{event.get('caregiver') or 'The caregiver'} stops {event['drawn']} before it starts and {did}"

@@ -14,7 +14,7 @@ import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 from tangy_bt import __version__
 from tangy_bt.cli import app as cli_app
@@ -82,6 +82,9 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     run.add_argument("--residents", metavar="FILE",
                      help="who takes part: a 'name,seat' file, or 'facility' for the residents saved in the app "
                           "(default: --players residents with default names)")
+    run.add_argument("--room", metavar="FILE",
+                     help="the activity room (a file from 'tangy room template', or 'default'): residents sit at "
+                          "its seats and the robot plans its way around tables and people")
     run.add_argument("--seed", type=seed, default=0, help="seed for residents, cards and the robot's draws")
     game_options.add_option_argument(run)
     run.add_argument("--policy", type=Path,
@@ -162,12 +165,14 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
         except OSError as exc:
             raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
         sinks.append(jsonl)
-    drivers = {**(registry.vision_drivers(activity) if args.vision else {}), **dict(args.driver)}
+    room = _room(args.room)
+    drivers = {**(registry.vision_drivers(activity) if args.vision else {}),
+               **({"navigation": "planned"} if room is not None else {}), **dict(args.driver)}
     facility = args.facility or default_facility()
     settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
                                max_minutes=args.max_minutes, drivers=drivers, environment=args.environment,
                                min_support=max(0, args.min_support), facility=facility,
-                               residents=_residents(args.residents, facility))
+                               residents=_residents(args.residents, facility), room=room)
     try:
         with Session(activity, policy, registry, settings, sinks) as session:
             succeeded = session.run()
@@ -177,10 +182,18 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
             jsonl.close()
     if succeeded:
         if args.quiet:  # otherwise the transcript's last line already said it
-            print(f"Game over: {message}.")
+            print(f"Game over: {message.rstrip('.')}.")
         return 0
     print(f"tangy: the game did not reach its goal: {message}", file=sys.stderr)
     return EXIT_GAME_FAILED
+
+
+def _room(given: str | None) -> Any:
+    if given is None:
+        return None
+    from tangy_bt.navigation import room as rooms
+
+    return rooms.default_room() if given == "default" else rooms.load(Path(given))
 
 
 def _residents(given: str | None, facility: Path) -> list[RosterEntry] | None:

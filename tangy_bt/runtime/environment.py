@@ -21,6 +21,8 @@ from tangy_bt.world import Position
 if TYPE_CHECKING:
     import numpy as np
 
+    from tangy_bt.navigation.room import Room
+
     from tangy_bt.runtime.clock import Clock
 
 
@@ -36,6 +38,8 @@ class EnvironmentRequest:
     staged: bool = False
     #: Who takes part, by name and seat (the facility's residents); None: ``players`` unnamed ones.
     residents: Sequence[RosterEntry] | None = None
+    #: The activity room (walls, tables, seats, front); None: the 2-D room model without furniture.
+    room: Room | None = None
 
 
 class Environment(Protocol):

@@ -43,6 +43,8 @@ class GameSettings:
     environment: str = "sim"
     #: Who takes part by name and seat (the facility's residents); None: ``players`` default ones.
     residents: Sequence[RosterEntry] | None = None
+    #: The activity room to seat them in and navigate (``tangy run --room``); None: no furniture.
+    room: Any = None
 
     @property
     def player_count(self) -> int:
@@ -68,7 +70,7 @@ class GameParts:
         self.clock: Clock = WallClock() if settings.realtime else SimClock()
         self.events = EventLog(sinks)
         request = EnvironmentRequest(activity=activity, players=settings.player_count, rng=rng, clock=self.clock,
-                                     staged=settings.staged, residents=settings.residents)
+                                     staged=settings.staged, residents=settings.residents, room=settings.room)
         self.env: Environment = registry.environment(settings.environment)(request)
         library = BehaviorLibrary(activity, settings.facility) if settings.facility is not None else None
         behaviors = library.behaviors() if library else {b.name: b for b in activity.behaviors()}
@@ -79,6 +81,7 @@ class GameParts:
         self.robot = Robot.from_registry(registry, clock=self.clock, env=self.env, percepts=all_percepts(activity),
                                          modalities=activity.modalities, limits=settings.limits,
                                          choose=settings.drivers)
+        self.robot.events = self.events
         self.decider_rng = np.random.default_rng(decider_seed)
         self.tree: py_trees.trees.BehaviourTree | None = None
 

@@ -56,6 +56,8 @@ class Robot:
         self.sensors: dict[str, Sensor] = {}
         self.behavior: str | None = None
         self.behaviors_started = 0  # lets a camera driver know a new moment has come
+        #: The session's event log, for drivers that report what happened (a trip's length).
+        self.events: Any = None
         self._beat_until = 0.0
         self._beat: Any = None
 

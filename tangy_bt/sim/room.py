@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 from tangy_bt.activity import Game, Player
 from tangy_bt.behavior import Command
@@ -21,6 +22,9 @@ from tangy_bt.runtime.clock import Clock
 from tangy_bt.runtime.environment import EnvironmentRequest
 from tangy_bt.sim.participants import SimulatedGroup
 from tangy_bt.world import Console, Position
+
+if TYPE_CHECKING:
+    from tangy_bt.navigation.room import Room
 
 FRONT: Position = (0.0, 0.0)
 SEATS_PER_TABLE_ROW = 6
@@ -54,9 +58,12 @@ def default_residents(count: int) -> list[RosterEntry]:
             for i in range(count)]
 
 
-def seat_people(residents: Sequence[RosterEntry]) -> list[Player]:
+def seat_people(residents: Sequence[RosterEntry], plan: Room | None = None) -> list[Player]:
     """The people of the room in the roster's order (ids ``p1``, ``p2`` ...), each at the
-    position of their seat number: seats fill rows of six from the front."""
+    position of their seat number: the room file's seat, else rows of six from the front."""
+    if plan is not None:
+        return [Player(id=f"p{i + 1}", name=r.name, seat=r.seat, position=plan.seat(r.seat).at)
+                for i, r in enumerate(residents)]
     highest = max(r.seat for r in residents)
     if highest > MAX_SEATS:
         raise TangyError(f"seat {highest}: the simulated room has seats 1 to {MAX_SEATS}")
@@ -69,12 +76,17 @@ class SimRoom:
     """``people`` are who the simulated group seats (``seats[i]`` is where ``people[i]`` sits):
     the facility's residents by name and seat, or default names in seats 1, 2, 3 ..."""
 
-    def __init__(self, clock: Clock, people: Sequence[Player], group: SimulatedGroup) -> None:
+    def __init__(self, clock: Clock, people: Sequence[Player], group: SimulatedGroup,
+                 plan: Room | None = None) -> None:
         self.clock = clock
         self.people = list(people)
         self.seats = [p.position for p in self.people]
         self.group = group
-        self.robot_position: Position = FRONT
+        #: The room's walls, tables and seats when a room file was given (``tangy run --room``).
+        self.plan = plan
+        self.front: Position = plan.front[:2] if plan is not None else FRONT
+        self.robot_position: Position = self.front
+        self.robot_heading = math.radians(plan.front[2]) if plan is not None else math.pi / 2
         self.help_since: dict[str, float] = {}
         self.tablet = ""
         self.console = Console()
@@ -86,10 +98,21 @@ class SimRoom:
         return self._players
 
     def place(self, name: str) -> Position:
+        return self.pose(name)[:2]
+
+    def pose(self, name: str) -> tuple[float, float, float]:
+        """Where the robot stands for a place, and its heading there (radians)."""
         if name == "front":
-            return FRONT
-        x, y = self.player(name).position
-        return (x, y - APPROACH)
+            heading = self.plan.front[2] if self.plan is not None else 90.0
+            return (*self.front, math.radians(heading))
+        player = self.player(name)
+        if self.plan is not None:
+            from tangy_bt.navigation.planner import approach_pose
+
+            x, y, heading = approach_pose(self.plan.seat(player.seat), self.plan)
+            return (x, y, math.radians(heading))
+        x, y = player.position
+        return (x, y - APPROACH, math.radians(90.0))
 
     def begin(self, game: Game) -> None:
         self.group.join(game)
@@ -126,7 +149,7 @@ class SimRoom:
         return None
 
     def place_at_robot(self) -> str | None:
-        return "front" if math.dist(FRONT, self.robot_position) <= AT_TOLERANCE else None
+        return "front" if math.dist(self.front, self.robot_position) <= AT_TOLERANCE else None
 
     def press_help(self, user_id: str) -> None:
         self.help_since.setdefault(user_id, self.clock.now())
@@ -138,11 +161,11 @@ class SimRoom:
 def simulated_room(request: EnvironmentRequest) -> SimRoom:
     """The simulated environment: the activity's simulated participants, seated."""
     residents = request.residents or default_residents(request.players)
-    people = seat_people(residents)
+    people = seat_people(residents, request.room)
     group = request.activity.simulated_group(players=len(people), rng=request.rng, staged=request.staged)
     if group is None:
         raise TangyError(f"{request.activity.title} cannot be simulated: it provides no simulated participants")
-    return SimRoom(request.clock, people, group)
+    return SimRoom(request.clock, people, group, request.room)
 
 
 @hookimpl
