@@ -3,8 +3,11 @@ room's map around tables and seated residents, follows it by pure pursuit at the
 — every step through the safety limits — and turns to face the resident on arrival. Moving
 takes the time the motion takes.
 
+Each step the simulated laser looks ahead: the robot slows for anything in its way and stops
+short of it; stopped for a second, it replans around what the laser sees that the map does
+not; with no way at all it waits, says so in an event, and tries again every two seconds.
 A navigation event at the end of each trip carries the path's length, the time it took and
-the replans; when no way exists (the room is blocked), the robot stays and the event says so.
+the replans.
 """
 
 from __future__ import annotations
@@ -12,12 +15,17 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import numpy as np
+
 from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.safety import CONTROL_RATE_HZ
 
 DT = 1.0 / CONTROL_RATE_HZ
+REPLAN_AFTER = 1.0  # s stopped by something in the way before planning around it
+RETRY_EVERY = 2.0  # s between tries while no way exists
+GIVE_UP_AFTER = 120.0  # s of waiting before the trip is abandoned (the game goes on)
 
 
 class PlannedNavigation:
@@ -30,33 +38,62 @@ class PlannedNavigation:
         if getattr(room, "plan", None) is None:
             raise TangyError("the planned navigation driver needs a room file: tangy run ... --room FILE|default")
         self.planner = GlobalPlanner(from_room(room.plan))
+        self._map_clearance = self.planner.grid.clearance()
+        self.rng = np.random.default_rng(20262)  # the laser's noise
+        self.scan: Any = None  # the last scan, for localisation and for the people watching
         self.controller: Any = None
+        self._goal: tuple[float, float, float] | None = None
+        self._blocked_since: float | None = None
+        self._waiting_since: float | None = None
         self._entry: Any = None
         self._trip: dict[str, Any] = {}
         self._speed = 0.0
 
     def start(self, command: Command) -> None:
-        from tangy_bt.navigation.controller import PurePursuit
-        from tangy_bt.navigation.planner import NoPath
-
         self.cancel()
         if command.destination is None:
             return
         room = self.robot.env
-        x, y, heading = room.pose(command.destination)
-        if math.dist((x, y), room.robot_position) <= 0.01:
+        goal = room.pose(command.destination)
+        if math.dist(goal[:2], room.robot_position) <= 0.01:
             return
-        others = [p.position for p in room.players() if p.id != command.user]
-        try:
-            path = self.planner.plan(room.robot_position, (x, y), [*others, *self._target_seat(command)])
-        except NoPath as exc:
-            self._event("no_path", destination=command.user_name or command.destination, reason=str(exc))
-            return
-        self.controller = PurePursuit(path, self.robot.limits, heading)
-        self._trip = {"destination": command.user_name or command.destination, "length": round(path.length, 2),
+        self._goal, self._command = goal, command
+        self._trip = {"destination": command.user_name or command.destination, "length": 0.0,
                       "began": self.robot.clock.now(), "replans": 0}
         self._speed = 0.0
-        self._schedule()
+        if self._plan():
+            self._schedule()
+
+    def _plan(self, seen: list[tuple[float, float]] = ()) -> bool:
+        """Plan from where the robot is; False (and a waiting event, then a retry) if no way exists."""
+        from tangy_bt.navigation.controller import PurePursuit
+        from tangy_bt.navigation.planner import NoPath
+
+        room = self.robot.env
+        seated = [p.position for p in room.players() if p.id != self._command.user]
+        try:
+            path = self.planner.plan(room.robot_position, self._goal[:2], [*seated, *self._target_seat(self._command)],
+                                     seen=list(seen))
+        except NoPath as exc:
+            now = self.robot.clock.now()
+            if self._waiting_since is None:
+                self._waiting_since = now
+                self._event("waiting", destination=self._trip["destination"], reason=str(exc))
+            if now - self._waiting_since >= GIVE_UP_AFTER:
+                self._event("no_path", destination=self._trip["destination"], reason=str(exc))
+                self.controller = None
+                return False
+            self.controller = _Waiting()
+            self._entry = self.robot.clock.call_later(RETRY_EVERY, self._retry)
+            return False
+        self._waiting_since = None
+        self._trip["length"] = round(self._trip["length"] + path.length, 2)
+        self.controller = PurePursuit(path, self.robot.limits, self._goal[2])
+        return True
+
+    def _retry(self) -> None:
+        if isinstance(self.controller, _Waiting) and self._plan(self._unexplained()):
+            self._schedule()
 
     def _target_seat(self, command: Command) -> list[tuple[float, float]]:
         """The resident the robot goes to is an obstacle too: it stops beside them, not on them."""
@@ -68,23 +105,49 @@ class PlannedNavigation:
         self._entry = self.robot.clock.call_later(DT, self._step)
 
     def _step(self) -> None:
-        from tangy_bt.navigation.controller import integrate
+        from tangy_bt.navigation.controller import STOP_DISTANCE, integrate
+        from tangy_bt.navigation.laser import cast
+        from tangy_bt.navigation.room import RESIDENT_RADIUS
 
-        if self.controller is None:
+        if self.controller is None or isinstance(self.controller, _Waiting):
             return
-        room, limits = self.robot.env, self.robot.limits
+        room, limits, now = self.robot.env, self.robot.limits, self.robot.clock.now()
         before = (*room.robot_position, room.robot_heading)
-        command = self.controller.step(before, DT)
+        people = [p.position for p in room.players()] + room.walkers_at(now)
+        self.scan = cast(self.planner.grid, before, people, RESIDENT_RADIUS, self.rng)
+        # the plan already keeps clear of the map and the seated: only the unforeseen slows the robot
+        ahead = self.scan.free_ahead(self.planner.radius + self.planner.margin, self._surprises()) \
+            - self.planner.radius
+        command = self.controller.step(before, DT, obstacle_ahead=ahead)
         if command.done:
             self.controller = None
             self._event("arrived", destination=self._trip["destination"], path_length=self._trip["length"],
-                        seconds=round(self.robot.clock.now() - self._trip["began"], 2), replans=self._trip["replans"])
+                        seconds=round(now - self._trip["began"], 2), replans=self._trip["replans"])
             return
+        blocked = command.speed == 0.0 and self._speed == 0.0 and ahead <= STOP_DISTANCE + 0.05
+        self._blocked_since = (self._blocked_since or now) if blocked else None
+        if self._blocked_since is not None and now - self._blocked_since >= REPLAN_AFTER:
+            self._blocked_since = None
+            self._trip["replans"] += 1
+            if not self._plan(self._unexplained()):
+                return
         after = integrate(before, command, DT)
         self._speed = limits.check_base_motion(before, after, self._speed, DT)
         room.robot_heading = after[2]
         room.move_robot((after[0], after[1]))
         self._schedule()
+
+    def _unexplained(self) -> list[tuple[float, float]]:
+        """Where the laser hit someone the map and the seated residents do not account for."""
+        if self.scan is None:
+            return []
+        return [(float(x), float(y)) for x, y in self.scan.points()[self._surprises()]]
+
+    def _surprises(self) -> np.ndarray:
+        from tangy_bt.navigation.room import RESIDENT_RADIUS
+
+        seated = [p.position for p in self.robot.env.players()]
+        return self.scan.unexplained(self.planner.grid, self._map_clearance, seated, RESIDENT_RADIUS)
 
     def _event(self, status: str, **fields: Any) -> None:
         events = getattr(self.robot, "events", None)
@@ -92,11 +155,15 @@ class PlannedNavigation:
             events.emit(self.robot.clock.now(), "navigation", status=status, **fields)
 
     def busy(self) -> bool:
-        return self.controller is not None
+        return self.controller is not None  # waiting for a way counts: the behavior is not over
 
     def cancel(self) -> None:
         self.robot.clock.cancel(self._entry)
         self.controller = None
+
+
+class _Waiting:
+    """The controller's place while no way exists."""
 
 
 @hookimpl

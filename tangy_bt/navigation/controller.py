@@ -21,6 +21,8 @@ ALIGNED = math.radians(4.0)
 #: Anything the laser sees ahead nearer than this (m, from the robot's edge) stops the robot;
 #: within SLOW_DOWN it slows in proportion.
 STOP_DISTANCE, SLOW_DOWN = 0.35, 1.2
+#: What lies this far beyond the goal (the resident the robot goes to) does not slow it down.
+BEYOND_GOAL = 0.1
 
 
 @dataclass
@@ -79,7 +81,8 @@ class PurePursuit:
         wanted = min(self.limits.max_base_speed, stopping)
         if abs(bearing) > math.radians(60):
             wanted = 0.0  # turn towards the path before driving on
-        if obstacle_ahead is not None:  # slow in time to stop STOP_DISTANCE short, whatever the speed
+        if obstacle_ahead is not None and obstacle_ahead - self.remaining(pose) < BEYOND_GOAL:
+            # something in the way before the goal: slow in time to stop STOP_DISTANCE short of it
             room_left = max(0.0, obstacle_ahead - STOP_DISTANCE)
             room_left = 0.0 if room_left < 0.01 else room_left  # stop, rather than creep for ever
             wanted = min(wanted, math.sqrt(2 * self.limits.base_acceleration * self.limits.speed_factor * room_left),

@@ -26,6 +26,8 @@ MARGIN = 0.08  # m kept between the robot's edge and anything, on top of its rad
 COMFORT = 0.3  # m of extra clearance the search prefers when it can have it ...
 COMFORT_COST = 0.5  # ... at up to this much extra cost per cell (more makes long detours round aisles)
 CARDINAL, DIAGONAL = 70, 99  # 99 / 70 ≈ √2: octile distances in whole numbers for libtcod
+#: The size given to each laser hit the map does not explain, when replanning around it.
+SEEN_RADIUS = 0.12
 #: Where the robot stands to look at a resident's card: behind-beside the seat, facing them.
 APPROACH_BACK, APPROACH_SIDE = 0.65, 0.6
 
@@ -71,19 +73,23 @@ class GlobalPlanner:
         self.grid = grid
         self.radius = robot_radius() if radius is None else radius
         self.margin = margin
-        self._costmap: tuple[tuple[tuple[Point, ...], float], np.ndarray, np.ndarray] | None = None
+        self._costmap: tuple[tuple[object, ...], np.ndarray, np.ndarray] | None = None
 
-    def inflated(self, obstacles: list[Point] = (), obstacle_radius: float = RESIDENT_RADIUS) -> np.ndarray:
-        """Clearance (m) of every cell once the obstacles are added."""
+    def inflated(self, obstacles: list[Point] = (), obstacle_radius: float = RESIDENT_RADIUS,
+                 seen: list[Point] = ()) -> np.ndarray:
+        """Clearance (m) of every cell once the obstacles (round, people) and the laser's
+        unexplained hits (``seen``, points) are added."""
         grid = self.grid.with_circles(list(obstacles), obstacle_radius) if obstacles else self.grid
+        grid = grid.with_circles(list(seen), SEEN_RADIUS) if seen else grid
         return grid.clearance()
 
-    def costmap(self, obstacles: tuple[Point, ...], obstacle_radius: float) -> tuple[np.ndarray, np.ndarray]:
+    def costmap(self, obstacles: tuple[Point, ...], obstacle_radius: float,
+                seen: tuple[Point, ...] = ()) -> tuple[np.ndarray, np.ndarray]:
         """Clearance and A* weights for one set of obstacles, kept until the obstacles change
         (seated residents rarely do): the weights need at least 1 per cell, more near obstacles."""
-        key = (obstacles, obstacle_radius)
+        key = (obstacles, obstacle_radius, seen)
         if self._costmap is None or self._costmap[0] != key:
-            clearance = self.inflated(list(obstacles), obstacle_radius)
+            clearance = self.inflated(list(obstacles), obstacle_radius, list(seen))
             needed = self.radius + self.margin
             near = np.clip((needed + COMFORT - clearance) / COMFORT, 0.0, 1.0)
             weights = np.where(clearance >= needed, 1.0 + COMFORT_COST * near, np.inf).astype(np.float32)
@@ -91,10 +97,10 @@ class GlobalPlanner:
         return self._costmap[1], self._costmap[2]
 
     def plan(self, start: Point, goal: Point, obstacles: list[Point] = (),
-             obstacle_radius: float = RESIDENT_RADIUS) -> Path:
+             obstacle_radius: float = RESIDENT_RADIUS, seen: list[Point] = ()) -> Path:
         import pyastar2d
 
-        clearance, weights = self.costmap(tuple(obstacles), obstacle_radius)
+        clearance, weights = self.costmap(tuple(obstacles), obstacle_radius, tuple(seen))
         needed = self.radius + self.margin
         start_cell, goal_cell = self.grid.cell(*start), self.grid.cell(*goal)
         for name, (cell, point) in {"start": (start_cell, start), "goal": (goal_cell, goal)}.items():

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from tangy_bt.activity import Game, Player
 from tangy_bt.behavior import Command
@@ -91,6 +91,8 @@ class SimRoom:
         self.tablet = ""
         self.console = Console()
         self.motion_observers: list[MotionObserver] = []
+        #: People walking through the room (a test's scripted walker): ``position(t)`` or None.
+        self.walkers: list[Any] = []
         self._players = list(group.take_seats(self))
 
     # the Environment interface --------------------------------------------------------
@@ -150,6 +152,10 @@ class SimRoom:
 
     def place_at_robot(self) -> str | None:
         return "front" if math.dist(self.front, self.robot_position) <= AT_TOLERANCE else None
+
+    def walkers_at(self, t: float) -> list[Position]:
+        """Where the walking people are at ``t`` (those in the room)."""
+        return [p for p in (w.position(t) for w in self.walkers) if p is not None]
 
     def press_help(self, user_id: str) -> None:
         self.help_since.setdefault(user_id, self.clock.now())

@@ -53,3 +53,56 @@ def test_bingo_games_in_the_default_room_complete_clear_of_everything(registry, 
 def test_a_trivia_game_in_the_default_room(registry, clearance):
     won, _, trips = play(registry, "trivia", 1, clearance)
     assert won and len(trips) == 6 and all(t["status"] == "arrived" for t in trips)
+
+
+class Walker:
+    """Someone who walks into the robot's way, stands there chatting, then walks off."""
+
+    def __init__(self, start, stop, leave, arrive_at: float, stay: float, speed: float = 0.8) -> None:
+        self.start, self.stop, self.leave = start, stop, leave
+        self.arrive_at, self.stay, self.speed = arrive_at, stay, speed
+
+    def position(self, t: float):
+        walk_in = math.dist(self.start, self.stop) / self.speed
+        began = self.arrive_at - walk_in
+        if t < began:
+            return None
+        if t < self.arrive_at:
+            return _between(self.start, self.stop, (t - began) / walk_in)
+        if t < self.arrive_at + self.stay:
+            return self.stop
+        walk_out = math.dist(self.stop, self.leave) / self.speed
+        done = (t - self.arrive_at - self.stay) / walk_out
+        return _between(self.stop, self.leave, done) if done < 1 else None
+
+
+def _between(a, b, u):
+    return (a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u)
+
+
+def test_someone_stepping_into_the_way_stops_the_robot_short_and_it_replans_round_them(registry, clearance):
+    from tangy_bt.behavior import Command
+    from tangy_bt.navigation.controller import STOP_DISTANCE
+    from tangy_bt.navigation.planner import robot_radius
+
+    bingo = registry.activity("bingo")
+    settings = SessionSettings(seed=0, room=ROOM, drivers={"navigation": "planned"})
+    with Session(bingo, default_policy(bingo), registry, settings) as session:
+        room, clock = session.env, session.clock
+        nav = session.robot.executors["navigation"]
+        target = next(p for p in session.game.players if p.seat == 3)
+        # the plan to seat 3 goes up the left aisle (x ≈ -4.3); someone steps into it and stays a minute
+        walker = Walker(start=(-4.8, 2.4), stop=(-4.35, 2.4), leave=(-4.8, 2.4), arrive_at=clock.now() + 4, stay=60)
+        room.walkers.append(walker)
+        seen: list[float] = []
+        room.motion_observers.append(
+            lambda t, before, after: seen.append(math.dist(after, walker.position(t) or (99, 99))))
+        nav.start(Command(behavior="go", destination=target.id, user=target.id, user_name=target.name))
+        while nav.busy() and clock.now() < 300:
+            clock.advance()
+        trips = session.events.of_type("navigation")
+    assert not nav.busy() and trips[-1]["status"] == "arrived" and trips[-1]["replans"] >= 1
+    assert math.dist(room.robot_position, room.pose(target.id)[:2]) <= 0.05
+    closest = min(seen) - RESIDENT_RADIUS - robot_radius()
+    assert STOP_DISTANCE * 0.7 <= closest, closest  # it stopped short of them and went round
+    assert trips[-1]["seconds"] < 60  # it did not wait for them to leave
