@@ -5,7 +5,10 @@ plans from random free starts to residents' approach poses. Prints the median an
 time (goal: ≤ 10 ms median) and each smoothed path's length against the 8-connected grid
 optimum through the same inflated grid.
 
-Run: python bench/navigation.py [--plans 200] [--seed 0]
+Then plays seeded Bingo games in the default room (``--games``) and prints how far the particle
+filter's estimate was from the true pose, over every control step of the base.
+
+Run: python bench/navigation.py [--plans 200] [--seed 0] [--games 10]
 """
 
 from __future__ import annotations
@@ -37,6 +40,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--plans", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--games", type=int, default=10)
     args = parser.parse_args()
     room = parse(big_room(), "bench room")
     grid = from_room(room)
@@ -64,6 +68,33 @@ def main() -> None:
           f"90th percentile {np.percentile(times, 90):.2f} ms, worst {max(times):.2f} ms; goal <= 10 ms median")
     print(f"smoothed length / grid optimum over {len(ratios)} plans: median {statistics.median(ratios):.3f}, "
           f"min {min(ratios):.3f}, max {max(ratios):.3f} (below 1: any-angle legs beat the 8-connected grid)")
+    localisation(args.games)
+
+
+def localisation(games: int) -> None:
+    import math
+
+    from tangy_bt.navigation.room import default_room
+    from tangy_bt.registry import load_plugins
+    from tangy_bt.runtime.session import Session, SessionSettings, default_policy
+
+    registry = load_plugins()
+    bingo = registry.activity("bingo")
+    policy = default_policy(bingo)
+    errors: list[float] = []
+    heading: list[float] = []
+    for seed in range(games):
+        settings = SessionSettings(seed=seed, room=default_room(), drivers={"navigation": "planned"})
+        with Session(bingo, policy, registry, settings) as session:
+            def sample(t, truth, estimate):
+                errors.append(math.dist(truth[:2], estimate[:2]))
+                heading.append(abs(math.degrees(math.remainder(truth[2] - estimate[2], math.tau))))
+            session.env.trace = sample
+            session.run()
+    print(f"localisation over {games} Bingo games ({len(errors)} base steps): position error median "
+          f"{100 * statistics.median(errors):.1f} cm, 95th percentile {100 * np.percentile(errors, 95):.1f} cm, "
+          f"worst {100 * max(errors):.1f} cm (goal < 15 cm); heading median {statistics.median(heading):.1f} deg, "
+          f"worst {max(heading):.1f} deg")
 
 
 if __name__ == "__main__":

@@ -13,7 +13,8 @@ CORE = [*sorted((ROOT / "tangy_bt").rglob("*.py")), *sorted((ROOT / "trees").rgl
 #: Core words Bingo shares: the paper's R = {b, l_r} and s_h (robot behavior and location,
 #: a player asking for help: features any activity can use), the room's front (the place
 #: every activity starts from) and an option's help text.
-SHARED = {"robot_behavior", "robot_location", "front", "at_user", "help", "requested", "not_requested", "none"}
+SHARED = {"robot_behavior", "robot_location", "front", "at_user", "help", "requested", "not_requested", "none",
+          "x"}  # "x" is also a coordinate (the navigation trace's field), not only Bingo's X pattern
 #: Bingo's own words: what the core would use if it were still shaped around Bingo.
 BINGO_WORDS = {*BINGO.behaviors, *BINGO.feature_names, *(v for f in BINGO.features for v in f.values),
                "card", "win", "call", "pattern", *PATTERNS, "help_requests", "user_view", "bingo"} - SHARED

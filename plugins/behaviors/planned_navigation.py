@@ -37,9 +37,14 @@ class PlannedNavigation:
         room = robot.env
         if getattr(room, "plan", None) is None:
             raise TangyError("the planned navigation driver needs a room file: tangy run ... --room FILE|default")
+        from tangy_bt.navigation.localization import ParticleFilter
+
         self.planner = GlobalPlanner(from_room(room.plan))
         self._map_clearance = self.planner.grid.clearance()
-        self.rng = np.random.default_rng(20262)  # the laser's noise
+        self.rng = np.random.default_rng(20262)  # the laser's and the odometry's noise
+        start = (*room.robot_position, room.robot_heading)
+        self.filter = ParticleFilter(self.planner.grid, start, np.random.default_rng(20263))
+        room.estimated_pose = self.filter.estimate()
         self.scan: Any = None  # the last scan, for localisation and for the people watching
         self.controller: Any = None
         self._goal: tuple[float, float, float] | None = None
@@ -55,7 +60,7 @@ class PlannedNavigation:
             return
         room = self.robot.env
         goal = room.pose(command.destination)
-        if math.dist(goal[:2], room.robot_position) <= 0.01:
+        if math.dist(goal[:2], room.localised_position()) <= 0.01:
             return
         self._goal, self._command = goal, command
         self._trip = {"destination": command.user_name or command.destination, "length": 0.0,
@@ -72,8 +77,8 @@ class PlannedNavigation:
         room = self.robot.env
         seated = [p.position for p in room.players() if p.id != self._command.user]
         try:
-            path = self.planner.plan(room.robot_position, self._goal[:2], [*seated, *self._target_seat(self._command)],
-                                     seen=list(seen))
+            path = self.planner.plan(room.localised_position(), self._goal[:2],
+                                     [*seated, *self._target_seat(self._command)], seen=list(seen))
         except NoPath as exc:
             now = self.robot.clock.now()
             if self._waiting_since is None:
@@ -112,13 +117,16 @@ class PlannedNavigation:
         if self.controller is None or isinstance(self.controller, _Waiting):
             return
         room, limits, now = self.robot.env, self.robot.limits, self.robot.clock.now()
-        before = (*room.robot_position, room.robot_heading)
+        before = (*room.robot_position, room.robot_heading)  # the truth: what the laser sees from
         people = [p.position for p in room.players()] + room.walkers_at(now)
         self.scan = cast(self.planner.grid, before, people, RESIDENT_RADIUS, self.rng)
+        self.filter.update(self.scan)
+        believed = room.estimated_pose = self.filter.estimate()  # what the robot steers by
+        self._sample(now, before)
         # the plan already keeps clear of the map and the seated: only the unforeseen slows the robot
         ahead = self.scan.free_ahead(self.planner.radius + self.planner.margin, self._surprises()) \
             - self.planner.radius
-        command = self.controller.step(before, DT, obstacle_ahead=ahead)
+        command = self.controller.step(believed, DT, obstacle_ahead=ahead)
         if command.done:
             self.controller = None
             self._event("arrived", destination=self._trip["destination"], path_length=self._trip["length"],
@@ -135,7 +143,22 @@ class PlannedNavigation:
         self._speed = limits.check_base_motion(before, after, self._speed, DT)
         room.robot_heading = after[2]
         room.move_robot((after[0], after[1]))
+        self._odometry(before, after)
         self._schedule()
+
+    def _odometry(self, before: tuple[float, float, float], after: tuple[float, float, float]) -> None:
+        """The wheels' account of the step, which drifts (seeded), moves the particles."""
+        dx, dy = after[0] - before[0], after[1] - before[1]
+        forward = dx * math.cos(before[2]) + dy * math.sin(before[2])
+        sideways = -dx * math.sin(before[2]) + dy * math.cos(before[2])
+        turn = math.remainder(after[2] - before[2], math.tau)
+        slip = 1.0 + self.rng.normal(0.0, 0.03)
+        self.filter.predict(forward * slip, sideways, turn + self.rng.normal(0.0, 0.004) + 0.01 * forward)
+
+    def _sample(self, now: float, truth: tuple[float, float, float]) -> None:
+        room = self.robot.env
+        if room.trace is not None:
+            room.trace(now, truth, room.estimated_pose)
 
     def _unexplained(self) -> list[tuple[float, float]]:
         """Where the laser hit someone the map and the seated residents do not account for."""

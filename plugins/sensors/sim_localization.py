@@ -1,4 +1,6 @@
-"""Simulated localization: the robot's position in the room and whose seat it stands at."""
+"""Simulated localization: the robot's position in the room and whose seat it stands at —
+from its particle filter's estimate when the base localises itself (``--room``), else the
+simulation's ground truth."""
 
 from __future__ import annotations
 
@@ -12,9 +14,9 @@ class SimLocalization:
         self.room = robot.env
 
     def read(self) -> dict[str, Any]:
-        at = self.room.user_at_robot()
-        return {"position": self.room.robot_position, "user": at.id if at else None,
-                "place": self.room.place_at_robot()}
+        position = self.room.localised_position()
+        at = self.room.user_at_robot(position)
+        return {"position": position, "user": at.id if at else None, "place": self.room.place_at_robot(position)}
 
 
 @hookimpl

@@ -90,6 +90,8 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     run.add_argument("--policy", type=Path,
                      help="a policy file from 'tangy train' (default: learn from the built-in demonstrations)")
     run.add_argument("--events", type=Path, help="write every behavior and game event to this JSON Lines file")
+    run.add_argument("--trace", type=Path,
+                     help="with --room: write the base's true and estimated pose at 10 Hz while it moves (JSON Lines)")
     run.add_argument("--realtime", action="store_true", help="run on the wall clock instead of simulated time")
     run.add_argument("--max-minutes", type=float, default=180.0, help="give up after this much game time (default 180)")
     run.add_argument("--driver", type=_driver, action="append", default=[], metavar="SLOT=NAME",
@@ -173,8 +175,12 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
                                max_minutes=args.max_minutes, drivers=drivers, environment=args.environment,
                                min_support=max(0, args.min_support), facility=facility,
                                residents=_residents(args.residents, facility), room=room)
+    if args.trace is not None and room is None:
+        raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
     try:
         with Session(activity, policy, registry, settings, sinks) as session:
+            if args.trace is not None:
+                session.env.trace = _trace_writer(args.trace)
             succeeded = session.run()
             message = session.events.of_type("end")[-1]["message"]
     finally:
@@ -186,6 +192,22 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
         return 0
     print(f"tangy: the game did not reach its goal: {message}", file=sys.stderr)
     return EXIT_GAME_FAILED
+
+
+def _trace_writer(path: Path) -> Any:
+    """One JSON line per base sample: t, the true pose and the particle filter's (radians)."""
+    try:
+        out = open(path, "w", encoding="utf-8")  # noqa: SIM115 - closed when the process ends the game
+    except OSError as exc:
+        raise TangyError(f"cannot write the trace to {path}: {exc.strerror}") from None
+
+    def write(t: float, truth: tuple[float, float, float], estimate: tuple[float, float, float] | None) -> None:
+        est = estimate or truth
+        out.write(json.dumps({"t": round(t, 6), "x": round(truth[0], 6), "y": round(truth[1], 6),
+                              "theta": round(truth[2], 6), "est_x": round(est[0], 6), "est_y": round(est[1], 6),
+                              "est_theta": round(est[2], 6)}) + "\n")
+        out.flush()
+    return write
 
 
 def _room(given: str | None) -> Any:

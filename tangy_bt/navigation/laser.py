@@ -60,7 +60,7 @@ def cast(grid: OccupancyGrid, pose: tuple[float, float, float], people: list[tup
     with seeded Gaussian noise."""
     x, y, theta = pose
     angles = np.linspace(-FIELD_OF_VIEW / 2, FIELD_OF_VIEW / 2, beams)
-    step = grid.resolution / 2
+    step = grid.resolution  # every cell along the beam (walls are two cells thick)
     distances = np.arange(step, MAX_RANGE, step)
     world = angles[:, None] + theta
     xs = x + distances[None, :] * np.cos(world)

@@ -32,7 +32,7 @@ SEAT_SPACING = 1.2  # m between neighbours
 FIRST_ROW = 2.5  # m from the front
 ROW_SPACING = 1.6
 APPROACH = 0.7  # the robot stops this far in front of a seat
-AT_TOLERANCE = 0.05
+AT_TOLERANCE = 0.15  # m: at a place (as far as a localised robot's estimate may be from the truth)
 
 MAX_SEATS = 24  # four tables of six
 #: Who sits in a simulated room when the facility has not listed its residents.
@@ -87,6 +87,11 @@ class SimRoom:
         self.front: Position = plan.front[:2] if plan is not None else FRONT
         self.robot_position: Position = self.front
         self.robot_heading = math.radians(plan.front[2]) if plan is not None else math.pi / 2
+        #: Where the robot believes it is (x, y, heading) when a driver localises it; the robot's
+        #: percept of its location comes from this, the cameras from where it really is.
+        self.estimated_pose: tuple[float, float, float] | None = None
+        #: Called with each base sample (``tangy run --trace``): t, true pose, estimated pose.
+        self.trace: Callable[[float, tuple[float, float, float], tuple[float, float, float] | None], None] | None = None
         self.help_since: dict[str, float] = {}
         self.tablet = ""
         self.console = Console()
@@ -144,14 +149,21 @@ class SimRoom:
         for observe in self.motion_observers:
             observe(self.clock.now(), before, position)
 
-    def user_at_robot(self) -> Player | None:
+    def user_at_robot(self, position: Position | None = None) -> Player | None:
+        """Whose seat the robot stands at: really (the default), or at ``position``."""
+        at = self.robot_position if position is None else position
         for p in self._players:
-            if math.dist(self.place(p.id), self.robot_position) <= AT_TOLERANCE:
+            if math.dist(self.place(p.id), at) <= AT_TOLERANCE:
                 return p
         return None
 
-    def place_at_robot(self) -> str | None:
-        return "front" if math.dist(self.front, self.robot_position) <= AT_TOLERANCE else None
+    def place_at_robot(self, position: Position | None = None) -> str | None:
+        at = self.robot_position if position is None else position
+        return "front" if math.dist(self.front, at) <= AT_TOLERANCE else None
+
+    def localised_position(self) -> Position:
+        """Where the robot's localisation puts it (the truth when nothing localises it)."""
+        return self.estimated_pose[:2] if self.estimated_pose is not None else self.robot_position
 
     def walkers_at(self, t: float) -> list[Position]:
         """Where the walking people are at ``t`` (those in the room)."""

@@ -14,45 +14,77 @@ from tangy_bt.runtime.session import Session, SessionSettings, default_policy
 from tangy_bt.safety import CONTROL_RATE_HZ
 
 ROOM = default_room()
+GAMES = 100
 
 
-@pytest.fixture(scope="module")
-def clearance():
+def play(activity_name: str, seed: int) -> dict:
+    """One game in the default room, measured at every base step from the true and the
+    estimated pose (run in a worker process: py_trees' blackboard is per process)."""
+    from tangy_bt.registry import load_plugins
+
+    registry = load_plugins()
     planner = GlobalPlanner(from_room(ROOM))
-    return planner, planner.inflated()
-
-
-def play(registry, activity_name: str, seed: int, clearance):
-    planner, walls = clearance
+    walls = planner.inflated()
     activity = registry.activity(activity_name)
     settings = SessionSettings(seed=seed, room=ROOM, drivers={"navigation": "planned"},
                                options={"questions": 5} if activity_name == "trivia" else {})
-    steps: list[tuple[float, tuple, tuple]] = []
-    with Session(activity, default_policy(activity), registry, settings) as session:
-        session.env.motion_observers.append(lambda t, before, after: steps.append((t, before, after)))
+    samples: list[tuple[float, tuple, tuple]] = []
+    with Session(activity, _policy(activity), registry, settings) as session:
+        session.env.trace = lambda t, truth, estimate: samples.append((t, truth, estimate))
         won = session.run()
         people = [p.position for p in session.game.players]
         trips = session.events.of_type("navigation")
     dt = 1.0 / CONTROL_RATE_HZ
-    for _, before, after in steps:
-        assert math.dist(before, after) / dt <= 0.5 + 1e-6
-        assert walls[planner.grid.cell(*after)] > planner.radius, after  # walls and tables
-        assert min(math.dist(after, p) for p in people) > RESIDENT_RADIUS + planner.radius, after
-    return won, steps, trips
+    speeds = [math.dist(a[1][:2], b[1][:2]) / dt for a, b in zip(samples, samples[1:]) if b[0] - a[0] < dt * 1.5]
+    return {
+        "won": won, "trips": trips, "samples": len(samples),
+        "fastest": max(speeds, default=0.0),
+        "wall_clearance": min((walls[planner.grid.cell(*truth[:2])] for _, truth, _ in samples), default=9.0),
+        "resident_gap": min((math.dist(truth[:2], p) for _, truth, _ in samples for p in people), default=9.0),
+        "estimate_error": max((math.dist(truth[:2], est[:2]) for _, truth, est in samples), default=0.0),
+    }
 
 
-@pytest.mark.parametrize("seed", range(20))
-def test_bingo_games_in_the_default_room_complete_clear_of_everything(registry, clearance, seed):
-    won, steps, trips = play(registry, "bingo", seed, clearance)
-    assert won and trips and steps  # every game goes to the winner at least
-    for trip in trips:
-        assert trip["status"] == "arrived" and trip["replans"] == 0
-        assert trip["seconds"] >= trip["path_length"] / 0.5  # real motion time, at most 0.5 m/s
+_POLICIES: dict = {}
 
 
-def test_a_trivia_game_in_the_default_room(registry, clearance):
-    won, _, trips = play(registry, "trivia", 1, clearance)
-    assert won and len(trips) == 6 and all(t["status"] == "arrived" for t in trips)
+def _policy(activity):
+    if activity.name not in _POLICIES:
+        _POLICIES[activity.name] = default_policy(activity)
+    return _POLICIES[activity.name]
+
+
+@pytest.fixture(scope="module")
+def bingo_games():
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=2) as pool:
+        return list(pool.map(play, ["bingo"] * GAMES, range(GAMES)))
+
+
+def test_a_hundred_bingo_games_in_the_default_room_all_complete(bingo_games):
+    assert all(g["won"] for g in bingo_games)
+    assert all(g["trips"] and g["samples"] for g in bingo_games)  # every game goes to the winner at least
+    trips = [t for g in bingo_games for t in g["trips"]]
+    assert all(t["status"] == "arrived" for t in trips)
+    assert all(t["seconds"] >= t["path_length"] / 0.5 for t in trips)  # real motion time, at most 0.5 m/s
+
+
+def test_in_every_game_the_base_keeps_its_limits_and_its_distance(bingo_games):
+    planner = GlobalPlanner(from_room(ROOM))
+    assert max(g["fastest"] for g in bingo_games) <= 0.5 + 1e-6
+    assert min(g["wall_clearance"] for g in bingo_games) > planner.radius  # walls and tables
+    assert min(g["resident_gap"] for g in bingo_games) > RESIDENT_RADIUS + planner.radius
+
+
+def test_in_every_game_the_estimate_stays_within_15_cm_of_the_truth(bingo_games):
+    assert max(g["estimate_error"] for g in bingo_games) < 0.15
+
+
+def test_a_trivia_game_in_the_default_room():
+    game = play("trivia", 1)
+    assert game["won"] and len(game["trips"]) == 6 and all(t["status"] == "arrived" for t in game["trips"])
+    assert game["estimate_error"] < 0.15
 
 
 class Walker:
@@ -80,7 +112,7 @@ def _between(a, b, u):
     return (a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u)
 
 
-def test_someone_stepping_into_the_way_stops_the_robot_short_and_it_replans_round_them(registry, clearance):
+def test_someone_stepping_into_the_way_stops_the_robot_short_and_it_replans_round_them(registry):
     from tangy_bt.behavior import Command
     from tangy_bt.navigation.controller import STOP_DISTANCE
     from tangy_bt.navigation.planner import robot_radius

@@ -194,3 +194,16 @@ def test_a_game_plays_with_the_facility_residents(tmp_path):
     assert all(name in said for name in ("Ada", "Bert", "Cleo")) and "Margaret" not in said
     missing = tangy("run", "bingo", "--residents", "facility", "--facility", str(tmp_path / "new"))
     assert missing.returncode == 2 and "no residents saved for this facility yet" in missing.stderr
+
+
+def test_a_game_in_the_room_writes_the_base_trace(tmp_path):
+    trace = tmp_path / "trace.jsonl"
+    result = tangy("run", "bingo", "--room", "default", "--seed", "3", "--trace", str(trace))
+    assert result.returncode == 0, result.stderr
+    assert "arrives at" in result.stdout and "m in" in result.stdout  # "Tangy arrives at Harold (8.9 m in 19 s)"
+    rows = [json.loads(line) for line in trace.read_text().splitlines()]
+    assert rows and set(rows[0]) == {"t", "x", "y", "theta", "est_x", "est_y", "est_theta"}
+    steps = [b["t"] - a["t"] for a, b in zip(rows, rows[1:])]
+    assert min(steps) == pytest.approx(0.1, abs=1e-6)  # 10 Hz while the base moves
+    unplaced = tangy("run", "bingo", "--trace", str(trace))
+    assert unplaced.returncode == 2 and "give --room FILE or --room default" in unplaced.stderr
