@@ -65,8 +65,11 @@ class OccupancyGrid:
 
 
 def from_room(room: Room, resolution: float = DEFAULT_RESOLUTION) -> OccupancyGrid:
-    """Rasterise the room: the outline (less its doors), inner walls and tables are occupied.
-    Residents are not in the map: they move, and the robot sees them with its laser."""
+    """Rasterise the room: the outline (less its doors), inner walls and tables are occupied
+    (or read the room's ROS map as it is). Residents are not in the map: they move, and the
+    robot sees them with its laser."""
+    if room.map_file is not None:
+        return read_ros(room.map_file)
     (x0, y0), (width, depth) = room.origin, room.size
     margin = 2  # cells of wall outside the outline
     cols, rows = int(round(width / resolution)) + 2 * margin, int(round(depth / resolution)) + 2 * margin

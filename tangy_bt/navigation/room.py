@@ -2,8 +2,10 @@
 doors, tables, seats and the robot's place at the front (metres, x to the right as seen from
 the front, y away from the front, headings in degrees with 90 facing the residents).
 
-The outline of the room is always a wall; ``doors`` are gaps in it. A mistake is one line
-naming what is wrong (a seat inside a table, the front position in a wall).
+The outline of the room is always a wall; ``doors`` are gaps in it. Instead of drawing walls
+and tables, a room file may name a ROS map (``map = "hall.yaml"``, made by a robot or by hand)
+and add only the seats and the front. A mistake is one line naming what is wrong (a seat
+inside a table, the front position in a wall).
 """
 
 from __future__ import annotations
@@ -55,6 +57,8 @@ class Room:
     doors: tuple[Door, ...] = ()
     seats: tuple[Seat, ...] = field(default=())
     wall_thickness: float = 0.1
+    #: A ROS map_server map (its YAML) holding the walls and furniture, instead of drawing them.
+    map_file: Path | None = None
 
     def seat(self, number: int) -> Seat:
         for seat in self.seats:
@@ -76,11 +80,16 @@ def _pair(value: Any, what: str) -> Point:
 
 def parse(document: dict[str, Any], where: str) -> Room:
     """A room from its TOML document; every mistake names ``where`` and the entry."""
+    map_file = None
     try:
-        size = _pair(document.get("size"), "size")
-        if min(size) <= 0:
-            raise TangyError(f"size must be positive, not {list(size)}")
-        origin = _pair(document.get("origin", [-size[0] / 2, -1.0]), "origin")
+        if "map" in document:
+            map_file = (Path(where).parent / str(document["map"])).resolve()
+            size, origin = _map_extent(map_file)
+        else:
+            size = _pair(document.get("size"), "size")
+            if min(size) <= 0:
+                raise TangyError(f"size must be positive, not {list(size)}")
+            origin = _pair(document.get("origin", [-size[0] / 2, -1.0]), "origin")
         front_raw = document.get("front")
         if not isinstance(front_raw, list) or len(front_raw) != 3:
             raise TangyError("front must be [x, y, heading in degrees]")
@@ -99,9 +108,18 @@ def parse(document: dict[str, Any], where: str) -> Room:
         raise TangyError(f"{where}: an entry is incomplete ({exc})") from None
     except TangyError as exc:
         raise TangyError(f"{where}: {exc}") from None
-    room = Room(str(document.get("name", Path(where).stem)), origin, size, front, tables, walls, doors, seats)
+    room = Room(str(document.get("name", Path(where).stem)), origin, size, front, tables, walls, doors, seats,
+                map_file=map_file)
     check(room, where)
     return room
+
+
+def _map_extent(map_file: Path) -> tuple[Point, Point]:
+    from tangy_bt.navigation.grid import read_ros
+
+    grid = read_ros(map_file)
+    rows, cols = grid.shape
+    return (cols * grid.resolution, rows * grid.resolution), (grid.origin[0], grid.origin[1])
 
 
 def check(room: Room, where: str) -> None:
@@ -116,11 +134,26 @@ def check(room: Room, where: str) -> None:
             if table.contains(seat.at):
                 raise TangyError(f"{where}: seat {seat.number} at {list(seat.at)} is inside table {i + 1}")
     front = room.front[:2]
+    if room.map_file is not None:
+        _check_on_map(room, where)
     if not room.inside(front, 0.3):
         raise TangyError(f"{where}: the front position {list(front)} is in a wall or outside the room")
     for i, table in enumerate(room.tables):
         if table.contains(front, 0.3):
             raise TangyError(f"{where}: the front position {list(front)} is in table {i + 1}")
+
+
+def _check_on_map(room: Room, where: str) -> None:
+    """A map's walls and furniture are cells: seats and the front must be on free ones."""
+    from tangy_bt.navigation.grid import read_ros
+
+    assert room.map_file is not None
+    grid = read_ros(room.map_file)
+    places = [(f"seat {s.number} at", s.at) for s in room.seats] + [("the front position", room.front[:2])]
+    for name, at in places:
+        cell = grid.cell(*at)
+        if not grid.contains(*cell) or grid.blocked()[cell]:
+            raise TangyError(f"{where}: {name} {list(at)} is in a wall or furniture of {room.map_file.name}")
 
 
 def load(path: Path) -> Room:

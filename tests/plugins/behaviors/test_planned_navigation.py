@@ -138,3 +138,33 @@ def test_someone_stepping_into_the_way_stops_the_robot_short_and_it_replans_roun
     closest = min(seen) - RESIDENT_RADIUS - robot_radius()
     assert STOP_DISTANCE * 0.7 <= closest, closest  # it stopped short of them and went round
     assert trips[-1]["seconds"] < 60  # it did not wait for them to leave
+
+
+def test_a_hand_made_ros_map_of_another_room_plays_a_game(registry, tmp_path):
+    import cv2
+    import numpy as np
+
+    from tangy_bt.navigation.room import load
+
+    # a 9 m x 7 m hall at 5 cm with a pillar and one round table, drawn as a map_server image
+    image = np.full((140, 180), 254, dtype=np.uint8)
+    image[:3, :] = image[-3:, :] = image[:, :3] = image[:, -3:] = 0
+    image[60:80, 120:130] = 0  # a pillar
+    cv2.circle(image, (60, 50), 14, 0, -1)  # a round table at (-1.5, 3.5), seats around it
+    cv2.imwrite(str(tmp_path / "hall.pgm"), image)
+    (tmp_path / "hall.yaml").write_text("image: hall.pgm\nresolution: 0.05\norigin: [-4.5, -1.0, 0.0]\n"
+                                        "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    seats = "".join(f"[[seats]]\nnumber = {n}\nat = [{x}, {y}]\n\n" for n, (x, y) in enumerate(
+        [(-2.6, 3.5), (-1.5, 4.6), (-0.4, 3.5), (1.3, 0.8), (2.4, 0.8), (3.4, 0.8)], start=1))
+    (tmp_path / "hall.toml").write_text(f'name = "Hall"\nmap = "hall.yaml"\nfront = [0.0, 0.0, 90]\n\n{seats}')
+    room = load(tmp_path / "hall.toml")
+    bingo = registry.activity("bingo")
+    settings = SessionSettings(seed=2, room=room, drivers={"navigation": "planned"})
+    with Session(bingo, default_policy(bingo), registry, settings) as session:
+        won = session.run()
+        trips = session.events.of_type("navigation")
+    assert won and trips and all(t["status"] == "arrived" for t in trips)
+    bad = tmp_path / "bad.toml"
+    bad.write_text(f'name = "Hall"\nmap = "hall.yaml"\nfront = [1.5, 2.5, 90]\n\n{seats}')  # in the pillar
+    with pytest.raises(Exception, match=r"the front position \[1.5, 2.5\] is in a wall or furniture of hall.yaml"):
+        load(bad)
