@@ -97,8 +97,21 @@ class PlannedNavigation:
         return True
 
     def _retry(self) -> None:
-        if isinstance(self.controller, _Waiting) and self._plan(self._unexplained()):
-            self._schedule()
+        if isinstance(self.controller, _Waiting):
+            self._look()  # a fresh scan: have they gone?
+            if self._plan(self._unexplained()):
+                self._schedule()
+
+    def _look(self) -> tuple[float, float, float]:
+        """Scan from where the robot really is; returns that (true) pose."""
+        from tangy_bt.navigation.laser import cast
+        from tangy_bt.navigation.room import RESIDENT_RADIUS
+
+        room = self.robot.env
+        pose = (*room.robot_position, room.robot_heading)
+        people = [p.position for p in room.players()] + room.walkers_at(self.robot.clock.now())
+        self.scan = cast(self.planner.grid, pose, people, RESIDENT_RADIUS, self.rng)
+        return pose
 
     def _target_seat(self, command: Command) -> list[tuple[float, float]]:
         """The resident the robot goes to is an obstacle too: it stops beside them, not on them."""
@@ -111,15 +124,11 @@ class PlannedNavigation:
 
     def _step(self) -> None:
         from tangy_bt.navigation.controller import STOP_DISTANCE, integrate
-        from tangy_bt.navigation.laser import cast
-        from tangy_bt.navigation.room import RESIDENT_RADIUS
 
         if self.controller is None or isinstance(self.controller, _Waiting):
             return
         room, limits, now = self.robot.env, self.robot.limits, self.robot.clock.now()
-        before = (*room.robot_position, room.robot_heading)  # the truth: what the laser sees from
-        people = [p.position for p in room.players()] + room.walkers_at(now)
-        self.scan = cast(self.planner.grid, before, people, RESIDENT_RADIUS, self.rng)
+        before = self._look()  # the truth: what the laser sees from
         self.filter.update(self.scan)
         believed = room.estimated_pose = self.filter.estimate()  # what the robot steers by
         self._sample(now, before)

@@ -168,3 +168,26 @@ def test_a_hand_made_ros_map_of_another_room_plays_a_game(registry, tmp_path):
     bad.write_text(f'name = "Hall"\nmap = "hall.yaml"\nfront = [1.5, 2.5, 90]\n\n{seats}')  # in the pillar
     with pytest.raises(Exception, match=r"the front position \[1.5, 2.5\] is in a wall or furniture of hall.yaml"):
         load(bad)
+
+
+def test_someone_standing_where_the_robot_must_go_makes_it_wait_say_so_and_go_on(registry):
+    from tangy_bt.behavior import Command
+
+    bingo = registry.activity("bingo")
+    settings = SessionSettings(seed=0, room=ROOM, drivers={"navigation": "planned"})
+    with Session(bingo, default_policy(bingo), registry, settings) as session:
+        room, clock = session.env, session.clock
+        nav = session.robot.executors["navigation"]
+        target = next(p for p in session.game.players if p.seat == 3)
+        spot = room.pose(target.id)[:2]
+        room.walkers.append(Walker(start=(spot[0], spot[1] + 0.5), stop=spot, leave=(spot[0], spot[1] + 0.5),
+                                   arrive_at=clock.now() + 3, stay=25))
+        nav.start(Command(behavior="go", destination=target.id, user=target.id, user_name=target.name))
+        waited_busy = False
+        while nav.busy() and clock.now() < 300:
+            clock.advance()
+            waited_busy |= any(e["status"] == "waiting" for e in session.events.of_type("navigation"))
+        trips = session.events.of_type("navigation")
+    assert [t["status"] for t in trips] == ["waiting", "arrived"] and waited_busy
+    assert "too close to an obstacle" in trips[0]["reason"]
+    assert 25 < trips[1]["seconds"] < 60  # it went on soon after they had gone
