@@ -104,6 +104,8 @@ class TranscriptSink:
                 if event["status"] == "arrived":
                     return (f"{self.robot} arrives at {event['destination']} ({event['path_length']:.1f} m in "
                             f"{event['seconds']:.0f} s)")
+                if event["status"] == "waiting":
+                    return f"{self.robot} waits for the way to {event['destination']} to clear ({event['reason']})"
                 return f"{self.robot} cannot get to {event['destination']}: {event['reason']}"
             if kind == "supervision":
                 did = f"picks {event['picked']}" if event["verdict"] == "pick" else "skips it"

@@ -6,7 +6,7 @@ takes the time the motion takes.
 Each step the simulated laser looks ahead: the robot slows for anything in its way and stops
 short of it; stopped for a second, it replans around what the laser sees that the map does
 not; with no way at all it waits, says so in an event, and tries again every two seconds.
-A navigation event at the end of each trip carries the path's length, the time it took and
+A navigation event at the end of each trip carries the distance driven, the time it took and
 the replans.
 """
 
@@ -92,7 +92,6 @@ class PlannedNavigation:
             self._entry = self.robot.clock.call_later(RETRY_EVERY, self._retry)
             return False
         self._waiting_since = None
-        self._trip["length"] = round(self._trip["length"] + path.length, 2)
         self.controller = PurePursuit(path, self.robot.limits, self._goal[2])
         return True
 
@@ -138,7 +137,7 @@ class PlannedNavigation:
         command = self.controller.step(believed, DT, obstacle_ahead=ahead)
         if command.done:
             self.controller = None
-            self._event("arrived", destination=self._trip["destination"], path_length=self._trip["length"],
+            self._event("arrived", destination=self._trip["destination"], path_length=round(self._trip["length"], 2),
                         seconds=round(now - self._trip["began"], 2), replans=self._trip["replans"])
             return
         blocked = command.speed == 0.0 and self._speed == 0.0 and ahead <= STOP_DISTANCE + 0.05
@@ -150,6 +149,7 @@ class PlannedNavigation:
                 return
         after = integrate(before, command, DT)
         self._speed = limits.check_base_motion(before, after, self._speed, DT)
+        self._trip["length"] += math.dist(before[:2], after[:2])  # as driven, replans and all
         room.robot_heading = after[2]
         room.move_robot((after[0], after[1]))
         self._odometry(before, after)
