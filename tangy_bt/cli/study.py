@@ -161,5 +161,8 @@ def _report(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if not any((data.tlx, data.sus, data.likert, data.teachers, data.games, data.correlations)):
         raise TangyError("give at least one of --tlx, --sus, --likert, --store, --games, --correlate")
     written = report.write(data, args.out, args.title)
-    print(f"Wrote {written} and its charts")
+    from tangy_bt.study.charts import MISSING
+
+    drawn = report.charts_available() or not (data.tlx or data.sus or data.likert)
+    print(f"Wrote {written}" + (" and its charts" if drawn else f" without charts ({MISSING})"))
     return 0

@@ -86,19 +86,30 @@ def correlations_section(found: list[Correlation]) -> list[str]:
     return ["## Correlations", "", *_table(["Measure", "against", "n", "Pearson r", "p", "Spearman ρ", "p"], rows)]
 
 
+def charts_available() -> bool:
+    import importlib.util
+
+    return importlib.util.find_spec("matplotlib") is not None
+
+
 def write(data: StudyData, out: Path, title: str = "Study report") -> Path:
-    """Write ``out/report.md`` and the charts beside it; returns the Markdown file."""
+    """Write ``out/report.md`` and, with matplotlib installed, the charts beside it; returns
+    the Markdown file. Without matplotlib the tables are all there and the charts left out."""
     out.mkdir(parents=True, exist_ok=True)
+    drawing = charts_available()
     lines = [f"# {title}", ""]
-    if data.tlx:
-        lines += tlx_section(data.tlx, data.sd)
-        charts.tlx_chart(data.tlx, out / "tlx.png")
-    if data.sus:
-        lines += sus_section(data.sus, data.sd)
-        charts.sus_chart(data.sus, out / "sus.png")
-    if data.likert:
-        lines += likert_section(data.likert)
-        charts.likert_chart(data.likert, out / "likert.png")
+    sections = [(data.tlx, lambda: tlx_section(data.tlx, data.sd), charts.tlx_chart, "tlx.png"),
+                (data.sus, lambda: sus_section(data.sus, data.sd), charts.sus_chart, "sus.png"),
+                (data.likert, lambda: likert_section(data.likert), charts.likert_chart, "likert.png")]
+    for rows, section, chart, name in sections:
+        if not rows:
+            continue
+        text = section()
+        if drawing:
+            chart(rows, out / name)
+        else:
+            text = [line for line in text if not line.startswith("![")]
+        lines += text
     if data.teachers:
         lines += teachers_section(data.teachers)
     if data.games:

@@ -85,3 +85,13 @@ def test_the_cli_says_what_is_wrong_in_one_line_exit_2(args, says):
     result = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "study", *args], capture_output=True, text=True)
     assert result.returncode == 2 and result.stderr.count("\n") == 1 and says in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_without_matplotlib_the_report_keeps_every_table_and_leaves_out_the_charts(tmp_path, monkeypatch):
+    from tangy_bt.study import likert, report, tlx
+
+    monkeypatch.setattr(report, "charts_available", lambda: False)
+    data = report.StudyData(tlx=tlx.read(DATA / "table2_tlx.csv"), likert=likert.read(DATA / "table4_residents.csv"))
+    text = report.write(data, tmp_path).read_text()
+    assert "| Overall workload | 42.00 |" in text and "## Questionnaire" in text
+    assert "![" not in text and not list(tmp_path.glob("*.png"))
