@@ -54,6 +54,9 @@ class RoomView:
     tablet: str
     #: Where the robot is, in words: "at the front", "at Dorothy's seat", "on its way".
     robot_at: str = "on its way"
+    #: The room's tables as (centre, size) and its outline (origin, size), when a room file is used.
+    tables: list[tuple[tuple[float, float], tuple[float, float]]] = field(default_factory=list)
+    outline: tuple[tuple[float, float], tuple[float, float]] | None = None
 
 
 def room_view(env: Any, players: Sequence[Player]) -> RoomView | None:
@@ -64,8 +67,11 @@ def room_view(env: Any, players: Sequence[Player]) -> RoomView | None:
     beside = env.user_at_robot() if hasattr(env, "user_at_robot") else None
     front = hasattr(env, "place_at_robot") and env.place_at_robot() == "front"
     at = f"at {beside.name}'s seat" if beside else "at the front" if front else "on its way"
+    plan = getattr(env, "plan", None)
+    tables = [(t.centre, t.size) for t in plan.tables] if plan is not None else []
     return RoomView([(p.id, p.name, p.position) for p in players], tuple(env.robot_position),
-                    sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""), at)
+                    sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""), at, tables,
+                    (plan.origin, plan.size) if plan is not None else None)
 
 
 @dataclass
@@ -77,6 +83,8 @@ class GameRequest:
     options: Mapping[str, Any] = field(default_factory=dict)
     policy: Path | None = None
     vision: bool = False
+    #: Play in an activity room (walls, tables, seats; the base plans around them): a loaded room.
+    room: Any = None
     events: Path | None = None
     #: Supervised: each draw waits a few seconds for the caregiver, whose picks are saved as theirs.
     supervised_by: str | None = None
@@ -105,8 +113,10 @@ class LiveGame:
         options = self.activity.resolve_options(request.options)  # a bad option: refused before starting
         self.activity.check_players(len(request.residents) or 6)
         self.policy = load_policy(self.activity, request.policy)
-        self.settings = SessionSettings(seed=request.seed, options=options, realtime=True, drivers=dict(drivers),
-                                        facility=facility, residents=list(request.residents) or None)
+        drivers = {**drivers, **({"navigation": "planned"} if request.room is not None else {})}
+        self.settings = SessionSettings(seed=request.seed, options=options, realtime=True, drivers=drivers,
+                                        facility=facility, residents=list(request.residents) or None,
+                                        room=request.room)
         self.labels = {b.name: b.label for b in self.activity.behaviors()}
         self._lines = _Lines()
         self._transcript = TranscriptSink(self._lines, formatter=self.activity.format_event)

@@ -160,6 +160,8 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
             policy = ui.input("Trained policy file (empty: the built-in demonstrations)").classes("w-96")
             vision = ui.checkbox("Use the cameras (vision)")
             events = ui.input("Save events to (JSON Lines file, optional)").classes("w-96")
+        rooms = _rooms(state)
+        room = ui.select(list(rooms), value=next(iter(rooms)), label="Room").classes("w-96")
         with ui.row().classes("items-end gap-4"):
             supervised = ui.checkbox("Supervise: show each behavior before it starts")
             caregiver = ui.input("Your name (saved with every behavior you pick)").classes("w-96")
@@ -170,6 +172,7 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
                     activity=activity.value, residents=residents(), seed=int(seed.value or 0),
                     options={name: _value(field) for name, field in inputs.items()},
                     policy=_path(policy.value), vision=bool(vision.value), events=_path(events.value),
+                    room=rooms[room.value](),
                     supervised_by=_supervisor(bool(supervised.value), caregiver.value))
                 await run.io_bound(state.start_game, request)  # trains the forest: not on the event loop
             except TangyError as exc:
@@ -178,6 +181,19 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
             ui.notify("The game has started", type="positive")
 
         ui.button("Start game", on_click=start).props("color=primary size=lg")
+
+
+def _rooms(state: AppState) -> dict[str, Callable[[], Any]]:
+    """The rooms a game can be played in: the plain 2-D model, the default room with tables,
+    and the facility's own room file (``FACILITY/room.toml``, from ``tangy room template``)."""
+    from tangy_bt.navigation import room as rooms
+
+    found: dict[str, Callable[[], Any]] = {"No furniture (the robot drives straight)": lambda: None,
+                                           "Default room: two tables of six": rooms.default_room}
+    own = state.settings.facility / "room.toml"
+    if own.exists():
+        found[f"This facility's room ({own.name})"] = lambda: rooms.load(own)
+    return found
 
 
 def _supervisor(supervised: bool, name: str | None) -> str | None:
@@ -360,10 +376,14 @@ def _show_decision(game: LiveGame, doing: ui.label, said: ui.label, why: ui.colu
 
 
 def room_svg(room: RoomView) -> str:
-    """A plan of the room: the front, the seats (a ring on those asking for help), the robot."""
+    """A plan of the room: its outline and tables when a room file is used, the front, the seats
+    (a ring on those asking for help), the robot."""
     xs = [p[0] for _, _, p in room.seats] + [room.robot[0], 0.0]
     ys = [p[1] for _, _, p in room.seats] + [room.robot[1], 0.0]
     x0, x1, y0, y1 = min(xs) - 1.0, max(xs) + 1.0, min(ys) - 0.8, max(ys) + 0.8
+    if room.outline is not None:
+        (ox, oy), (ow, od) = room.outline
+        x0, x1, y0, y1 = ox, ox + ow, oy, oy + od
     scale = 60
     width, height = (x1 - x0) * scale, (y1 - y0) * scale
 
@@ -376,6 +396,10 @@ def room_svg(room: RoomView) -> str:
              f'asking for help: '
              f'{html.escape(", ".join(n for i, n, _ in room.seats if i in room.asking) or "nobody")}">',
              f'<rect width="{width:.0f}" height="{height:.0f}" fill="#f4f1ea" stroke="#555"/>']
+    for (cx, cy), (tw, td) in room.tables:
+        tx, ty = at(cx - tw / 2, cy - td / 2)
+        parts.append(f'<rect x="{tx:.0f}" y="{ty:.0f}" width="{tw * scale:.0f}" height="{td * scale:.0f}" '
+                     f'fill="#8d6e63" stroke="#4e342e"/>')
     fx, fy = at(0.0, 0.0)
     parts.append(f'<text x="{fx:.0f}" y="{fy - 14:.0f}" font-size="14" text-anchor="middle" fill="#222">front</text>')
     for user, name, (x, y) in room.seats:

@@ -72,3 +72,23 @@ def test_a_decision_says_which_teachers_taught_its_situation(state, tmp_path):
     game.end()
     game.wait(10)
     assert game.decision.behavior == "greet" and game.decision.teachers == {"Ann": 2, "Ben": 1}
+
+
+def test_a_game_in_a_room_shows_its_tables_and_plans_its_trips(state):
+    import time
+
+    from tangy_bt.app.pages import room_svg
+    from tangy_bt.navigation.room import default_room
+
+    game = state.start_game(GameRequest("bingo", room=default_room()))
+    try:
+        deadline = time.monotonic() + 10
+        while game.room() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        view = game.room()
+        assert len(view.tables) == 2 and view.outline == ((-5.0, -1.0), (10.0, 8.0))
+        assert room_svg(view).count('fill="#8d6e63"') == 2  # the tables are drawn
+        assert game.session.robot.executors["navigation"].__class__.__name__ == "PlannedNavigation"
+    finally:
+        game.end()
+        game.wait(10)
