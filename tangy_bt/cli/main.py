@@ -213,9 +213,9 @@ def _trace_writer(path: Path) -> Any:
 def _room(given: str | None) -> Any:
     if given is None:
         return None
-    from tangy_bt.navigation import room as rooms
+    from tangy_bt.navigation.room import named
 
-    return rooms.default_room() if given == "default" else rooms.load(Path(given))
+    return named(given)
 
 
 def _residents(given: str | None, facility: Path) -> list[RosterEntry] | None:

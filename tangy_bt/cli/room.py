@@ -39,7 +39,7 @@ def cmd_room(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if args.room_command == "make":
         if not 0.01 <= args.resolution <= 0.5:
             raise TangyError(f"the resolution is metres per cell, from 0.01 to 0.5, not {args.resolution}")
-        room = rooms.load(args.room) if args.room else rooms.default_room()
+        room = rooms.named(args.room)
         made = grids.from_room(room, args.resolution)
         pgm, meta = grids.write_ros(made, args.out)
         print(f"Wrote {pgm} and {meta}: {made.shape[1]} x {made.shape[0]} cells of {args.resolution} m")
@@ -50,7 +50,7 @@ def cmd_room(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if args.room is not None and args.room.suffix in (".yaml", ".yml"):
         room, made = None, grids.read_ros(args.room)
     else:
-        room = rooms.load(args.room) if args.room else rooms.default_room()
+        room = rooms.named(args.room)
         made = grids.from_room(room)
     paths = []
     if args.path_to:

@@ -29,11 +29,7 @@ class ParticleFilter:
                  particles: int = 200, spread: tuple[float, float, float] = (0.03, 0.03, 0.03)) -> None:
         self.grid = grid
         self.rng = rng
-        occupied = grid.cells != 0
-        free = (~occupied).astype(np.uint8)
-        import cv2
-
-        self.field = cv2.distanceTransform(free, cv2.DIST_L2, 5) * grid.resolution  # m to the nearest obstacle
+        self.field = grid.clearance()  # m from each cell to the nearest obstacle: the likelihood field
         self.particles = np.column_stack([rng.normal(pose[i], spread[i], particles) for i in range(3)])
         self.weights = np.full(particles, 1.0 / particles)
 

@@ -175,6 +175,11 @@ def default_room_text() -> str:
     return (resources.files("tangy_bt.navigation") / DEFAULT_ROOM).read_text(encoding="utf-8")
 
 
+def named(given: str | Path | None) -> Room:
+    """The room a command names: a room file, or the default room for None or ``default``."""
+    return default_room() if given is None or str(given) == "default" else load(Path(given))
+
+
 def default_room() -> Room:
     """The simulation's room: two tables of six, an aisle behind each row, a door at the back."""
     return parse(tomllib.loads(default_room_text()), DEFAULT_ROOM)

@@ -112,10 +112,10 @@ def _between(a, b, u):
     return (a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u)
 
 
-def test_someone_stepping_into_the_way_stops_the_robot_short_and_it_replans_round_them(registry):
+def trip_to_seat_3(registry, walker_for):
+    """Send the robot from the front to seat 3 of the default room with someone about; returns
+    the room, the navigation events, the robot's steps' distances to the walker, and whom it went to."""
     from tangy_bt.behavior import Command
-    from tangy_bt.navigation.controller import STOP_DISTANCE
-    from tangy_bt.navigation.planner import robot_radius
 
     bingo = registry.activity("bingo")
     settings = SessionSettings(seed=0, room=ROOM, drivers={"navigation": "planned"})
@@ -123,19 +123,28 @@ def test_someone_stepping_into_the_way_stops_the_robot_short_and_it_replans_roun
         room, clock = session.env, session.clock
         nav = session.robot.executors["navigation"]
         target = next(p for p in session.game.players if p.seat == 3)
-        # the plan to seat 3 goes up the left aisle (x ≈ -4.3); someone steps into it and stays a minute
-        walker = Walker(start=(-4.8, 2.4), stop=(-4.35, 2.4), leave=(-4.8, 2.4), arrive_at=clock.now() + 4, stay=60)
+        walker = walker_for(room.pose(target.id)[:2], clock.now())
         room.walkers.append(walker)
-        seen: list[float] = []
+        gaps: list[float] = []
         room.motion_observers.append(
-            lambda t, before, after: seen.append(math.dist(after, walker.position(t) or (99, 99))))
+            lambda t, before, after: gaps.append(math.dist(after, walker.position(t) or (99, 99))))
         nav.start(Command(behavior="go", destination=target.id, user=target.id, user_name=target.name))
         while nav.busy() and clock.now() < 300:
             clock.advance()
-        trips = session.events.of_type("navigation")
-    assert not nav.busy() and trips[-1]["status"] == "arrived" and trips[-1]["replans"] >= 1
+        assert not nav.busy()
+        return room, session.events.of_type("navigation"), gaps, target
+
+
+def test_someone_stepping_into_the_way_stops_the_robot_short_and_it_replans_round_them(registry):
+    from tangy_bt.navigation.controller import STOP_DISTANCE
+    from tangy_bt.navigation.planner import robot_radius
+
+    # the plan to seat 3 goes up the left aisle (x ≈ -4.3); someone steps into it and stays a minute
+    room, trips, gaps, target = trip_to_seat_3(registry, lambda spot, now: Walker(
+        start=(-4.8, 2.4), stop=(-4.35, 2.4), leave=(-4.8, 2.4), arrive_at=now + 4, stay=60))
+    assert trips[-1]["status"] == "arrived" and trips[-1]["replans"] >= 1
     assert math.dist(room.robot_position, room.pose(target.id)[:2]) <= 0.05
-    closest = min(seen) - RESIDENT_RADIUS - robot_radius()
+    closest = min(gaps) - RESIDENT_RADIUS - robot_radius()
     assert STOP_DISTANCE * 0.7 <= closest, closest  # it stopped short of them and went round
     assert trips[-1]["seconds"] < 60  # it did not wait for them to leave
 
@@ -171,23 +180,8 @@ def test_a_hand_made_ros_map_of_another_room_plays_a_game(registry, tmp_path):
 
 
 def test_someone_standing_where_the_robot_must_go_makes_it_wait_say_so_and_go_on(registry):
-    from tangy_bt.behavior import Command
-
-    bingo = registry.activity("bingo")
-    settings = SessionSettings(seed=0, room=ROOM, drivers={"navigation": "planned"})
-    with Session(bingo, default_policy(bingo), registry, settings) as session:
-        room, clock = session.env, session.clock
-        nav = session.robot.executors["navigation"]
-        target = next(p for p in session.game.players if p.seat == 3)
-        spot = room.pose(target.id)[:2]
-        room.walkers.append(Walker(start=(spot[0], spot[1] + 0.5), stop=spot, leave=(spot[0], spot[1] + 0.5),
-                                   arrive_at=clock.now() + 3, stay=25))
-        nav.start(Command(behavior="go", destination=target.id, user=target.id, user_name=target.name))
-        waited_busy = False
-        while nav.busy() and clock.now() < 300:
-            clock.advance()
-            waited_busy |= any(e["status"] == "waiting" for e in session.events.of_type("navigation"))
-        trips = session.events.of_type("navigation")
-    assert [t["status"] for t in trips] == ["waiting", "arrived"] and waited_busy
+    _, trips, _, _ = trip_to_seat_3(registry, lambda spot, now: Walker(
+        start=(spot[0], spot[1] + 0.5), stop=spot, leave=(spot[0], spot[1] + 0.5), arrive_at=now + 3, stay=25))
+    assert [t["status"] for t in trips] == ["waiting", "arrived"]  # waiting was said while the trip went on
     assert "too close to an obstacle" in trips[0]["reason"]
     assert 25 < trips[1]["seconds"] < 60  # it went on soon after they had gone
