@@ -8,6 +8,7 @@ so that an edited sentence still says the right number.
 
 from __future__ import annotations
 
+import re
 import string
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -74,8 +75,11 @@ class _Blank(dict):
 
 
 def fill(template: str, values: Mapping[str, Any]) -> str:
-    """Fill a caregiver's template; a placeholder the situation has no value for is left blank."""
-    return string.Formatter().vformat(template, (), _Blank(values)).strip()
+    """Fill a caregiver's template; a placeholder the situation has no value for is left out, and
+    so is the comma or space it leaves behind ("Hello, {name}!" to everyone: "Hello!")."""
+    text = string.Formatter().vformat(template, (), _Blank(values))
+    text = re.sub(r"\s*,\s*(?=[!?.,]|$)", "", text)
+    return re.sub(r"\s+([!?.,])", r"\1", re.sub(r"\s{2,}", " ", text)).strip()
 
 
 @dataclass(frozen=True)

@@ -28,6 +28,9 @@ class Feature:
     name: str
     values: tuple[str, ...]
     description: str = ""
+    #: The values are "none" and the schema's behaviors (R's b): a behavior a facility creates
+    #: becomes one more value (:meth:`Schema.with_behaviors`).
+    lists_behaviors: bool = False
 
     def check(self, value: object) -> str:
         if value not in self.values:
@@ -108,6 +111,41 @@ class Schema:
         for values in itertools.product(*(f.values for f in self.features)):
             yield dict(zip(self.feature_names, values))
 
+    def with_behaviors(self, added: Sequence[str]) -> Schema:
+        """This schema with a facility's own behaviors added: to the behavior names, and to every
+        feature that lists the behaviors (the robot's current behavior)."""
+        if not added:
+            return self
+        clash = sorted(set(added) & set(self.behaviors))
+        if clash:
+            raise SchemaError(f"{self.activity} already has a behavior named {clash[0]!r}")
+        features = tuple(Feature(f.name, (*f.values, *added), f.description, True) if f.lists_behaviors else f
+                         for f in self.features)
+        return Schema(self.activity, self.version, features, (*self.behaviors, *added))
+
+    def narrower(self, stored: Mapping[str, Any]) -> Schema | None:
+        """The schema a policy or store recorded (``to_dict`` form), if it is this one or this one
+        less some behaviors; None when it has other features or versions. Raises naming a
+        behavior it has that this schema no longer has (a facility deleted it)."""
+        if stored.get("activity") != self.activity or stored.get("version") != self.version:
+            return None
+        try:
+            features = tuple(Feature(str(f["name"]), tuple(str(v) for v in f["values"]), str(f.get("description", "")),
+                                     self.feature(str(f["name"])).lists_behaviors) for f in stored["features"])
+            behaviors = tuple(str(b) for b in stored["behaviors"])
+        except (KeyError, TypeError, SchemaError):
+            return None
+        gone = [b for b in behaviors if b not in self.behaviors]
+        if gone:
+            raise SchemaError(f"it names the behavior {gone[0]!r}, which this facility deleted")
+        if tuple(f.name for f in features) != self.feature_names:
+            return None
+        for old, new in zip(features, self.features):
+            if not set(old.values) <= set(new.values) or (set(new.values) - set(old.values)
+                                                           and not new.lists_behaviors):
+                return None
+        return Schema(self.activity, self.version, features, behaviors)
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "activity": self.activity,
@@ -123,7 +161,8 @@ class Schema:
 def robot_features(behaviors: Sequence[str]) -> tuple[Feature, Feature]:
     """R = {b, l_r} as two features an activity's schema can start with: the behavior the robot
     is carrying out (or last carried out) and whether it is at the front or at a player's seat."""
-    return (Feature("robot_behavior", ("none", *behaviors), "the behavior the robot is executing or last executed"),
+    return (Feature("robot_behavior", ("none", *behaviors), "the behavior the robot is executing or last executed",
+                    lists_behaviors=True),
             Feature("robot_location", ("front", "at_user"),
                     "at the front of the room, or at the seat of the player it is helping"))
 

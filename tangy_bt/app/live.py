@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from tangy_bt.activity import Activity, Player
+from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, JsonLinesSink, TranscriptSink
@@ -109,7 +110,7 @@ class LiveGame:
                  | None = None, teachers: Mapping[tuple[str, ...], Mapping[str, int]] | None = None) -> None:
         self.registry = registry
         self.request = request
-        self.activity: Activity = registry.activity(request.activity)
+        self.activity: Activity = facility_activity(registry, request.activity, facility)
         options = self.activity.resolve_options(request.options)  # a bad option: refused before starting
         self.activity.check_players(len(request.residents) or 6)
         self.policy = load_policy(self.activity, request.policy)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import html
 import itertools
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 from nicegui import run, ui
@@ -148,13 +149,13 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
     with setup, ui.card().classes("tangy-card"):
         ui.label("Start a game").classes("text-h5")
         with ui.row().classes("items-end gap-4"):
-            activity = ui.select({n: state.registry.activity(n).title for n in names}, value=names[0],
+            activity = ui.select({n: state.activity(n).title for n in names}, value=names[0],
                                  label="Activity").classes("w-64")
             seed = ui.number("Seed (same seed, same game)", value=0, min=0, precision=0).classes("w-64")
         residents = residents_editor(state)
         options_box = ui.row().classes("gap-4")
-        inputs = _option_inputs(state.registry.activity(activity.value), options_box)
-        activity.on_value_change(lambda e: inputs.update(_option_inputs(state.registry.activity(e.value),
+        inputs = _option_inputs(state.activity(activity.value), options_box)
+        activity.on_value_change(lambda e: inputs.update(_option_inputs(state.activity(e.value),
                                                                          options_box)))
         with ui.row().classes("items-end gap-4"):
             policy = ui.input("Trained policy file (empty: the built-in demonstrations)").classes("w-96")
@@ -441,7 +442,7 @@ def _teach_form(state: AppState, box: ui.column, show: Any) -> None:
                  "should do. Every press is saved as a demonstration.").classes("tangy-muted")
         with ui.row().classes("items-end gap-4"):
             teacher = ui.input("Your name (saved with every demonstration)").classes("w-96")
-            activity = ui.select({n: state.registry.activity(n).title for n in names}, value=names[0],
+            activity = ui.select({n: state.activity(n).title for n in names}, value=names[0],
                                  label="Activity").classes("w-64")
         residents = residents_editor(state)
         with ui.row().classes("items-end gap-4"):
@@ -565,7 +566,7 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
             ui.notify("Teach a few demonstrations first")
             return
         ui.notify("Playing simulated games to find the situations not taught yet ...")
-        found = await run.cpu_bound(coverage_gaps, activity.name, demos)  # own process: own blackboard
+        found = await run.cpu_bound(coverage_gaps, activity.name, state.settings.facility, demos)  # own blackboard
         next_box.clear()
         with next_box:
             ui.label("Teach next (most likely first):").classes("text-subtitle1")
@@ -579,12 +580,13 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
     refresh()
 
 
-def coverage_gaps(activity_name: str, demos: Any, games: int = 10) -> list[Any]:
+def coverage_gaps(activity_name: str, facility: Path, demos: Any, games: int = 10) -> list[Any]:
     """The reachable situations taught fewer than twice (``tangy coverage``), in a process of
     its own: its simulated games must not touch the teaching session's blackboard."""
+    from tangy_bt.behaviors.library import facility_activity
     from tangy_bt.registry import load_plugins
     from tangy_bt.teaching.coverage import gaps, reachable_states
 
     registry = load_plugins()
-    activity = registry.activity(activity_name)
+    activity = facility_activity(registry, activity_name, facility)
     return gaps(demos, reachable_states(activity, registry, demos, games=games))

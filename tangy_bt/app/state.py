@@ -8,7 +8,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from tangy_bt.activity import Activity
 from tangy_bt.app.live import GameRequest, LiveGame
+from tangy_bt.behaviors.library import BehaviorLibrary, facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
 from tangy_bt.learning.store import DemonstrationStore
@@ -38,6 +40,13 @@ class AppState:
         self.lock = threading.RLock()  # one teaching command or game start at a time
         self._jpegs: dict[str, tuple[int, bytes]] = {}
 
+    def activity(self, name: str) -> Activity:
+        """The activity as this facility has it, with the behaviors it created."""
+        return facility_activity(self.registry, name, self.settings.facility)
+
+    def library(self, name: str) -> BehaviorLibrary:
+        return BehaviorLibrary(self.registry.activity(name), self.settings.facility)
+
     @property
     def store(self) -> DemonstrationStore:
         if self._store is None:
@@ -63,7 +72,7 @@ class AppState:
             if self.game is not None and self.game.running:
                 raise TangyError("a game is already running")
             drivers = self._drivers(request.activity, request.vision)
-            schema = self.registry.activity(request.activity).schema
+            schema = self.activity(request.activity).schema
             teachers = self.store.teachers_by_state(schema) if request.policy is not None else None
             game = LiveGame(self.registry, request, self.settings.facility, drivers, save_pick=self.save_pick,
                             teachers=teachers)
@@ -75,7 +84,7 @@ class AppState:
         """The app's drivers, and for a game with cameras every percept's ``vision`` driver."""
         if not vision:
             return dict(self.settings.drivers)
-        return {**self.settings.drivers, **self.registry.vision_drivers(self.registry.activity(activity))}
+        return {**self.settings.drivers, **self.registry.vision_drivers(self.activity(activity))}
 
     def save_pick(self, activity: Any, state: dict[str, str], behavior: str, caregiver: str) -> None:
         """A supervised game's override: a demonstration of that caregiver, its session marked."""
@@ -93,11 +102,11 @@ class AppState:
                 raise TangyError("type the teacher's name first: every demonstration is saved with it")
             if self.teaching is not None:
                 self.teaching.close()
-            chosen = self.registry.activity(activity)
+            chosen = self.activity(activity)
             chosen.check_players(len(residents))
             settings = TeachingSettings(residents=residents, options=chosen.resolve_options(options or {}),
                                         speed_factor=speed, skip_motion=skip_motion,
-                                        drivers=self._drivers(activity, vision))
+                                        drivers=self._drivers(activity, vision), facility=self.settings.facility)
             self.teaching = TeachingSession(chosen, self.registry, self.store, teacher=teacher.strip(),
                                             settings=settings)
             return self.teaching

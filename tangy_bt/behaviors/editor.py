@@ -7,13 +7,14 @@ step refuses to run out of order with a sentence saying what comes first.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 from tangy_bt.behavior import BehaviorSpec, Gesture
 from tangy_bt.behaviors.library import BehaviorLibrary
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.body import Body, planning_body
-from tangy_bt.motion.learn import gesture_trajectory, learn_gesture
+from tangy_bt.motion.learn import LearnedGesture, gesture_trajectory, learn_gesture
 from tangy_bt.motion.skeleton import SkeletonClip
 from tangy_bt.motion.time_parameterisation import JointTrajectory
 
@@ -54,21 +55,22 @@ class BehaviorEditor:
         self.change_speech, self.change_gesture = speech, gesture
 
     def demonstrate(self, clip: SkeletonClip, *, start: float = 0.0, end: float | None = None,
-                    label: str | None = None) -> JointTrajectory:
-        """Step 3: the teacher performs the gesture; returns what the arms would do."""
+                    label: str | None = None, max_seconds: float | None = None) -> LearnedGesture:
+        """Step 3: the teacher performs the gesture; returns what the arms would do, its length
+        and how faithful it stayed."""
         if not self.change_gesture or self.name is None:
             raise TangyError("choose to change the gesture before demonstrating one")
-        self.gesture, trajectory = learn_gesture(clip, label or f"demonstrated {self.name}", body=self.body,
-                                                 start=start, end=end)
-        return trajectory
+        learned = learn_gesture(clip, label or f"demonstrated {self.name}", body=self.body, start=start, end=end,
+                                max_seconds=max_seconds)
+        self.gesture = learned.gesture
+        return learned
 
     def enter_speech(self, text: str) -> None:
         """Step 4."""
         if not self.change_speech:
             raise TangyError("choose to change the speech before entering it")
-        if not text.strip():
-            raise TangyError("the speech is empty")
-        self.speech = text.strip()
+        assert self.name is not None
+        self.speech = self.library.check_speech(self.name, text)
 
     def preview(self) -> Preview:
         """Step 5: what the robot would say and do, before the residents see it."""
@@ -92,5 +94,4 @@ class BehaviorEditor:
         if self.change_speech and self.speech is None:
             raise TangyError("enter the speech first")
         spec = self.library.get(self.name)
-        return BehaviorSpec(spec.name, spec.label, self.speech or spec.speech, self.gesture or spec.gesture,
-                            spec.tablet, spec.location, spec.to_group, spec.sets_robot_state)
+        return dataclasses.replace(spec, speech=self.speech or spec.speech, gesture=self.gesture or spec.gesture)

@@ -3,20 +3,30 @@
 The activity ships its defaults (Table 1 for Bingo). What a facility changes — the words, the
 gesture — is written to ``<facility>/behaviors/<activity>/<behavior>.json`` holding only the
 changed parts, so everything else keeps following the defaults of newer versions, and a file
-can be copied to another facility to share a behavior.
+can be copied to another facility to share a behavior. A behavior the facility *creates*
+(Sect. 4.3.2: "a behavior name is first given") is a file of the same kind with a ``created``
+part: its label and where it takes the robot. It joins the activity's behavior set for that
+facility (:mod:`tangy_bt.behaviors.created`).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import json
+import re
+import string
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from tangy_bt.activity import Activity
 from tangy_bt.behavior import BehaviorSpec, Gesture
+from tangy_bt.behaviors.created import plugin_activity, with_created
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
+
+if TYPE_CHECKING:
+    from tangy_bt.registry import PluginRegistry
+
 
 def gesture_to_json(gesture: Gesture | None) -> dict[str, Any] | None:
     return None if gesture is None else {"name": gesture.name, "keyframes": [dict(k) for k in gesture.keyframes]}
@@ -32,33 +42,88 @@ def gesture_from_json(data: Any, where: Path) -> Gesture | None:
 
 
 BY = "customised_by"
+CREATED = "created"
+#: Where a created behavior takes the robot: ``front``, or ``player`` (the player it is with, or
+#: else the one who has waited longest for help); None: it stays where it is.
+LOCATIONS: dict[str, str] = {"front": "front", "player": "user"}
+NAME = re.compile(r"[a-z][a-z0-9_]{0,39}")
+MAX_LABEL = 80
+MAX_SPEECH = 600
+
+
+def name_for(label: str) -> str:
+    """The behavior name a caregiver's label gives ("Sing a song!" → ``sing_a_song``)."""
+    words = re.findall(r"[a-z0-9]+", label.lower())
+    name = "_".join(words)[:40].strip("_")
+    return name if name and name[0].isalpha() else f"b_{name}"[:40]
+
+
+def placeholders(text: str) -> list[str]:
+    """The ``{placeholders}`` in a template, or an error naming a stray brace."""
+    try:
+        return [field for _, field, _, _ in string.Formatter().parse(text) if field is not None]
+    except ValueError:
+        raise TangyError("the speech has a '{' or '}' that is not part of a {placeholder}; "
+                         "write placeholders like {name}") from None
 
 
 class BehaviorLibrary:
     def __init__(self, activity: Activity, facility: Path | None = None) -> None:
-        self.activity = activity
-        self.folder = (facility or default_facility()) / "behaviors" / activity.name
-        self.defaults = {b.name: b for b in activity.behaviors()}
+        self.activity = plugin_activity(activity)
+        self.facility = facility or default_facility()
+        self.folder = self.facility / "behaviors" / activity.name
+        self.defaults = {b.name: b for b in self.activity.behaviors()}
+
+    # reading ---------------------------------------------------------------------------
+    def created_names(self) -> list[str]:
+        """The behaviors this facility created, oldest first (the order they join the schema)."""
+        if not self.folder.is_dir():
+            return []
+        found = []
+        for path in self.folder.glob("*.json"):
+            if path.stem not in self.defaults and NAME.fullmatch(path.stem) and CREATED in self._read(path):
+                found.append((self._read(path)[CREATED].get("order", 0), path.stem))
+        return [name for _, name in sorted(found)]
+
+    def names(self) -> list[str]:
+        return [*self.defaults, *self.created_names()]
 
     def _path(self, name: str) -> Path:
-        if name not in self.defaults:
-            raise TangyError(f"{self.activity.title} has no behavior {name!r}; behaviors: {', '.join(self.defaults)}")
-        return self.folder / f"{name}.json"
+        path = self.folder / f"{name}.json"
+        if name not in self.defaults and not (NAME.fullmatch(name) and path.exists()):
+            raise TangyError(f"{self.activity.title} has no behavior {name!r}; behaviors: {', '.join(self.names())}")
+        return path
 
-    def changes(self, name: str) -> dict[str, Any]:
-        path = self._path(name)
-        if not path.exists():
-            return {}
+    def _read(self, path: Path) -> dict[str, Any]:
         try:
             changes = json.loads(path.read_text(encoding="utf-8"))
         except json.JSONDecodeError as exc:
             raise TangyError(f"{path} is not valid JSON ({exc.msg}, line {exc.lineno}); fix or delete it") from None
-        if not isinstance(changes, dict) or not set(changes) <= {"speech", "gesture", BY}:
+        allowed = {"speech", "gesture", BY} | ({CREATED} if path.stem not in self.defaults else set())
+        if not isinstance(changes, dict) or not set(changes) <= allowed:
             raise TangyError(f"{path} may change only 'speech' and 'gesture'")
+        if CREATED in changes and not (isinstance(changes[CREATED], dict) and "label" in changes[CREATED]):
+            raise TangyError(f"{path}: 'created' needs a label")
         return changes
 
+    def changes(self, name: str) -> dict[str, Any]:
+        path = self._path(name)
+        return self._read(path) if path.exists() else {}
+
+    def is_created(self, name: str) -> bool:
+        return name not in self.defaults and CREATED in self.changes(name)
+
+    def base(self, name: str) -> BehaviorSpec:
+        """The behavior before this facility's changes: the default, or what it was created as."""
+        if name in self.defaults:
+            return self.defaults[name]
+        created = self.changes(name)[CREATED]
+        location = created.get("location")
+        return BehaviorSpec(name, str(created["label"]), location=LOCATIONS.get(location),
+                            to_group=location == "front")
+
     def get(self, name: str) -> BehaviorSpec:
-        spec = self.defaults[name] if name in self.defaults else self.defaults[self._path(name).stem]
+        spec = self.base(name)
         changes = self.changes(name)
         if "speech" in changes:
             spec = dataclasses.replace(spec, speech=str(changes["speech"]))
@@ -67,7 +132,41 @@ class BehaviorLibrary:
         return spec
 
     def behaviors(self) -> dict[str, BehaviorSpec]:
-        return {name: self.get(name) for name in self.defaults}
+        return {name: self.get(name) for name in self.names()}
+
+    def created(self) -> dict[str, BehaviorSpec]:
+        return {name: self.get(name) for name in self.created_names()}
+
+    def allowed_placeholders(self, name: str) -> list[str]:
+        """What a caregiver may write in braces for this behavior: what its default speech and
+        tablet use (the game fills those in), and ``{name}`` unless it speaks to everyone."""
+        spec = self.base(name)
+        found = [*placeholders(spec.speech), *placeholders(spec.tablet)]
+        if not spec.to_group:
+            found.append("name")
+        return list(dict.fromkeys(f for f in found if f))
+
+    def check_speech(self, name: str, text: str) -> str:
+        """The speech, stripped, or an error naming the first placeholder the game cannot fill."""
+        text = text.strip()
+        if not text:
+            raise TangyError("the speech is empty")
+        if len(text) > MAX_SPEECH:
+            raise TangyError(f"the speech is {len(text)} characters long; keep it under {MAX_SPEECH}")
+        allowed = self.allowed_placeholders(name)
+        for field in placeholders(text):
+            if field not in allowed:
+                offer = ", ".join("{" + a + "}" for a in allowed) or "none (it speaks to everyone)"
+                raise TangyError(f"{{{field}}} is not something {name} can fill in; its placeholders: {offer}")
+        return text
+
+    # changing --------------------------------------------------------------------------
+    def _write(self, name: str, changes: dict[str, Any]) -> None:
+        path = self.folder / f"{name}.json"
+        path.parent.mkdir(parents=True, exist_ok=True)
+        temporary = path.with_suffix(".json.tmp")
+        temporary.write_text(json.dumps(changes, indent=2), encoding="utf-8")
+        temporary.replace(path)  # a crash mid-write never leaves half a file
 
     def save(self, name: str, *, speech: str | None = None, gesture: Gesture | None = None,
              clear_gesture: bool = False, by: str | None = None) -> BehaviorSpec:
@@ -77,23 +176,85 @@ class BehaviorLibrary:
         if by:
             changes[BY] = by
         if speech is not None:
-            changes["speech"] = speech
+            changes["speech"] = self.check_speech(name, speech)
         if gesture is not None or clear_gesture:
             changes["gesture"] = gesture_to_json(gesture)
-        path = self._path(name)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        temporary = path.with_suffix(".json.tmp")
-        temporary.write_text(json.dumps(changes, indent=2), encoding="utf-8")
-        temporary.replace(path)  # a crash mid-write never leaves half a file
+        self._write(name, changes)
         return self.get(name)
 
+    def create(self, name: str, label: str, *, speech: str | None = None, location: str | None = None,
+               source: str | None = None, by: str | None = None) -> BehaviorSpec:
+        """A new behavior for this facility; ``source`` (an existing behavior) lends it its speech,
+        gesture and location, which ``speech`` and ``location`` override."""
+        label = label.strip()
+        if not NAME.fullmatch(name):
+            raise TangyError(f"a behavior name is lowercase letters, digits and _ (up to 40), starting with a "
+                             f"letter, e.g. {name_for(name or label or 'sing a song')}; not {name!r}")
+        if name in self.names():
+            raise TangyError(f"{self.activity.title} already has a behavior named {name!r}")
+        if not label or len(label) > MAX_LABEL:
+            raise TangyError(f"give the behavior a label of 1 to {MAX_LABEL} characters (what its button says)")
+        if location is not None and location not in LOCATIONS:
+            raise TangyError(f"unknown location {location!r}; choose front or player (or none: it stays)")
+        origin = self.get(source) if source is not None else None
+        if location is None and origin is not None and origin.location is not None:
+            location = {v: k for k, v in LOCATIONS.items()}[origin.location]
+        order = max((self.changes(n)[CREATED].get("order", 0) for n in self.created_names()), default=0) + 1
+        changes: dict[str, Any] = {CREATED: {"label": label, "location": location, "order": order,
+                                             **({"from": source} if source else {})}}
+        if by:
+            changes[BY] = by
+        self._write(name, changes)
+        words = speech if speech is not None else (origin.speech if origin is not None else None)
+        try:
+            return self.save(name, speech=words or None, gesture=origin.gesture if origin else None)
+        except TangyError:
+            (self.folder / f"{name}.json").unlink()  # a refused speech leaves no half-made behavior
+            raise
+
+    def set_location(self, name: str, location: str | None) -> BehaviorSpec:
+        """Where a created behavior takes the robot (an activity's own behaviors go where its
+        rules say)."""
+        changes = self.changes(name)
+        if CREATED not in changes:
+            raise TangyError(f"where {name} goes is part of {self.activity.title}'s rules; only a behavior this "
+                             f"facility created can be moved")
+        if location is not None and location not in LOCATIONS:
+            raise TangyError(f"unknown location {location!r}; choose front or player (or none: it stays)")
+        changes[CREATED] = {**changes[CREATED], "location": location}
+        self._write(name, changes)
+        return self.get(name)
+
+    def delete(self, name: str) -> BehaviorSpec:
+        """Remove a behavior this facility created (its demonstrations are the caller's to settle)."""
+        if name in self.defaults:
+            raise TangyError(f"{name} is one of {self.activity.title}'s own behaviors: it cannot be deleted, "
+                             f"only reset to its default")
+        spec = self.get(name)
+        self._path(name).unlink()
+        return spec
+
     def reset(self, name: str) -> BehaviorSpec:
-        self._path(name).unlink(missing_ok=True)
+        """Back to the default; a created behavior goes back to what it was created as."""
+        changes = self.changes(name)
+        if CREATED in changes:
+            self._write(name, {CREATED: changes[CREATED]})
+        else:
+            self._path(name).unlink(missing_ok=True)
         return self.get(name)
 
     def customised(self, name: str) -> bool:
-        return bool(set(self.changes(name)) - {BY})
+        return bool(set(self.changes(name)) - {BY, CREATED}) or self.is_created(name)
 
     def customised_by(self) -> dict[str, str]:
         """Each customised behavior and who last changed it ("" when nobody said)."""
-        return {name: str(self.changes(name).get(BY, "")) for name in self.defaults if self.customised(name)}
+        return {name: str(self.changes(name).get(BY, "")) for name in self.names() if self.customised(name)}
+
+    def activity_for_facility(self) -> Activity:
+        """The activity with this facility's created behaviors in its behavior set."""
+        return with_created(self.activity, self.created())
+
+
+def facility_activity(registry: PluginRegistry, name: str, facility: Path | None) -> Activity:
+    """The installed activity ``name`` as ``facility`` has it: with the behaviors it created."""
+    return BehaviorLibrary(registry.activity(name), facility).activity_for_facility()

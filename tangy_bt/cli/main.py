@@ -24,7 +24,7 @@ from tangy_bt.cli import new_activity as cli_new
 from tangy_bt.cli import room as cli_room
 from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
-from tangy_bt.cli.arguments import seed
+from tangy_bt.cli.arguments import add_facility, facility_activity, seed
 from tangy_bt.errors import PluginFault, TangyError
 from tangy_bt.registry import PluginRegistry, load_plugins
 
@@ -101,9 +101,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     run.add_argument("--min-support", type=int, default=DEFAULT_MIN_SUPPORT, metavar="N",
                      help="in a state demonstrated fewer than N times, take the safe behavior instead of "
                           f"the forest's guess (default {DEFAULT_MIN_SUPPORT}; 0 trusts the forest everywhere)")
-    run.add_argument("--facility", type=Path,
-                     help="the facility folder whose customised behaviors to use (default $TANGY_FACILITY "
-                          "or ~/.local/share/tangy_bt/facility)")
+    add_facility(run)
     run.add_argument("--vision", action="store_true",
                      help="perceive with the real detectors (drivers named 'vision') on rendered camera frames")
     run.add_argument("--quiet", action="store_true", help="print only the outcome, not the transcript")
@@ -113,10 +111,12 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     schema = sub.add_parser("schema", help="print an activity's world-state schema, percepts and options")
     schema.add_argument("activity")
     schema.add_argument("--json", action="store_true", help="as JSON")
+    add_facility(schema)
 
     tree = sub.add_parser("tree", help="print the behavior tree that facilitates an activity")
     tree.add_argument("activity")
     tree.add_argument("--dot", type=Path, metavar="FILE", help="also write the tree as Graphviz DOT to FILE")
+    add_facility(tree)
 
     policy_cmd = sub.add_parser("policy", help="show what a policy file learned, or ask it about one state")
     policy_sub = policy_cmd.add_subparsers(dest="policy_command", required=True, parser_class=OneLineParser,
@@ -129,6 +129,8 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     query.add_argument("policy", type=Path)
     query.add_argument("--state", nargs="+", required=True, metavar="FEATURE=VALUE")
     query.add_argument("--json", action="store_true", help="as JSON")
+    for action in (show, query):
+        add_facility(action)
 
     train_cmd = sub.add_parser("train", help="learn a policy file from demonstrations")
     train_cmd.add_argument("activity")
@@ -138,6 +140,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
                            help="learn only from this teacher's demonstrations (repeat to pool several)")
     train_cmd.add_argument("--out", type=Path, required=True, help="where to write the policy file")
     train_cmd.add_argument("--seed", type=seed, default=0, help="the forest's seed (default 0)")
+    add_facility(train_cmd)
     cli_teaching.add_parsers(sub, OneLineParser)
     cli_behaviors.add_parsers(sub, OneLineParser)
     cli_new.add_parsers(sub, OneLineParser)
@@ -156,7 +159,7 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
     from tangy_bt.runtime.session import Session, SessionSettings, load_policy
 
-    activity = registry.activity(args.activity)
+    activity = facility_activity(registry, args.activity, args.facility)
     options = activity.resolve_options(args.activity_options)  # refused before anything is trained
     policy = load_policy(activity, args.policy)
     sinks: list[Sink] = [] if args.quiet else [TranscriptSink(sys.stdout, formatter=activity.format_event)]
@@ -236,11 +239,12 @@ def cmd_plugins(registry: PluginRegistry) -> int:
     registry.load_all()
     sections = (("activity", "Activities"), ("executor", "Behavior executors"), ("sensor", "Sensors"),
                 ("skeleton", "Skeleton sources"), ("environment", "Environments"), ("command", "Commands"),
-                ("tree", "Trees"))
+                ("tree", "Trees"), ("app_page", "App pages"))
     for kind, title in sections:
         print(f"{title}:")
         for p in registry.of_kind(kind):
-            slot = p.name if kind in ("activity", "environment", "command", "tree") else f"{p.slot}={p.name}"
+            slot = (p.value.path if kind == "app_page" else p.name
+                    if kind in ("activity", "environment", "command", "tree") else f"{p.slot}={p.name}")
             print(f"  {slot:28} plugin {p.origin.plugin!r} from {p.origin.describe()}")
     if registry.failures:
         print("Failed to load:")
@@ -252,7 +256,7 @@ def cmd_plugins(registry: PluginRegistry) -> int:
 def cmd_schema(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.activity import CORE_PERCEPTS
 
-    activity = registry.activity(args.activity)
+    activity = facility_activity(registry, args.activity, args.facility)
     schema = activity.schema
     if args.json:
         print(json.dumps({**schema.to_dict(), "percepts": list(activity.percepts),
@@ -274,7 +278,7 @@ def cmd_tree(args: argparse.Namespace, registry: PluginRegistry) -> int:
     import numpy as np
     import py_trees
 
-    activity = registry.activity(args.activity)
+    activity = facility_activity(registry, args.activity, args.facility)
     uniform = 1.0 / len(activity.schema.behaviors)
     root = registry.trees().create_facilitation_root(
         activity, policy=lambda state: {b: uniform for b in activity.schema.behaviors}, rng=np.random.default_rng(0))
@@ -288,7 +292,8 @@ def cmd_tree(args: argparse.Namespace, registry: PluginRegistry) -> int:
 def cmd_policy(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.learning import inspection, policy_file
 
-    policy = policy_file.load(args.policy, registry.activity(policy_file.activity_of(args.policy)).schema)
+    activity = facility_activity(registry, policy_file.activity_of(args.policy), args.facility)
+    policy = policy_file.load(args.policy, activity.schema)
     if args.policy_command == "query":
         state = inspection.parse_state(args.state, policy)
         probabilities, support = policy.distribution(state), policy.support(state)
@@ -335,7 +340,7 @@ def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.learning import policy_file
     from tangy_bt.learning.policy import ActivityPolicy
 
-    activity = registry.activity(args.activity)
+    activity = facility_activity(registry, args.activity, args.facility)
     demos = cli_teaching.demonstrations_arg(activity, args.demos, args.teacher)
     policy = ActivityPolicy(activity.schema, random_state=args.seed).fit(demos, progress=_progress_bar())
     if sys.stderr.isatty():

@@ -8,9 +8,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from tangy_bt.activity import Activity
-from tangy_bt.cli.arguments import seed
+from tangy_bt.cli.arguments import add_facility, facility_activity, seed
 from tangy_bt.cli.game_options import add_option_argument
 from tangy_bt.errors import TangyError
+from tangy_bt.facility import default_facility
 from tangy_bt.registry import PluginRegistry
 
 if TYPE_CHECKING:
@@ -72,6 +73,8 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     coverage.add_argument("--games", type=int, default=40, help="simulated games to find reachable states")
     coverage.add_argument("--seed", type=seed, default=0)
     add_option_argument(coverage)
+    for parser in (teach, importing, export, starter, listing, disagree, undo, relabel, coverage):
+        add_facility(parser)
 
 
 def demonstrations_arg(activity: Activity, path: Path | None, teachers: list[str] | None = None) -> Demonstrations:
@@ -111,7 +114,7 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.teaching.session import TeachingSession, TeachingSettings
     from tangy_bt.teaching.teacher_model import TeacherModel
 
-    activity = registry.activity(args.activity)
+    activity = facility_activity(registry, args.activity, args.facility)
     options = activity.resolve_options(args.activity_options)
     with _store(args.store) as store:
         if args.auto:
@@ -126,7 +129,8 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             print(f"{model.name} demonstrated {games}: {stored} pairs stored in {args.store}")
             return 0
         settings = TeachingSettings(players=args.players or 4, seed=args.seed, options=options,
-                                    speed_factor=args.speed, skip_motion=args.skip_motion)
+                                    speed_factor=args.speed, skip_motion=args.skip_motion,
+                                    facility=args.facility or default_facility())
         with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher",
                              settings=settings) as session:
             TeachPrompt(session).cmdloop()
@@ -137,7 +141,7 @@ def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.learning.disagreements import disagreements
     from tangy_bt.learning.inspection import format_distribution
 
-    activity = registry.activity(args.activity)
+    activity = facility_activity(registry, args.activity, args.facility)
     schema = activity.schema
     if args.demos_command == "starter":
         return _starter(activity, args, registry)
@@ -195,7 +199,7 @@ def _starter(activity: Activity, args: argparse.Namespace, registry: PluginRegis
 def cmd_coverage(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.teaching.coverage import gaps, reachable_states
 
-    activity = registry.activity(args.activity)
+    activity = facility_activity(registry, args.activity, args.facility)
     options = activity.resolve_options(args.activity_options)
     demos = demonstrations_arg(activity, args.demos)
     reachable = reachable_states(activity, registry, demos, games=args.games, seed=args.seed, options=options)

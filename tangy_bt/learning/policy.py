@@ -117,6 +117,46 @@ class ActivityPolicy:
         self._check_fitted()
         return self._support.get(self._key(state), 0)
 
+    def covers(self, state: Mapping[str, str]) -> bool:
+        """Whether the forest can answer in this state at all (see :class:`WidenedPolicy`)."""
+        return True
+
+
+class WidenedPolicy:
+    """A policy trained before its facility created some behaviors, answering in the facility's
+    schema: a created behavior gets probability 0 (it was never taught), and a state the trained
+    schema cannot express (the robot has just done a created behavior) is not covered, so the
+    support guard asks a caregiver or takes the safe behavior. Everything else is the trained
+    policy's own, answer for answer."""
+
+    def __init__(self, trained: ActivityPolicy, schema: Schema) -> None:
+        self.trained = trained
+        self.schema = schema
+
+    def __getattr__(self, name: str) -> object:
+        return getattr(self.trained, name)  # the forest, its demonstrations and settings
+
+    def covers(self, state: Mapping[str, str]) -> bool:
+        return all(state.get(f.name) in f.values for f in self.trained.schema.features)
+
+    def _narrow(self, state: Mapping[str, str]) -> dict[str, str]:
+        valid = self.schema.validate(state)
+        if not self.covers(valid):
+            raise PolicyError("the policy was trained before this state's behaviors were created: retrain it")
+        return valid
+
+    def support(self, state: Mapping[str, str]) -> int:
+        return self.trained.support(self.schema.validate(state)) if self.covers(state) else 0
+
+    def distribution(self, state: Mapping[str, str]) -> dict[str, float]:
+        return self._widen(self.trained.distribution(self._narrow(state)))
+
+    def distributions(self, states: Sequence[Mapping[str, str]]) -> list[dict[str, float]]:
+        return [self._widen(d) for d in self.trained.distributions([self._narrow(s) for s in states])]
+
+    def _widen(self, answer: Mapping[str, float]) -> dict[str, float]:
+        return {b: answer.get(b, 0.0) for b in self.schema.behaviors}
+
 
 def _combinations(schema: Schema) -> int:
     count = 1

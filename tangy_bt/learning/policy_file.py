@@ -4,7 +4,9 @@ A pickled (or skops-loaded) forest is code and tree arrays an attacker can shape
 file could execute or crash ``predict``. A tangy policy file instead stores the demonstrations,
 the forest's settings and the seed, and loading refits: the same library versions give the
 same forest, bit for bit. The file also names the activity, schema version, behaviors and the
-training data's hash, and anything that does not match is refused with one clear sentence.
+training data's hash, and anything that does not match is refused with one clear sentence. A
+policy trained before its facility created a behavior still loads (it never chooses it); one
+naming a behavior the facility has since deleted does not.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ import sklearn
 from tangy_bt import __version__
 from tangy_bt.errors import PolicyError, SchemaError
 from tangy_bt.learning.demonstrations import Demonstrations
-from tangy_bt.learning.policy import ActivityPolicy
+from tangy_bt.learning.policy import ActivityPolicy, WidenedPolicy
 from tangy_bt.world import Schema
 
 FORMAT = "tangy_bt.learning.policy"
@@ -85,7 +87,7 @@ def activity_of(path: Path) -> str:
     return str(_field(_read(path), "activity", str, path))
 
 
-def load(path: Path, schema: Schema) -> ActivityPolicy:
+def load(path: Path, schema: Schema) -> ActivityPolicy | WidenedPolicy:
     """Read and rebuild a policy for ``schema``'s activity, or raise :class:`PolicyError`."""
     document = _read(path)
     unexpected = sorted(set(document) - FIELDS)
@@ -106,7 +108,11 @@ def load(path: Path, schema: Schema) -> ActivityPolicy:
             f"{path} was trained on {activity} schema version {stored_schema.get('version')!r}; "
             f"this install uses version {schema.version}: retrain it"
         )
-    if stored_schema != schema.to_dict():
+    try:
+        trained_schema = schema.narrower(stored_schema)
+    except SchemaError as exc:
+        raise PolicyError(f"{path} cannot be used: {exc}; retrain it") from None
+    if trained_schema is None:
         raise PolicyError(f"{path} was trained on a different {activity} schema; retrain it")
     estimator = _field(document, "estimator", dict, path)
     n_estimators = estimator.get("n_estimators")
@@ -119,15 +125,15 @@ def load(path: Path, schema: Schema) -> ActivityPolicy:
         raise PolicyError(f"policy file {path} claims more than {MAX_PAIRS} demonstrations; refused")
     try:
         demos = Demonstrations.from_pairs(
-            schema, [(r["state"], r["behavior"], int(r["count"])) for r in records]
+            trained_schema, [(r["state"], r["behavior"], int(r["count"])) for r in records]
         )
     except (SchemaError, KeyError, TypeError, ValueError) as exc:
         raise PolicyError(f"policy file {path} is damaged: {exc}") from None
     if demos.digest() != document.get("training_hash"):
         raise PolicyError(f"policy file {path} is damaged: its training data does not match its hash")
-    policy = ActivityPolicy(schema, n_estimators=n_estimators, random_state=seed).fit(demos)
+    policy = ActivityPolicy(trained_schema, n_estimators=n_estimators, random_state=seed).fit(demos)
     if answers_digest(policy) != document.get("answers_hash"):
         trained_with = dict(document.get("versions") or {}).get("scikit-learn", "unknown")
         raise PolicyError(f"{path} rebuilds to a different forest here (trained with scikit-learn {trained_with}, "
                           f"this is {sklearn.__version__}): retrain it with 'tangy train'")
-    return policy
+    return policy if trained_schema == schema else WidenedPolicy(policy, schema)

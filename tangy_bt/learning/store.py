@@ -90,11 +90,23 @@ class DemonstrationStore:
         if stored is None:
             self._db.execute("INSERT INTO schemas VALUES (?, ?, ?)",
                              (schema.activity, schema.version, json.dumps(schema.to_dict())))
-        elif stored[0] != schema.version or json.loads(stored[1]) != schema.to_dict():
+            return
+        recorded = json.loads(stored[1])
+        if recorded == schema.to_dict():
+            return
+        if stored[0] != schema.version or [f["name"] for f in recorded["features"]] != list(schema.feature_names):
             raise TangyError(
                 f"{self.path} holds {schema.activity} demonstrations of schema version {stored[0]}; "
                 f"this install uses version {schema.version}"
             )
+        # the facility created or deleted a behavior: the store records the set now in use
+        self._db.execute("UPDATE schemas SET schema=? WHERE activity=?",
+                         (json.dumps(schema.to_dict()), schema.activity))
+
+    def behavior_set(self, activity: str) -> list[str]:
+        """The behaviors of the schema the store last recorded pairs under (none yet: [])."""
+        stored = self._db.execute("SELECT schema FROM schemas WHERE activity=?", (activity,)).fetchone()
+        return list(json.loads(stored[0])["behaviors"]) if stored else []
 
     def record(self, schema: Schema, state: dict[str, str], behavior: str, *, teacher: str, session: str,
                t: float) -> Pair:
@@ -144,8 +156,25 @@ class DemonstrationStore:
         return found
 
     def demonstrations(self, schema: Schema, *, teachers: Sequence[str] | None = None) -> Demonstrations:
-        return Demonstrations.from_pairs(schema, [(p.state, p.behavior, 1)
-                                                  for p in self.pairs(schema.activity, teachers=teachers)])
+        pairs = self.pairs(schema.activity, teachers=teachers)
+        for p in pairs:
+            unknown = [b for b in _behaviors_named(schema, p) if b not in schema.behaviors]
+            if unknown:
+                raise TangyError(f"{self.path} holds demonstrations of {unknown[0]!r}, which this facility no "
+                                 f"longer has: create it again, or delete them with "
+                                 f"'tangy behavior delete {unknown[0]} --with-demonstrations'")
+        return Demonstrations.from_pairs(schema, [(p.state, p.behavior, 1) for p in pairs])
+
+    def using(self, schema: Schema, behavior: str) -> list[Pair]:
+        """The pairs that name ``behavior``: demonstrated, or as the robot's state."""
+        return [p for p in self.pairs(schema.activity) if behavior in _behaviors_named(schema, p)]
+
+    def forget(self, schema: Schema, behavior: str) -> int:
+        """Delete every pair naming ``behavior`` in one transaction; returns how many."""
+        ids = [p.id for p in self.using(schema, behavior)]
+        with self._transaction():
+            self._db.executemany("DELETE FROM pairs WHERE id=?", [(i,) for i in ids])
+        return len(ids)
 
     def delete(self, activity: str, pair_id: int) -> Pair:
         """Undo any recorded pair, not only the last."""
@@ -178,6 +207,12 @@ class DemonstrationStore:
 
     def export_file(self, schema: Schema, path: Path, *, teachers: Sequence[str] | None = None) -> int:
         return demo_files.write(path, schema, (p.as_row() for p in self.pairs(schema.activity, teachers=teachers)))
+
+
+def _behaviors_named(schema: Schema, pair: Pair) -> list[str]:
+    """The behavior demonstrated, and any the state names (the robot's last behavior)."""
+    named = [pair.state.get(f.name, "none") for f in schema.features if f.lists_behaviors]
+    return [pair.behavior, *(b for b in named if b != "none")]
 
 
 class _Transaction:

@@ -32,7 +32,7 @@ class SupportGuard:
         self.ask = ask
 
     def __call__(self, state: Mapping[str, str]) -> PolicyAnswer:
-        if self.policy.support(state) >= self.min_support:
+        if self.policy.covers(state) and self.policy.support(state) >= self.min_support:
             return PolicyAnswer(self.policy.distribution(state), "policy")
         if self.ask is not None:
             answer = self.ask(state)

@@ -16,6 +16,7 @@ import numpy as np
 import py_trees
 
 from tangy_bt.activity import Activity, Game
+from tangy_bt.behaviors.created import playing
 from tangy_bt.behaviors.library import BehaviorLibrary
 from tangy_bt.events import EventLog, Sink
 from tangy_bt.nodes.sensing import all_percepts
@@ -73,11 +74,14 @@ class GameParts:
                                      staged=settings.staged, residents=settings.residents, room=settings.room)
         self.env: Environment = registry.environment(settings.environment)(request)
         library = BehaviorLibrary(activity, settings.facility) if settings.facility is not None else None
-        behaviors = library.behaviors() if library else {b.name: b for b in activity.behaviors()}
+        behaviors = ({name: library.get(name) for name in activity.schema.behaviors} if library
+                     else {b.name: b for b in activity.behaviors()})
         self.game: Game = activity.new_game(players=list(self.env.players()), rng=rng, events=self.events,
                                             clock=self.clock, options=options, behaviors=behaviors,
                                             facility=settings.facility)
         self.env.begin(self.game)
+        #: What the tree drives: the game, and the facility's created behaviors.
+        self.playing: Game = playing(self.game, activity, behaviors)
         self.robot = Robot.from_registry(registry, clock=self.clock, env=self.env, percepts=all_percepts(activity),
                                          modalities=activity.modalities, limits=settings.limits,
                                          choose=settings.drivers)
@@ -89,7 +93,7 @@ class GameParts:
         """A tree over these parts, set up with the robot, the game and the event log."""
         py_trees.blackboard.Blackboard.clear()
         self.tree = py_trees.trees.BehaviourTree(root)
-        self.tree.setup(robot=self.robot, game=self.game, events=self.events)
+        self.tree.setup(robot=self.robot, game=self.playing, events=self.events)
         return self.tree
 
     def advance_if_waiting(self, root: py_trees.behaviour.Behaviour) -> None:

@@ -14,6 +14,7 @@ import uuid
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import py_trees
@@ -63,6 +64,8 @@ class TeachingSettings:
     residents: Sequence[RosterEntry] | None = None
     #: Drivers by slot, as for a game (the cameras: every percept's ``vision`` driver).
     drivers: Mapping[str, str] = field(default_factory=dict)
+    #: The facility whose (customised and created) behaviors the robot performs.
+    facility: Path | None = None
 
 
 class TeachingSession:
@@ -81,6 +84,7 @@ class TeachingSession:
         self.parts = GameParts(activity, registry, GameSettings(
             players=settings.players, seed=settings.seed, options=settings.options, drivers=drivers,
             limits=SafetyLimits(speed_factor=settings.speed_factor), staged=True, residents=settings.residents,
+            facility=settings.facility,
         ), sinks=[self.recorder, *(sinks or [])])
         self.selector: TeleoperatedSelector | None = None
         self.root = registry.trees().create_root(activity, self._selector)
