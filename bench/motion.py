@@ -37,7 +37,8 @@ def median_time(fn, repeat: int = 3) -> float:
 def main() -> None:
     body = Body()
     print(f"{'clip':18} {'frames@30Hz':>11} {'retarget/frame':>15} {'collision/pose':>15} "
-          f"{'pipeline/frame':>15} {'robot s':>8}")
+          f"{'pipeline/frame':>15} {'shown s':>8} {'robot s':>8} {'bound s':>8} {'poses':>6} {'size':>5} "
+          f"{'mean°':>6} {'worst°':>6}")
     for path in sorted(MOCAP.glob("*.bvh")):
         clip = read_clip(path, fps=60 if path.stem == "141_16" else None)
         frames = resample(clip, ARM_CONTROL_RATE_HZ)
@@ -46,9 +47,12 @@ def main() -> None:
         poses = retarget(frames)
         collide_s = median_time(lambda poses=poses: [body.collides(body.clip(q)) for q in poses])
         whole_s = median_time(lambda clip=clip, name=path.stem: learn_gesture(clip, name, body=body))
-        _, trajectory = learn_gesture(clip, path.stem, body=body)
+        learned = learn_gesture(clip, path.stem, body=body)
+        fitted = learned.fitted
         print(f"{path.stem:18} {n:>11} {retarget_s / n * 1e3:>12.3f} ms {collide_s / n * 1e3:>12.3f} ms "
-              f"{whole_s / n * 1e3:>12.3f} ms {trajectory.duration:>8.1f}")
+              f"{whole_s / n * 1e3:>12.3f} ms {learned.demonstrated_seconds:>8.1f} {learned.seconds:>8.1f} "
+              f"{learned.budget_seconds:>8.1f} {len(fitted.indices):>6} {fitted.scale:>5.0%} "
+              f"{fitted.mean_error:>6.1f} {fitted.worst_error:>6.1f}")
 
     registry = load_plugins()
     bingo = registry.activity("bingo")

@@ -13,7 +13,7 @@ from tangy_bt.registry import PluginRegistry
 
 
 def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
-    behavior = sub.add_parser("behavior", help="list, show, change or reset the robot's behaviors")
+    behavior = sub.add_parser("behavior", help="list, show, create, change, reset or delete the robot's behaviors")
     actions = behavior.add_subparsers(dest="behavior_command", required=True, parser_class=parser_class,
                                       metavar="ACTION")
     listing = actions.add_parser("list", help="every behavior, and whether this facility changed it")
@@ -26,6 +26,23 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     speech.add_argument("--teacher", help="who made the change (counted by 'tangy study objective')")
     reset = actions.add_parser("reset", help="back to the default speech and gesture")
     reset.add_argument("name")
+    create = actions.add_parser("create", help="a new behavior for this facility: it gets a teach button and can "
+                                               "be learned")
+    create.add_argument("name", help="lowercase letters, digits and _, e.g. sing_a_song")
+    create.add_argument("--label", required=True, help="what its button says, e.g. 'Sing a song'")
+    create.add_argument("--speech", help="what the robot says ({name} is the player it is with)")
+    create.add_argument("--location", choices=("front", "player"),
+                        help="go to the front, or to the player (the one it is with, else the one asking for help); "
+                             "default: stay")
+    create.add_argument("--from", dest="source", metavar="EXISTING",
+                        help="start from this behavior's speech, gesture and location")
+    create.add_argument("--teacher", help="who created it (counted by 'tangy study objective')")
+    delete = actions.add_parser("delete", help="remove a behavior this facility created")
+    delete.add_argument("name")
+    delete.add_argument("--store", type=Path,
+                        help="the facility's demonstrations store (default FACILITY/demonstrations.db)")
+    delete.add_argument("--with-demonstrations", action="store_true",
+                        help="also delete the demonstrations that name it (else they stop the deletion)")
     preview = actions.add_parser("preview", help="render the robot performing the behavior, as a GIF")
     preview.add_argument("name")
     preview.add_argument("--out", type=Path, required=True, help="the .gif to write")
@@ -40,7 +57,10 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     learn.add_argument("--end", type=float, help="... up to this second")
     learn.add_argument("--fps", type=float, help="the recording's real frame rate, if its header is wrong")
     learn.add_argument("--teacher", help="who demonstrated it (counted by 'tangy study objective')")
-    for parser in (listing, show, speech, reset, preview, learn):
+    learn.add_argument("--max-seconds", type=float,
+                       help="let the robot's gesture last this long (default: twice the demonstrated segment, or "
+                            "10 s if that is longer)")
+    for parser in (listing, show, speech, reset, preview, learn, create, delete):
         parser.add_argument("--activity", help="whose behaviors (default: the installed activity, if only one)")
         parser.add_argument("--facility", type=Path,
                             help=FACILITY_HELP)
@@ -62,11 +82,19 @@ def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
     action = args.behavior_command
     if action == "list":
         for name, spec in library.behaviors().items():
-            mark = "*" if library.customised(name) else " "
+            mark = "+" if library.is_created(name) else "*" if library.customised(name) else " "
             gesture = f" [{spec.gesture.name}]" if spec.gesture else ""
             print(f"{mark} {name:20} {spec.label}{gesture}")
-        print("(* changed by this facility)")
+        print("(* changed by this facility, + created by this facility)")
         return 0
+    if action == "create":
+        spec = library.create(args.name, args.label, speech=args.speech, location=args.location, source=args.source,
+                              by=args.teacher)
+        print(f"created {spec.name} ({spec.label}): it says {spec.speech or '(nothing yet)'!r}; teach it with its "
+              f"button in 'tangy app', or 'do {spec.name}' in 'tangy teach'")
+        return 0
+    if action == "delete":
+        return _delete(library, args)
     if action == "set-speech":
         print(f"{args.name} now says: {library.save(args.name, speech=args.text, by=args.teacher).speech}")
         return 0
@@ -109,6 +137,28 @@ def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
     return 0
 
 
+def _delete(library: BehaviorLibrary, args: argparse.Namespace) -> int:
+    from tangy_bt.learning.store import DemonstrationStore
+
+    library.get(args.name)  # a behavior that does not exist is named before anything is opened
+    if args.name in library.defaults:
+        library.delete(args.name)  # refused with the reason
+    store_path = args.store or library.facility / "demonstrations.db"
+    forgotten = 0
+    if store_path.exists():
+        schema = library.activity_for_facility().schema
+        with DemonstrationStore(store_path) as store:
+            using = store.using(schema, args.name)
+            if using and not args.with_demonstrations:
+                raise TangyError(f"{args.name} appears in {len(using)} demonstrations in {store_path}: add "
+                                 f"--with-demonstrations to delete them too")
+            forgotten = store.forget(schema, args.name) if using else 0
+    library.delete(args.name)
+    also = f", and {forgotten} demonstrations naming it" if forgotten else ""
+    print(f"deleted {args.name}{also}; policies trained with it must be trained again")
+    return 0
+
+
 def cmd_gesture(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.behaviors.editor import BehaviorEditor
 
@@ -116,9 +166,9 @@ def cmd_gesture(args: argparse.Namespace, registry: PluginRegistry) -> int:
     editor.select(args.behavior)
     editor.choose(speech=False, gesture=True)
     clip = registry.skeleton_reader(args.file)(args.file, args.fps)
-    trajectory = editor.demonstrate(clip, start=args.start, end=args.end, label=f"learned from {args.file.name}")
-    saved = editor.save(by=args.teacher)
-    assert saved.gesture is not None
-    print(f"{args.behavior} learned its gesture from {args.file.name}: {len(saved.gesture.keyframes)} key poses, "
-          f"{trajectory.duration:.1f} s on Tangy (within 15 deg/s, joint limits, no self-collision)")
+    learned = editor.demonstrate(clip, start=args.start, end=args.end, label=f"learned from {args.file.name}",
+                                 max_seconds=args.max_seconds)
+    editor.save(by=args.teacher)
+    print(f"{args.behavior} learned its gesture from {args.file.name}: {learned.summary()} "
+          f"(within 15 deg/s, joint limits, no self-collision)")
     return 0

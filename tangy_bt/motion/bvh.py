@@ -119,4 +119,9 @@ def _parse(tokens: list[str]) -> BvhClip:
     values = np.array([float(v) for v in it])
     if values.size != frames * channel_count:
         raise ValueError(f"{values.size} motion values for {frames} frames of {channel_count} channels")
+    if not np.isfinite(values).all():
+        bad = int(np.flatnonzero(~np.isfinite(values))[0]) // max(1, channel_count) + 1
+        raise ValueError(f"frame {bad} holds a value that is not a number (NaN or infinite): the recording is damaged")
+    if not (frame_time > 0 and np.isfinite(frame_time)):
+        raise ValueError(f"the frame time must be a positive number of seconds, not {frame_time}")
     return BvhClip(joints, frame_time, values.reshape(frames, channel_count))

@@ -2,17 +2,21 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from tangy_bt.behavior import ARM_JOINTS, Gesture
+from tangy_bt.errors import TangyError
 from tangy_bt.motion.body import Body, planning_body
 from tangy_bt.motion.collision import repair
 from tangy_bt.motion.filtering import clean
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import SkeletonClip
-from tangy_bt.motion.time_parameterisation import JointTrajectory, key_poses, time_parameterise
+from tangy_bt.motion.fit_length import Fitted, errors, budget, fit
+from tangy_bt.motion.time_parameterisation import JointTrajectory, time_parameterise
 from tangy_bt.safety import ARM_CONTROL_RATE_HZ, SafetyLimits
 
 
@@ -34,14 +38,62 @@ def retargeted_poses(clip: SkeletonClip, body: Body, *, start: float = 0.0, end:
     return repair(body, np.array([body.clip(q) for q in retarget(cleaned)]))
 
 
+@dataclass(frozen=True)
+class LearnedGesture:
+    """What a demonstration became, and what the caregiver is shown about it: how long the
+    demonstrated segment was, the robot's length and its budget, and how faithful it stayed."""
+
+    gesture: Gesture
+    trajectory: JointTrajectory
+    #: The retargeted demonstration at the arm control rate (radians): what the robot was shown.
+    demonstration: np.ndarray
+    demonstrated_seconds: float
+    budget_seconds: float
+    fitted: Fitted
+
+    @property
+    def seconds(self) -> float:
+        return self.trajectory.duration
+
+    def summary(self) -> str:
+        kept = f"{len(self.fitted.indices)} key poses"
+        amplitude = "" if self.fitted.scale >= 0.999 else f", {self.fitted.scale:.0%} of the shown amplitude"
+        return (f"{self.seconds:.1f} s on Tangy for {self.demonstrated_seconds:.1f} s shown (at most "
+                f"{self.budget_seconds:.0f} s): {kept}{amplitude}; joint angles within {self.fitted.mean_error:.0f}° "
+                f"of the demonstration on average, {self.fitted.worst_error:.0f}° at worst")
+
+
 def learn_gesture(clip: SkeletonClip, name: str, *, body: Body | None = None, limits: SafetyLimits | None = None,
-                  start: float = 0.0, end: float | None = None) -> tuple[Gesture, JointTrajectory]:
-    """A gesture (key poses, degrees) and the checked trajectory the arms will execute."""
+                  start: float = 0.0, end: float | None = None, max_seconds: float | None = None) -> LearnedGesture:
+    """A gesture (key poses, degrees) fitted to its time budget (:mod:`tangy_bt.motion.fit_length`),
+    and the checked trajectory the arms will execute."""
     body = body or planning_body()
     poses = retargeted_poses(clip, body, start=start, end=end)
-    keys = [poses[i] for i in key_poses(poses)]
-    gesture = Gesture(name, tuple({j: round(math.degrees(v), 2) for j, v in zip(ARM_JOINTS, q)} for q in keys))
-    return gesture, gesture_trajectory(gesture, body, limits)
+    shown = (len(poses) - 1) / ARM_CONTROL_RATE_HZ
+    seconds = budget(shown, max_seconds)
+    fitted = fit(poses, seconds - _SAMPLING_MARGIN, limits)
+    scale = fitted.scale
+    for _ in range(_REPLANS):
+        gesture = _gesture(name, [scale * poses[i] for i in fitted.indices])
+        trajectory = gesture_trajectory(gesture, body, limits)
+        if trajectory.duration <= seconds:
+            break
+        scale *= 0.95 * seconds / trajectory.duration  # a detour round the body made it longer
+    else:
+        raise TangyError(f"could not fit the gesture into {seconds:.0f} s; ask for longer")
+    if scale != fitted.scale:
+        mean, worst = errors(poses, list(fitted.indices), scale)
+        fitted = dataclasses.replace(fitted, scale=scale, mean_error=mean, worst_error=worst)
+    return LearnedGesture(gesture, trajectory, poses, shown, seconds, fitted)
+
+
+_REPLANS = 8
+#: Planned samples fall on the control period, a little after the estimate's exact end.
+_SAMPLING_MARGIN = 0.25
+
+
+def _gesture(name: str, keys: list[np.ndarray]) -> Gesture:
+    return Gesture(name, tuple({j: round(math.degrees(float(v)), 2) for j, v in zip(ARM_JOINTS, q)} for q in keys))
 
 
 def gesture_trajectory(gesture: Gesture, body: Body, limits: SafetyLimits | None = None) -> JointTrajectory:

@@ -54,14 +54,14 @@ def test_the_five_steps_learn_a_gesture_and_speech_from_a_demonstration(bingo, t
     editor.choose(speech=True, gesture=True)                   # step 2
     with pytest.raises(TangyError, match="demonstrate the gesture first"):
         editor.preview()
-    trajectory = editor.demonstrate(read_clip(WAVE_CLIP), start=3.3, end=5.0)  # step 3
+    learned = editor.demonstrate(read_clip(WAVE_CLIP), start=3.3, end=5.0)  # step 3
     editor.enter_speech("Hello, friends!")                     # step 4
     preview = editor.preview()                                 # step 5
     assert preview.speech == "Hello, friends!"
-    np.testing.assert_allclose(preview.trajectory.positions, trajectory.positions)
+    np.testing.assert_allclose(preview.trajectory.positions, learned.trajectory.positions)
     saved = editor.save()
     assert library.get("greet") == saved and saved.gesture is not None
-    assert len(saved.gesture.keyframes) >= 3
+    assert saved.gesture == learned.gesture and learned.seconds <= 10.0
 
 
 def test_redo_returns_to_step_one(bingo, tmp_path):

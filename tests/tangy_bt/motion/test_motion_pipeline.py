@@ -14,6 +14,7 @@ from tangy_plugins.activities.bingo.behaviors import CELEBRATE, GIGGLE, POINT_TO
 from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.motion.body import Body
 from tangy_bt.motion.collision import nearest_free
+from tangy_bt.motion.fit_length import MIN_AMPLITUDE, duration, fit
 from tangy_bt.motion.learn import gesture_trajectory, learn_gesture, retargeted_poses
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import JOINTS, SkeletonClip, read_clip
@@ -68,12 +69,40 @@ def test_a_short_or_tall_demonstrator_gives_the_same_gesture(scale):
 
 
 @pytest.mark.parametrize("clip_path", CLIPS, ids=[c.stem for c in CLIPS])
-def test_every_captured_clip_retargets_to_a_safe_trajectory(clip_path, body):
+def test_every_captured_clip_becomes_a_safe_gesture_within_its_length_bound(clip_path, body):
     clip = read_clip(clip_path, fps=60 if clip_path.stem == "141_16" else None)
-    gesture, trajectory = learn_gesture(clip, clip_path.stem, body=body)
-    assert_safe(trajectory, body)
-    assert len(gesture.keyframes) >= 3
-    assert trajectory.duration > 3.0
+    learned = learn_gesture(clip, clip_path.stem, body=body)
+    assert_safe(learned.trajectory, body)
+    shown = clip.frames / clip.fps
+    assert abs(learned.demonstrated_seconds - shown) < 0.1
+    assert 3.0 < learned.trajectory.duration <= max(10.0, 2 * learned.demonstrated_seconds)
+    assert learned.gesture.keyframes and 0.0 < learned.fitted.scale <= 1.0
+    assert 0.0 < learned.fitted.mean_error <= learned.fitted.worst_error
+
+
+def test_asking_for_longer_keeps_more_of_the_demonstration(body):
+    clip = read_clip(MOCAP / "wave_hello.bvh")
+    default = learn_gesture(clip, "wave", body=body)
+    longer = learn_gesture(clip, "wave", body=body, max_seconds=40)
+    assert default.budget_seconds == pytest.approx(2 * default.demonstrated_seconds)
+    assert 14.0 < longer.trajectory.duration <= 40.0
+    assert longer.fitted.mean_error < default.fitted.mean_error
+    assert len(longer.gesture.keyframes) > len(default.gesture.keyframes) or longer.fitted.scale > default.fitted.scale
+    assert_safe(longer.trajectory, body)
+
+
+def test_a_gesture_that_fits_is_kept_whole_and_one_that_does_not_loses_poses_before_size():
+    """Elbow swings of 20 degrees: two fit in 10 s whole; thirty do not, and poses go first."""
+    swing = np.radians([20.0, 0.0])
+    few = np.zeros((4, 8))
+    few[:, 3] = np.tile(swing, 2)
+    whole = fit(few, 10.0)
+    assert whole.scale == 1.0 and whole.mean_error == pytest.approx(0.0, abs=1e-9)
+    many = np.zeros((61, 8))
+    many[:, 3] = np.tile(swing, 31)[:61]
+    shortened = fit(many, 10.0)
+    assert len(shortened.indices) < 61 and shortened.scale >= MIN_AMPLITUDE
+    assert duration(np.vstack([np.zeros(8), shortened.scale * many[list(shortened.indices)], np.zeros(8)])) <= 10.0
 
 
 def test_the_wave_clip_resembles_its_description(body):
@@ -133,5 +162,6 @@ def adversarial_clips(draw):
 @settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(adversarial_clips())
 def test_random_and_adversarial_skeletons_keep_the_invariants(body, clip):
-    _, trajectory = learn_gesture(clip, "random", body=body)
-    assert_safe(trajectory, body)
+    learned = learn_gesture(clip, "random", body=body)
+    assert_safe(learned.trajectory, body)
+    assert learned.trajectory.duration <= learned.budget_seconds
