@@ -101,3 +101,16 @@ def tangy_register_trees(register: Callable[..., None]) -> None:
     the one whose decisions are sampled from ``policy``. Sessions use the tree named
     ``activity``.
     """
+
+
+@hookspec
+def tangy_register_app_pages(register: Callable[..., None]) -> None:
+    """Provide pages of the caregivers' app (Bingo adds "Cards": print them, read a photo).
+
+    Call ``register(name=..., title=..., activity=..., build=...)``: ``name`` is the page's path
+    (``/activity/<activity>/<name>``), ``title`` its link in the app's header, ``activity`` the
+    activity it belongs to; ``build(context)`` makes the page's NiceGUI elements, where
+    ``context`` is a :class:`tangy_bt.app.plugin_pages.PageContext` (the facility folder, its
+    residents, a safe place for uploads, one-line error notices). Import NiceGUI and heavy
+    modules inside ``build``.
+    """

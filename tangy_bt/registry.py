@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib.metadata
 import os
+import re
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -43,7 +44,7 @@ class Origin:
 class Provided:
     """One thing a plugin registered: an activity, an executor or a sensor driver."""
 
-    kind: str  # "activity", "executor", "sensor", "skeleton", "environment" or "command"
+    kind: str  # "activity", "executor", "sensor", "skeleton", "environment", "command", "tree" or "app_page"
     slot: str  # the activity name, the modality, the percept, the suffixes, or the name
     name: str
     value: Any
@@ -207,6 +208,13 @@ class _Collector:
     def command(self, *, name: str, help: str, configure: Callable[..., Any], run: Callable[..., int]) -> None:
         self.items.append(Provided("command", name, name, CommandSpec(name, help, configure, run), self.origin))
 
+    def app_page(self, *, name: str, title: str, activity: str, build: Callable[..., Any]) -> None:
+        if not re.fullmatch(r"[a-z][a-z0-9_-]{0,39}", name):
+            raise PluginError(f"an app page's name is part of its address: lowercase letters, digits, - and _, "
+                              f"not {name!r}")
+        self.items.append(Provided("app_page", activity, name, AppPageSpec(name, title, activity, build),
+                                   self.origin))
+
 
 @dataclass(frozen=True)
 class TreeSpec:
@@ -226,6 +234,20 @@ class CommandSpec:
     run: Callable[..., int]
 
 
+@dataclass(frozen=True)
+class AppPageSpec:
+    """A page an activity plugin adds to the caregivers' app (``tangy_register_app_pages``)."""
+
+    name: str
+    title: str
+    activity: str
+    build: Callable[..., Any]
+
+    @property
+    def path(self) -> str:
+        return f"/activity/{self.activity}/{self.name}"
+
+
 _HOOKS: dict[str, str] = {
     "tangy_register_activities": "activity",
     "tangy_register_executors": "executor",
@@ -234,6 +256,7 @@ _HOOKS: dict[str, str] = {
     "tangy_register_environments": "environment",
     "tangy_register_commands": "command",
     "tangy_register_trees": "tree",
+    "tangy_register_app_pages": "app_page",
 }
 
 

@@ -43,17 +43,20 @@ def notify_error(exc: Exception) -> None:
 
 
 def header(state: AppState, current: str) -> None:
-    """Title, the two pages, and the emergency stop: on every page, large, also on the Escape key."""
+    """Title, the pages (the plugins' too), and the emergency stop: on every page, large, also on
+    the Escape key."""
     ui.add_css(STYLE)
     ui.colors(primary="#1f4e8c")  # white text on it: 8:1 (NiceGUI's default blue is 3:1, below WCAG AA)
 
     def stop() -> None:
         ui.notify(state.emergency_stop(), type="warning", close_button="OK")
 
+    pages = [("Facilitate", "/"), ("Teach", "/teach"), ("Behaviors", "/behaviors"), ("Learned", "/learned"),
+             *((p.title, p.path) for p in state.app_pages()), ("Study", "/study")]
     with ui.header().classes("items-center justify-between bg-indigo-10 q-px-md"):
-        with ui.row().classes("items-center gap-4"):
-            ui.label("Tangy").classes("tangy-title")
-            for name, path in (("Facilitate", "/"), ("Teach", "/teach"), ("Study", "/study")):
+        with ui.row().classes("items-center gap-x-2 gap-y-0"):
+            ui.label("Tangy").classes("tangy-title q-pr-sm")
+            for name, path in pages:
                 link = ui.link(name, path).classes("text-white text-lg q-px-sm")
                 if name == current:
                     link.props('aria-current="page"').classes("underline")
@@ -179,6 +182,9 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
             except TangyError as exc:
                 notify_error(exc)
                 return
+            except Exception as exc:  # a bug: said in one line, the page goes on (the log has the rest)
+                notify_error(TangyError(f"the game could not start ({type(exc).__name__}: {exc})"))
+                raise
             ui.notify("The game has started", type="positive")
 
         ui.button("Start game", on_click=start).props("color=primary size=lg")

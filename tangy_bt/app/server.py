@@ -3,12 +3,16 @@ assets bundled, so it works offline)."""
 
 from __future__ import annotations
 
+import re
 import socket
 
 from fastapi import Response
 from nicegui import app, ui
 
+from tangy_bt.app.behaviors_page import behaviors_page
+from tangy_bt.app.learned_page import learned_page
 from tangy_bt.app.pages import facilitate_page, teach_page
+from tangy_bt.app.plugin_pages import plugin_page
 from tangy_bt.app.study_page import study_page
 from tangy_bt.app.security import LOCAL_HOSTS, PassphraseGuard
 from tangy_bt.app.state import AppSettings, AppState
@@ -43,6 +47,20 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
     ui.page("/", title="Tangy: facilitate")(lambda: facilitate_page(state))
     ui.page("/teach", title="Tangy: teach")(lambda: teach_page(state))
     ui.page("/study", title="Tangy: study")(lambda: study_page(state))
+    ui.page("/behaviors", title="Tangy: behaviors")(lambda: behaviors_page(state))
+    ui.page("/learned", title="Tangy: what was learned")(lambda: learned_page(state))
+    for page in state.app_pages():
+        ui.page(page.path, title=f"Tangy: {page.title}")(lambda page=page: plugin_page(state, page))
+
+    @app.get("/speech/{name}")
+    def speech(name: str) -> Response:
+        """A preview's synthesised speech (only the app's own audio files, by their digest)."""
+        from tangy_bt.speech_audio import audio_folder
+
+        path = audio_folder() / name
+        if not re.fullmatch(r"[0-9a-f]{20}\.wav", name) or not path.is_file():
+            return Response(status_code=404)
+        return Response(path.read_bytes(), media_type="audio/wav")
 
     @app.get("/camera/{percept}")
     def camera(percept: str) -> Response:

@@ -14,7 +14,7 @@ from tangy_bt.behaviors.library import BehaviorLibrary, facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
 from tangy_bt.learning.store import DemonstrationStore
-from tangy_bt.registry import PluginRegistry
+from tangy_bt.registry import AppPageSpec, PluginRegistry
 from tangy_bt.roster import RosterEntry, facility_residents, residents_file, write_roster
 from tangy_bt.sim.room import default_residents
 from tangy_bt.teaching.session import TeachingSession, TeachingSettings
@@ -46,6 +46,11 @@ class AppState:
 
     def library(self, name: str) -> BehaviorLibrary:
         return BehaviorLibrary(self.registry.activity(name), self.settings.facility)
+
+    def app_pages(self) -> list[AppPageSpec]:
+        """The pages activity plugins add, for the installed activities."""
+        installed = set(self.registry.activity_names)
+        return [p.value for p in self.registry.of_kind("app_page") if p.value.activity in installed]
 
     @property
     def store(self) -> DemonstrationStore:

@@ -11,11 +11,13 @@ from __future__ import annotations
 import dataclasses
 import json
 import sqlite3
+import threading
 import time
 from collections import Counter
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from tangy_bt.errors import TangyError
 from tangy_bt.learning import files as demo_files
@@ -64,11 +66,11 @@ class DemonstrationStore:
     def __init__(self, path: Path) -> None:
         self.path = Path(path)
         try:
-            self._db = sqlite3.connect(self.path, isolation_level=None)
+            self._db = _Connection(sqlite3.connect(self.path, isolation_level=None, check_same_thread=False))
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute("PRAGMA synchronous=FULL")
             self._db.executescript(_SCHEMA_SQL)
-            found = self._db.execute("SELECT value FROM meta WHERE key='store_version'").fetchone()
+            found = self._db.fetchone("SELECT value FROM meta WHERE key='store_version'")
         except sqlite3.DatabaseError as exc:
             raise TangyError(f"{self.path} is not a tangy demonstrations store ({exc})") from None
         if found is None:
@@ -86,7 +88,7 @@ class DemonstrationStore:
         self.close()
 
     def _check_schema(self, schema: Schema) -> None:
-        stored = self._db.execute("SELECT version, schema FROM schemas WHERE activity=?", (schema.activity,)).fetchone()
+        stored = self._db.fetchone("SELECT version, schema FROM schemas WHERE activity=?", (schema.activity,))
         if stored is None:
             self._db.execute("INSERT INTO schemas VALUES (?, ?, ?)",
                              (schema.activity, schema.version, json.dumps(schema.to_dict())))
@@ -105,7 +107,7 @@ class DemonstrationStore:
 
     def behavior_set(self, activity: str) -> list[str]:
         """The behaviors of the schema the store last recorded pairs under (none yet: [])."""
-        stored = self._db.execute("SELECT schema FROM schemas WHERE activity=?", (activity,)).fetchone()
+        stored = self._db.fetchone("SELECT schema FROM schemas WHERE activity=?", (activity,))
         return list(json.loads(stored[0])["behaviors"]) if stored else []
 
     def record(self, schema: Schema, state: dict[str, str], behavior: str, *, teacher: str, session: str,
@@ -135,7 +137,7 @@ class DemonstrationStore:
         if session is not None:
             query += " AND session=?"
             args.append(session)
-        rows = self._db.execute(query + " ORDER BY id", args).fetchall()
+        rows = self._db.fetchall(query + " ORDER BY id", args)
         return [Pair(r[0], json.loads(r[1]), r[2], r[3], r[4], r[5], r[6]) for r in rows]
 
     def pair(self, activity: str, pair_id: int) -> Pair:
@@ -145,7 +147,7 @@ class DemonstrationStore:
         raise TangyError(f"no {activity} demonstration #{pair_id} in {self.path}")
 
     def teachers(self, activity: str) -> list[str]:
-        rows = self._db.execute("SELECT DISTINCT teacher FROM pairs WHERE activity=? ORDER BY teacher", (activity,))
+        rows = self._db.fetchall("SELECT DISTINCT teacher FROM pairs WHERE activity=? ORDER BY teacher", (activity,))
         return [r[0] for r in rows]
 
     def teachers_by_state(self, schema: Schema) -> dict[tuple[str, ...], Counter[str]]:
@@ -215,17 +217,54 @@ def _behaviors_named(schema: Schema, pair: Pair) -> list[str]:
     return [pair.behavior, *(b for b in named if b != "none")]
 
 
-class _Transaction:
-    """BEGIN IMMEDIATE ... COMMIT, or ROLLBACK on any error: all of it or none of it."""
+class _Connection:
+    """One SQLite connection shared by the app's threads (a page's click, a game starting in a
+    worker): each statement, and each transaction as a whole, holds the lock."""
 
     def __init__(self, db: sqlite3.Connection) -> None:
         self.db = db
+        self.lock = threading.RLock()
+
+    def execute(self, sql: str, args: Sequence[object] = ()) -> sqlite3.Cursor:
+        with self.lock:
+            return self.db.execute(sql, args)
+
+    def fetchall(self, sql: str, args: Sequence[object] = ()) -> list[Any]:
+        with self.lock:
+            return self.db.execute(sql, args).fetchall()
+
+    def fetchone(self, sql: str, args: Sequence[object] = ()) -> Any:
+        with self.lock:
+            return self.db.execute(sql, args).fetchone()
+
+    def executemany(self, sql: str, rows: Iterable[Sequence[object]]) -> sqlite3.Cursor:
+        with self.lock:
+            return self.db.executemany(sql, rows)
+
+    def executescript(self, script: str) -> sqlite3.Cursor:
+        with self.lock:
+            return self.db.executescript(script)
+
+    def close(self) -> None:
+        with self.lock:
+            self.db.close()
+
+
+class _Transaction:
+    """BEGIN IMMEDIATE ... COMMIT, or ROLLBACK on any error: all of it or none of it."""
+
+    def __init__(self, db: _Connection) -> None:
+        self.db = db
 
     def __enter__(self) -> None:
+        self.db.lock.acquire()
         self.db.execute("BEGIN IMMEDIATE")
 
     def __exit__(self, kind: object, *rest: object) -> None:
-        self.db.execute("COMMIT" if kind is None else "ROLLBACK")
+        try:
+            self.db.execute("COMMIT" if kind is None else "ROLLBACK")
+        finally:
+            self.db.lock.release()
 
 
 def load_demonstrations(path: Path, schema: Schema, *, teachers: Sequence[str] | None = None) -> Demonstrations:

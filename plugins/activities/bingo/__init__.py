@@ -1,6 +1,6 @@
 """The Bingo activity plugin (paper Sect. 4): 75 balls, seeded cards, configurable patterns,
-Table 1's behaviors, Table 3's demonstrations, simulated residents, the card camera and
-``tangy cards``.
+Table 1's behaviors, Table 3's demonstrations, simulated residents, the card camera,
+``tangy cards`` and the app's Cards page.
 
 Each hook imports what it provides only when called, so loading plugins (``tangy --help``)
 costs nothing here; OpenCV is imported on the first card read.
@@ -43,3 +43,10 @@ def tangy_register_commands(register: Callable[..., None]) -> None:
 
     register(name="cards", help="print Bingo cards for the players, or read a photo of one",
              configure=cli.configure, run=cli.run)
+
+
+@hookimpl
+def tangy_register_app_pages(register: Callable[..., None]) -> None:
+    from tangy_plugins.activities.bingo import app_page
+
+    register(name="cards", title="Cards", activity="bingo", build=app_page.build)

@@ -84,6 +84,8 @@ class CardView:
     reading: CardReading | None = None
     why: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
+    #: Printed-card pixels → photo pixels (3×3), when the card was found: to draw over the photo.
+    to_photo: Any = None
 
     def to_json(self) -> dict[str, Any]:
         reading = self.reading
@@ -105,14 +107,16 @@ class CardReader:
         card_view = self._rectify(image)
         if isinstance(card_view, str):
             return CardView("occluded", why=card_view)
-        registered, view = card_view
+        registered, view, homography = card_view
+        to_photo = np.linalg.inv(homography) @ np.diag([SCALE, SCALE, 1.0])
         marked = self._marked(view, registered)
         if isinstance(marked, str):
-            return CardView("occluded", registered.card_id, registered.player, why=marked)
+            return CardView("occluded", registered.card_id, registered.player, why=marked, to_photo=to_photo)
         reading = read_card(registered.card, marked, called, pattern)
-        return CardView(reading.state, registered.card_id, registered.player, tuple(sorted(marked)), reading)
+        return CardView(reading.state, registered.card_id, registered.player, tuple(sorted(marked)), reading,
+                        to_photo=to_photo)
 
-    def _rectify(self, image: np.ndarray) -> tuple[RegisteredCard, tuple[np.ndarray, np.ndarray]] | str:
+    def _rectify(self, image: np.ndarray) -> tuple[RegisteredCard, tuple[np.ndarray, np.ndarray], np.ndarray] | str:
         corners, ids = self.markers.detect(cv2.cvtColor(image, cv2.COLOR_BGR2GRAY))
         if not ids:
             return "no card marker in view"
@@ -136,7 +140,7 @@ class CardReader:
         lightness = _even_light(hsv[:, :, 2])
         if not self._grid_in_place(lightness):
             return "the grid is not where the card's layout puts it"
-        return registered, (hsv, lightness)
+        return registered, (hsv, lightness), homography
 
     @staticmethod
     def _grid_in_place(lightness: np.ndarray) -> bool:
@@ -190,3 +194,35 @@ def load_image(path: Path) -> np.ndarray | None:
     if image is not None and image.ndim == 3 and image.shape[2] == 4:
         image = cv2.cvtColor(image, cv2.COLOR_BGRA2BGR)
     return image
+
+
+#: BGR colours of what the overlay shows: a marked number that was called, one marked but never
+#: called (to remove), one called but not marked (missing).
+OVERLAY = {"marked": (60, 160, 40), "wrong": (40, 40, 220), "missing": (0, 150, 255)}
+
+
+def overlay(image: np.ndarray, view: CardView, registry: Registry) -> np.ndarray:
+    """The photo with what was read drawn over it: each marked, wrong and missing cell outlined
+    where it is in the photo, and the card's state written at the top."""
+    drawn = image.copy()
+    scale = max(1, round(min(image.shape[:2]) / 400))
+    registered = registry.cards.get(view.card_id) if view.card_id is not None else None
+    if registered is not None and view.to_photo is not None:
+        reading = view.reading
+        kinds = {**{n: "marked" for n in view.marked},
+                 **({n: "wrong" for n in reading.wrong} if reading else {}),
+                 **({n: "missing" for n in reading.missing} if reading else {})}
+        for r, row in enumerate(registered.cells):
+            for c, (x0, y0, x1, y1) in enumerate(row):
+                kind = kinds.get(registered.card.grid[r][c])
+                if kind is None:
+                    continue
+                corners = np.array([[[x0, y0], [x1, y0], [x1, y1], [x0, y1]]], dtype=np.float64)
+                on_photo = cv2.perspectiveTransform(corners, view.to_photo).astype(np.int32)
+                cv2.polylines(drawn, on_photo, True, OVERLAY[kind], 3 * scale, cv2.LINE_AA)
+    who = f"{view.player}'s card" if view.player else "the card"
+    caption = f"{who}: {view.state.replace('_', ' ')}" + (f" ({view.why})" if view.why else "")
+    cv2.rectangle(drawn, (0, 0), (drawn.shape[1], 34 * scale), (255, 255, 255), -1)
+    cv2.putText(drawn, caption, (8 * scale, 25 * scale), cv2.FONT_HERSHEY_SIMPLEX, 0.75 * scale, (20, 20, 20),
+                2 * scale, cv2.LINE_AA)
+    return drawn

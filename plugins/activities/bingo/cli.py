@@ -27,14 +27,16 @@ def configure(cards: argparse.ArgumentParser) -> None:
     read.add_argument("--json", action="store_true")
 
 
-def _called(text: str) -> set[int]:
+def called_numbers(text: str) -> set[int]:
+    """The numbers called so far, from "5, 12, 33" (the command line's --called, the Cards page)."""
     try:
         numbers = {int(n) for n in text.replace(" ", "").split(",") if n}
     except ValueError:
-        raise TangyError(f"--called takes numbers separated by commas, e.g. 5,12,33; not {text!r}") from None
+        raise TangyError(f"the numbers called are whole numbers separated by commas, e.g. 5,12,33; "
+                         f"not {text!r}") from None
     bad = sorted(n for n in numbers if not 1 <= n <= 75)
     if bad:
-        raise TangyError(f"--called: {bad[0]} is not a Bingo number (1-75)")
+        raise TangyError(f"{bad[0]} is not a Bingo number (1-75)")
     return numbers
 
 
@@ -55,7 +57,7 @@ def run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if not args.image.is_file():
         raise TangyError(f"cannot read {args.image}: no such file")
     image = load_image(args.image)
-    view = reader.read(image, _called(args.called), PATTERNS[args.pattern])
+    view = reader.read(image, called_numbers(args.called), PATTERNS[args.pattern])
     if args.json:
         print(json.dumps(view.to_json()))
     else:

@@ -42,3 +42,10 @@ def tangy_register_commands(register: Callable[..., None]) -> None:
 
     register(name="trivia", help="import or list Trivia questions, print answer paddles, or read a photo of them",
              configure=cli.configure, run=cli.run)
+
+
+@hookimpl
+def tangy_register_app_pages(register: Callable[..., None]) -> None:
+    from tangy_plugins.activities.trivia import app_page
+
+    register(name="questions", title="Questions", activity="trivia", build=app_page.build)

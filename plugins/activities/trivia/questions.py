@@ -152,12 +152,15 @@ def _question(row: dict[str, str], header: list[str], where: str, line: int, sou
     return Question(qid, category, text, answers, correct, hint, source)  # type: ignore[arg-type]
 
 
-def _read(path: Path, *, source: str, taken: Iterable[str] = ()) -> list[Question]:
+def _bytes(path: Path) -> bytes:
     try:
-        data = Path(path).read_bytes()
+        return Path(path).read_bytes()
     except OSError as exc:
         raise TangyError(f"cannot read {path}: {exc.strerror}") from None
-    return parse(data, str(path), source=source, taken=taken)
+
+
+def _read(path: Path, *, source: str, taken: Iterable[str] = ()) -> list[Question]:
+    return parse(_bytes(path), str(path), source=source, taken=taken)
 
 
 @functools.cache
@@ -181,10 +184,16 @@ def bank(facility: Path | None) -> list[Question]:
 
 
 def import_file(path: Path, facility: Path) -> list[Question]:
-    """Add a file's questions to the facility's: all of them, or none (the file is written whole
-    to a temporary file and moved into place, so a crash never leaves half a bank)."""
+    """Add a file's questions to the facility's: all of them, or none."""
+    return import_data(_bytes(path), str(path), facility)
+
+
+def import_data(data: bytes, where: str, facility: Path) -> list[Question]:
+    """Add questions (CSV bytes, named ``where`` in errors) to the facility's: all of them, or
+    none (the bank is written whole to a temporary file and moved into place, so a crash never
+    leaves half a bank)."""
     current = bank(facility)
-    added = _read(path, source="facility", taken=[q.id for q in current])
+    added = parse(data, where, source="facility", taken=[q.id for q in current])
     own = [q for q in current if q.source == "facility"] + added
     target = facility_file(facility)
     target.parent.mkdir(parents=True, exist_ok=True)

@@ -29,17 +29,20 @@ class App:
         self.port = free_port()
         self.store = tmp / "facility.db"
         self.facility = tmp / "facility"
+        #: What the app printed: a file, not a pipe, which would block the app once full.
+        self.log = tmp / f"app-{self.port}.log"
+        self._log = open(self.log, "w")  # noqa: SIM115 - closed in close()
         self.process = subprocess.Popen(
             [sys.executable, "-m", "tangy_bt.cli", "app", "--no-browser", "--port", str(self.port),
              "--store", str(self.store), "--facility", str(self.facility), *extra],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+            stdout=self._log, stderr=subprocess.STDOUT, text=True,
             # NiceGUI takes a process with PYTEST_CURRENT_TEST for its own test harness
             env={k: v for k, v in os.environ.items() if k != "PYTEST_CURRENT_TEST"})
         self.url = f"http://127.0.0.1:{self.port}"
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline:
             if self.process.poll() is not None:
-                raise RuntimeError(f"the app exited: {self.process.stdout.read()}")
+                raise RuntimeError(f"the app exited: {self.log.read_text()}")
             try:
                 with socket.create_connection(("127.0.0.1", self.port), timeout=0.5):
                     return
@@ -53,6 +56,7 @@ class App:
             self.process.wait(10)
         except subprocess.TimeoutExpired:
             self.process.kill()
+        self._log.close()
 
 
 @pytest.fixture
@@ -94,3 +98,17 @@ def page(browser):
     opened.set_default_timeout(20_000)
     yield opened
     context.close()
+
+
+@pytest.fixture
+def start_teaching():
+    """Open the Teach page and start a session as ``teacher``."""
+    from playwright.sync_api import expect
+
+    def start(page, app, teacher: str = "Ann") -> None:
+        page.goto(f"{app.url}/teach")
+        page.get_by_label("Your name (saved with every demonstration)").fill(teacher)
+        page.get_by_role("button", name="Start teaching").click()
+        expect(page.get_by_text(f"Teaching Bingo as {teacher}")).to_be_visible()
+
+    return start

@@ -15,14 +15,7 @@ TEN_CLICKS = ["Greet players", "Call out a Bingo number", "Call out a Bingo numb
               "Call out a Bingo number", "Tell a joke", "Call out a Bingo number"]
 
 
-def start_teaching(page, app, teacher: str = "Ann") -> None:
-    page.goto(f"{app.url}/teach")
-    page.get_by_label("Your name (saved with every demonstration)").fill(teacher)
-    page.get_by_role("button", name="Start teaching").click()
-    expect(page.get_by_text(f"Teaching Bingo as {teacher}")).to_be_visible()
-
-
-def test_a_teacher_teaches_ten_pairs_undoes_one_relabels_one_and_the_store_has_nine(page, app):
+def test_a_teacher_teaches_ten_pairs_undoes_one_relabels_one_and_the_store_has_nine(page, app, start_teaching):
     start_teaching(page, app)
     for label in TEN_CLICKS:
         page.get_by_role("button", name=label, exact=True).click()
@@ -45,7 +38,7 @@ def test_a_teacher_teaches_ten_pairs_undoes_one_relabels_one_and_the_store_has_n
     assert [p["behavior"] for p in pairs][:3] == ["greet", "encourage", "call_number"]
 
 
-def test_every_control_has_a_name_and_is_big_enough_to_touch(page, app):
+def test_every_control_has_a_name_and_is_big_enough_to_touch(page, app, start_teaching):
     start_teaching(page, app)
     buttons = page.get_by_role("button")
     assert buttons.count() > 20
@@ -160,7 +153,7 @@ def test_the_residents_are_kept_for_the_facility_and_the_cameras_shown(page, app
     expect(page.get_by_label("Resident 1: name")).to_have_value("Ada")
 
 
-def test_the_teacher_chooses_whom_the_robot_goes_to(page, app):
+def test_the_teacher_chooses_whom_the_robot_goes_to(page, app, start_teaching):
     start_teaching(page, app)
     page.get_by_role("button", name="Greet players", exact=True).click()
     page.get_by_role("button", name="Press help").click()  # Margaret

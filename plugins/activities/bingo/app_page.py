@@ -1,0 +1,136 @@
+"""The app's "Cards" page, which the Bingo plugin adds: print a card for every resident (one PDF
+to print, or the PNGs), and read a photo of a card to see what the robot's camera would read,
+drawn over the photo."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from tangy_plugins.activities.bingo.patterns import PATTERNS
+
+from tangy_bt.errors import TangyError
+
+PHOTOS = (".png", ".jpg", ".jpeg", ".webp")
+
+
+def cards_folder(facility: Path) -> Path:
+    """The facility's printed cards and their registry (what the card camera reads against)."""
+    return facility / "bingo" / "cards"
+
+
+def card_pictures(folder: Path) -> list[Path]:
+    return sorted(folder.glob("card-*.png"), key=_card_number)
+
+
+def _card_number(path: Path) -> int:
+    return int(path.stem.split("-")[1])
+
+
+def build(context: Any) -> None:
+    from nicegui import ui
+
+    folder = cards_folder(context.facility)
+    with ui.card().classes("tangy-card"):
+        ui.label("Bingo cards for the residents").classes("text-h5")
+        ui.label("One card per resident, with their name, in the order of the residents list (Facilitate "
+                 "page). Print the PDF at actual size; Tangy's camera reads these cards.").classes("tangy-muted")
+        with ui.row().classes("items-end gap-4"):
+            seed = ui.number("Seed (the same seed makes the same cards)", value=0, min=0, precision=0) \
+                .classes("w-80")
+            ui.button("Make cards", on_click=lambda: make(int(seed.value or 0))).props("color=primary size=lg")
+        made = ui.column().classes("w-full gap-2")
+
+    with ui.card().classes("tangy-card"):
+        ui.label("Read a photo of a card").classes("text-h5")
+        ui.label("What Tangy's camera reads from a card: whose it is, what is marked, and whether it wins.") \
+            .classes("tangy-muted")
+        with ui.row().classes("items-end gap-4"):
+            called = ui.input("Numbers called so far (e.g. 5, 12, 33)").classes("w-96")
+            pattern = ui.select({p: f"{p}: {PATTERNS[p].description}" for p in PATTERNS}, value="line",
+                                label="Winning pattern").classes("w-96")
+        ui.upload(label="Upload a photo of a card", auto_upload=True, max_file_size=context.max_upload_bytes,
+                  on_upload=lambda e: read(e), on_rejected=lambda: context.notify_error(TangyError(
+                      f"that photo is larger than {context.max_upload_bytes // 2**20} MB or not a picture: "
+                      "nothing was read"))).props(f'accept="{",".join(PHOTOS)}"').classes("w-96")
+        result = ui.column().classes("w-full gap-2")
+
+    def show_made() -> None:
+        made.clear()
+        from tangy_plugins.activities.bingo.printed_cards import DPI
+
+        pngs = card_pictures(folder)
+        if not pngs:
+            return
+        with made:
+            ui.label(f"{len(pngs)} cards in {folder}").classes("text-lg")
+            with ui.row().classes("gap-2"):
+                ui.button("Download the cards (PDF)", on_click=lambda: ui.download(
+                    context.pdf_of(card_pictures(folder), folder / "bingo-cards.pdf", DPI), "bingo-cards.pdf")) \
+                    .props("color=teal-10")
+                ui.button("Download the cards (PNG pictures, zip)", on_click=lambda: ui.download(
+                    context.zip_of(card_pictures(folder)), "bingo-cards.zip")).props("outline")
+            with ui.row().classes("gap-2"):
+                for png in pngs[:12]:
+                    ui.image(png).props(f'alt="Bingo card {png.stem}"').classes("w-40")
+
+    def make(seed_value: int) -> None:
+        from tangy_plugins.activities.bingo.printed_cards import make_cards
+
+        residents = context.residents()
+        for old in folder.glob("card-*.png"):
+            old.unlink()
+        make_cards(residents, folder, seed=seed_value)
+        ui.notify(f"Made {len(residents)} cards", type="positive")
+        show_made()
+
+    async def read(event: Any) -> None:
+        from tangy_plugins.activities.bingo.card_reader import CardReader, Registry, overlay
+        from tangy_plugins.activities.bingo.cli import called_numbers
+
+        data = await event.file.read()
+        try:
+            context.check_upload(event.file.name, data, PHOTOS)
+            registry_path = folder / "registry.json"
+            if not registry_path.exists():
+                raise TangyError("make the cards first: a photo is read against the cards this facility printed")
+            registry = Registry.load(registry_path)
+            image = _decode(data, event.file.name)
+            view = CardReader(registry).read(image, called_numbers(called.value or ""), PATTERNS[pattern.value])
+        except TangyError as exc:
+            context.notify_error(exc)
+            return
+        result.clear()
+        with result:
+            shown = view.to_json()
+            who = f"{view.player}'s card" if view.player else "No card"
+            ui.label(f"{who}: {view.state.replace('_', ' ')}" + (f" ({view.why})" if view.why else "")) \
+                .classes("text-h6")
+            for key, what in (("marked", "Marked"), ("wrong", "Marked but not called"),
+                              ("missing", "Called but not marked")):
+                if shown[key]:
+                    ui.label(f"{what}: {', '.join(shown[key])}").classes("text-lg")
+            ui.image(_png(overlay(image, view, registry))).props(
+                f'alt="The photo with what was read drawn over it: {view.state.replace("_", " ")}"') \
+                .classes("w-full").style("max-width: 40rem")
+
+    show_made()
+
+
+def _decode(data: bytes, name: str) -> Any:
+    import cv2
+    import numpy as np
+
+    image = cv2.imdecode(np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_COLOR)
+    if image is None:
+        raise TangyError(f"{Path(name).name} could not be read as a picture")
+    return image
+
+
+def _png(image: Any) -> str:
+    import base64
+
+    import cv2
+
+    ok, encoded = cv2.imencode(".png", image)
+    return "data:image/png;base64," + base64.b64encode(encoded.tobytes()).decode()

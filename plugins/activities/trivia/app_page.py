@@ -1,0 +1,98 @@
+"""The app's "Questions" page, which the Trivia plugin adds: the questions Tangy can ask (the
+built-in ones and the facility's own, imported from a CSV file), and answer paddles A–D to
+print for every resident."""
+
+from __future__ import annotations
+
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+from tangy_bt.errors import TangyError
+
+QUESTION_FILES = (".csv",)
+
+
+def paddles_folder(facility: Path) -> Path:
+    return facility / "trivia" / "paddles"
+
+
+def build(context: Any) -> None:
+    from nicegui import ui
+    from tangy_plugins.activities.trivia import questions as bank
+
+    with ui.card().classes("tangy-card"):
+        ui.label("Trivia questions").classes("text-h5")
+        counts = ui.column().classes("w-full gap-1")
+        with ui.row().classes("items-end gap-4"):
+            category = ui.select([], label="Show a category's questions").classes("w-80")
+        listed = ui.column().classes("w-full gap-1")
+        ui.label("Add your own: a CSV file with the columns " + ", ".join(bank.COLUMNS) + " (all rows are "
+                 "checked; one bad row adds nothing).").classes("tangy-muted")
+        ui.upload(label="Import questions (CSV)", auto_upload=True, max_file_size=context.max_upload_bytes,
+                  on_upload=lambda e: imported(e), on_rejected=lambda: context.notify_error(TangyError(
+                      "that file is too large or not a CSV file: nothing was imported"))) \
+            .props('accept=".csv"').classes("w-96")
+
+    with ui.card().classes("tangy-card"):
+        ui.label("Answer paddles").classes("text-h5")
+        ui.label("Four paddles (A, B, C, D) for every resident, with their name; print on A3. Tangy's camera "
+                 "reads the paddles held up.").classes("tangy-muted")
+        ui.button("Make paddles", on_click=lambda: make()).props("color=primary size=lg")
+        made = ui.column().classes("w-full gap-2")
+
+    def show_bank() -> None:
+        questions = bank.bank(context.facility)
+        per = Counter((q.category, q.source) for q in questions)
+        names = bank.categories(questions)
+        counts.clear()
+        with counts:
+            ui.label(f"{len(questions)} questions").classes("text-lg")
+            for name in names:
+                own = per.get((name, "facility"), 0)
+                total = own + per.get((name, "built-in"), 0)
+                ui.label(f"{bank.category_title(name)}: {total}" + (f" ({own} imported here)" if own else ""))
+        category.set_options({n: bank.category_title(n) for n in names}, value=category.value or None)
+
+    def show_category(name: str | None) -> None:
+        listed.clear()
+        if not name:
+            return
+        with listed:
+            for q in [q for q in bank.bank(context.facility) if q.category == name][:50]:
+                ui.label(f"{q.text}  ({q.correct}: {q.correct_answer})")
+
+    category.on_value_change(lambda e: show_category(e.value))
+
+    async def imported(event: Any) -> None:
+        data = await event.file.read()
+        try:
+            context.check_upload(event.file.name, data, QUESTION_FILES)
+            added = bank.import_data(data, event.file.name, context.facility)
+        except TangyError as exc:
+            context.notify_error(exc)
+            return
+        ui.notify(f"Imported {len(added)} questions", type="positive")
+        show_bank()
+
+    def make() -> None:
+        from tangy_plugins.activities.trivia.paddles import DPI, make_paddles
+
+        folder = paddles_folder(context.facility)
+        for old in folder.glob("*.png"):
+            old.unlink()
+        residents = context.residents()
+        make_paddles(residents, folder)
+        pictures = sorted(folder.glob("*.png"))
+        made.clear()
+        with made:
+            ui.label(f"{len(pictures)} paddles for {len(residents)} residents in {folder}").classes("text-lg")
+            with ui.row().classes("gap-2"):
+                ui.button("Download the paddles (PDF)", on_click=lambda: ui.download(
+                    context.pdf_of(pictures, folder / "trivia-paddles.pdf", DPI), "trivia-paddles.pdf")) \
+                    .props("color=teal-10")
+                ui.button("Download the paddles (PNG pictures, zip)", on_click=lambda: ui.download(
+                    context.zip_of(pictures), "trivia-paddles.zip")).props("outline")
+        ui.notify(f"Made {len(pictures)} paddles", type="positive")
+
+    show_bank()

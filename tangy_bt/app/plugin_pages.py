@@ -1,0 +1,87 @@
+"""Pages activity plugins add to the app (``tangy_register_app_pages``), and what they get.
+
+A plugin's page is built inside the app's frame — the header with every page and the
+emergency stop — from a :class:`PageContext`: the facility's folder and residents, a checked
+way to take an upload, and the app's one-line error notice. A plugin that fails while building
+its page shows one line saying so, never a traceback.
+"""
+
+from __future__ import annotations
+
+import io
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+from nicegui import ui
+
+from tangy_bt.app.pages import header, notify_error
+from tangy_bt.app.state import AppState
+from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, check_upload, keep_upload
+from tangy_bt.errors import TangyError
+from tangy_bt.registry import AppPageSpec
+from tangy_bt.roster import RosterEntry
+
+
+@dataclass
+class PageContext:
+    """What a plugin's page may use. ``facility`` is the only folder it should write to."""
+
+    state: AppState
+    activity: str
+
+    @property
+    def facility(self) -> Path:
+        return self.state.settings.facility
+
+    def residents(self) -> list[RosterEntry]:
+        """The facility's residents as saved in the app (six example names until then)."""
+        return self.state.residents()[0]
+
+    def check_upload(self, name: str, data: bytes, suffixes: tuple[str, ...]) -> str:
+        """Size, suffix and content agree, or :class:`TangyError` (see :mod:`tangy_bt.app.uploads`)."""
+        return check_upload(name, data, suffixes)
+
+    def keep_upload(self, name: str, data: bytes, suffixes: tuple[str, ...]) -> Path:
+        """Check the file and keep it in the facility's uploads folder, under the app's name."""
+        return keep_upload(self.facility, name, data, suffixes)
+
+    max_upload_bytes: int = MAX_UPLOAD_BYTES
+
+    @staticmethod
+    def notify_error(exc: Exception) -> None:
+        notify_error(exc)
+
+    @staticmethod
+    def pdf_of(pictures: list[Path], out: Path, dpi: int) -> Path:
+        """One printable PDF of ``pictures``, a page each at ``dpi`` (Pillow writes it)."""
+        from PIL import Image
+
+        if not pictures:
+            raise TangyError("there is nothing to print yet")
+        pages = [Image.open(p).convert("RGB") for p in pictures]
+        pages[0].save(out, save_all=True, append_images=pages[1:], resolution=dpi)
+        return out
+
+    @staticmethod
+    def zip_of(files: list[Path]) -> bytes:
+        """``files`` in one zip archive, to download in one go."""
+        buffer = io.BytesIO()
+        with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED) as archive:
+            for path in files:
+                archive.write(path, path.name)
+        return buffer.getvalue()
+
+
+def plugin_page(state: AppState, page: AppPageSpec) -> None:
+    header(state, page.title)
+    with ui.column().classes("w-full q-pa-md gap-4"):
+        try:
+            page.build(PageContext(state, page.activity))
+        except TangyError as exc:
+            notify_error(exc)
+        except Exception as exc:  # a plugin's bug: named, the rest of the app goes on
+            origin = state.registry.origin_of(page)
+            who = origin.plugin if origin else page.activity
+            ui.label(f"The {page.title} page of plugin {who!r} failed: {type(exc).__name__}: {exc}") \
+                .classes("text-negative text-lg")

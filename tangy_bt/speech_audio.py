@@ -1,0 +1,53 @@
+"""Speech as audio, with espeak-ng when it is installed (Debian package ``espeak-ng``).
+
+The simulated speech executor times a behavior by its audio, and the app plays the same audio
+in a behavior's preview, so a caregiver hears what the residents will. Audio is written to
+``$TANGY_SPEECH_DIR`` (default: a folder in the system's temporary directory), one WAV file per
+distinct sentence, so each is synthesised once.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+import wave
+from pathlib import Path
+
+ESPEAK_WORDS_PER_MINUTE = 140
+SPEECH_DIR_ENV = "TANGY_SPEECH_DIR"
+
+
+def audio_folder() -> Path:
+    folder = Path(os.environ.get(SPEECH_DIR_ENV) or Path(tempfile.gettempdir()) / "tangy_bt_speech")
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
+def wav_seconds(path: Path) -> float:
+    with wave.open(str(path), "rb") as audio:
+        return audio.getnframes() / float(audio.getframerate())
+
+
+class Espeak:
+    """espeak-ng through its command line; ``synthesise`` returns the WAV and its length."""
+
+    def __init__(self, program: str) -> None:
+        self.program = program
+
+    @classmethod
+    def installed(cls) -> Espeak | None:
+        program = shutil.which("espeak-ng")
+        return cls(program) if program else None
+
+    def synthesise(self, text: str) -> tuple[Path, float]:
+        digest = hashlib.sha256(f"{ESPEAK_WORDS_PER_MINUTE}:{text}".encode()).hexdigest()[:20]
+        path = audio_folder() / f"{digest}.wav"
+        if not path.exists():
+            partial = path.with_suffix(".part.wav")
+            subprocess.run([self.program, "-s", str(ESPEAK_WORDS_PER_MINUTE), "-w", str(partial), text],
+                           check=True, capture_output=True, timeout=30)
+            partial.replace(path)
+        return path, wav_seconds(path)
