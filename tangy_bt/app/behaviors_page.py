@@ -19,7 +19,7 @@ from nicegui import events, run, ui
 from tangy_bt.app.pages import header, notify_error
 from tangy_bt.app.robot_view import RobotView
 from tangy_bt.app.state import AppState
-from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, keep_upload
+from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, keep_upload, received
 from tangy_bt.behaviors.editor import BehaviorEditor
 from tangy_bt.behaviors.library import BehaviorLibrary, name_for
 from tangy_bt.errors import TangyError
@@ -251,15 +251,15 @@ class BehaviorsPage:
                                 f"{', '.join(recording_suffixes(self.state))} recording: nothing was changed"))
 
     async def _uploaded(self, event: events.UploadEventArguments) -> None:
-        data = await event.file.read()
+        name, data = await received(event)
         try:
-            clip = read_recording(self.state, event.file.name, data)
+            clip = read_recording(self.state, name, data)
         except TangyError as exc:
             notify_error(exc)
             return
         self.clip = clip
         seconds = (clip.frames - 1) / clip.fps
-        self.recording.text = f"{event.file.name}: {seconds:.1f} s, {clip.frames} frames at {clip.fps:g} per second"
+        self.recording.text = f"{name}: {seconds:.1f} s, {clip.frames} frames at {clip.fps:g} per second"
         self._timeline(seconds)
 
     def _timeline(self, seconds: float) -> None:

@@ -38,6 +38,15 @@ body { font-size: 18px; }
 """
 
 
+#: Quasar's uploader button is an icon: give it the uploader's title as its accessible name.
+LABEL_UPLOADERS = """
+new MutationObserver(() => document.querySelectorAll('.q-uploader').forEach(u => {
+  const title = u.querySelector('.q-uploader__title'), button = u.querySelector('.q-uploader__header .q-btn');
+  if (title && button && !button.getAttribute('aria-label')) button.setAttribute('aria-label', title.textContent);
+})).observe(document.documentElement, {childList: true, subtree: true});
+"""
+
+
 def notify_error(exc: Exception) -> None:
     ui.notify(str(exc), type="negative", multi_line=True, close_button="OK", timeout=0)
 
@@ -46,6 +55,7 @@ def header(state: AppState, current: str) -> None:
     """Title, the pages (the plugins' too), and the emergency stop: on every page, large, also on
     the Escape key."""
     ui.add_css(STYLE)
+    ui.add_head_html(f"<script>{LABEL_UPLOADERS}</script>")
     ui.colors(primary="#1f4e8c")  # white text on it: 8:1 (NiceGUI's default blue is 3:1, below WCAG AA)
 
     def stop() -> None:

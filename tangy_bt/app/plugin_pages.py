@@ -12,12 +12,13 @@ import io
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from nicegui import ui
 
 from tangy_bt.app.pages import header, notify_error
 from tangy_bt.app.state import AppState
-from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, check_upload, keep_upload
+from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, check_upload, keep_upload, received
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import AppPageSpec
 from tangy_bt.roster import RosterEntry
@@ -47,6 +48,11 @@ class PageContext:
         return keep_upload(self.facility, name, data, suffixes)
 
     max_upload_bytes: int = MAX_UPLOAD_BYTES
+
+    @staticmethod
+    async def received(event: Any) -> tuple[str, bytes]:
+        """An upload's file name and bytes (the uploader is emptied for the next file)."""
+        return await received(event)
 
     @staticmethod
     def notify_error(exc: Exception) -> None:

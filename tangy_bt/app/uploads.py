@@ -13,6 +13,7 @@ import re
 import uuid
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from tangy_bt.errors import TangyError
 
@@ -77,6 +78,14 @@ def check_upload(name: str, data: bytes, suffixes: tuple[str, ...], max_bytes: i
     if reason is not None:
         raise TangyError(f"{shown} is not a {suffix} file: {reason}")
     return suffix
+
+
+async def received(event: Any) -> tuple[str, bytes]:
+    """The name and bytes of a NiceGUI upload, the uploader emptied again: the same file can be
+    chosen twice, and its list keeps no (unlabelled) remove buttons."""
+    data = await event.file.read()
+    event.sender.reset()
+    return event.file.name, data
 
 
 def keep_upload(facility: Path, name: str, data: bytes, suffixes: tuple[str, ...],

@@ -88,14 +88,14 @@ def build(context: Any) -> None:
         from tangy_plugins.activities.bingo.card_reader import CardReader, Registry, overlay
         from tangy_plugins.activities.bingo.cli import called_numbers
 
-        data = await event.file.read()
+        name, data = await context.received(event)
         try:
-            context.check_upload(event.file.name, data, PHOTOS)
+            context.check_upload(name, data, PHOTOS)
             registry_path = folder / "registry.json"
             if not registry_path.exists():
                 raise TangyError("make the cards first: a photo is read against the cards this facility printed")
             registry = Registry.load(registry_path)
-            image = _decode(data, event.file.name)
+            image = _decode(data, name)
             view = CardReader(registry).read(image, called_numbers(called.value or ""), PATTERNS[pattern.value])
         except TangyError as exc:
             context.notify_error(exc)

@@ -51,8 +51,9 @@ def build(context: Any) -> None:
             for name in names:
                 own = per.get((name, "facility"), 0)
                 total = own + per.get((name, "built-in"), 0)
-                ui.label(f"{bank.category_title(name)}: {total}" + (f" ({own} imported here)" if own else ""))
-        category.set_options({n: bank.category_title(n) for n in names}, value=category.value or None)
+                mine = f" ({own} imported here)" if own else ""
+                ui.label(f"{bank.category_title(name).capitalize()}: {total}{mine}")
+        category.set_options({n: bank.category_title(n).capitalize() for n in names}, value=category.value or None)
 
     def show_category(name: str | None) -> None:
         listed.clear()
@@ -65,10 +66,10 @@ def build(context: Any) -> None:
     category.on_value_change(lambda e: show_category(e.value))
 
     async def imported(event: Any) -> None:
-        data = await event.file.read()
+        name, data = await context.received(event)
         try:
-            context.check_upload(event.file.name, data, QUESTION_FILES)
-            added = bank.import_data(data, event.file.name, context.facility)
+            context.check_upload(name, data, QUESTION_FILES)
+            added = bank.import_data(data, name, context.facility)
         except TangyError as exc:
             context.notify_error(exc)
             return
