@@ -164,3 +164,15 @@ def test_an_installed_out_of_tree_plugin_is_listed_and_used(tiny_plugin_path, tm
     assert lines[0].startswith("Hi! My name is Tangy")
     assert any(line.startswith("The next number is: ") for line in lines)
     assert "plugin 'tiny_broken' not loaded" in game.stderr
+
+
+def test_activities_add_app_pages_and_a_page_name_that_is_no_address_is_refused(registry):
+    pages = {p.value.path: p.value.title for p in registry.of_kind("app_page")}
+    assert pages == {"/activity/bingo/cards": "Cards", "/activity/trivia/questions": "Questions"}
+
+    def bad_page(register):
+        register(name="My Page", title="Mine", activity="bingo", build=lambda context: None)
+
+    loaded = load_plugins(entry_points=False, extra=[("mine", plugin(tangy_register_app_pages=bad_page))])
+    assert loaded.of_kind("app_page") == []
+    assert "lowercase letters, digits, - and _" in loaded.failures[0].reason

@@ -144,3 +144,31 @@ def test_a_huge_a_misnamed_and_a_damaged_recording_are_refused_and_change_nothin
     expect(page.get_by_text("No recording yet")).to_be_visible()
     assert behavior_file(app, "sing_a_song").read_text() == before
     assert not list((app.facility / "uploads").glob("*"))  # nothing kept
+
+
+def test_the_learned_page_shows_disagreements_untaught_situations_and_any_tree(page, app, tmp_path):
+    import subprocess
+    import sys
+
+    demos = tmp_path / "two_teachers.csv"
+    demos.write_text("robot_behavior,robot_location,help,card,behavior,teacher\n"
+                     "none,front,not_requested,occluded,greet,Ann\n"
+                     "greet,front,not_requested,occluded,call_number,Ann\n"
+                     "greet,front,not_requested,occluded,tell_joke,Bob\n"
+                     "none,front,not_requested,occluded,greet,Bob\n")
+    subprocess.run([sys.executable, "-m", "tangy_bt.cli", "demos", "import", "bingo", str(demos), "--store",
+                    str(app.store), "--facility", str(app.facility)], check=True, capture_output=True)
+    page.goto(f"{app.url}/learned")
+    expect(page.get_by_text("Nothing trained yet for this activity.")).to_be_visible()
+    page.get_by_role("button", name="Train from the demonstrations").click()
+    expect(page.get_by_text(re.compile(r"Learned from 4 demonstrations in 2 situations"))).to_be_visible()
+    expect(page.get_by_text("robot behavior: greet, robot location: front, help: not requested, card: occluded")
+           .last).to_be_visible()
+    expect(page.get_by_text("Ann (1):")).to_be_visible()
+    expect(page.get_by_text("Bob (1):")).to_be_visible()
+    expect(page.get_by_role("img", name="Tell a joke: 100%")).to_be_visible()  # Bob's choice, as a bar
+    page.get_by_label("Tree number (0 to 99)").fill("7")
+    page.get_by_role("button", name="Draw the tree").click()
+    expect(page.get_by_role("img", name="Decision tree 7 of the forest")).to_be_visible()
+    page.get_by_role("button", name="Find untaught situations").click()
+    expect(page.get_by_text(re.compile(r"^\d+% of decisions: robot behavior: ")).first).to_be_visible(timeout=90_000)

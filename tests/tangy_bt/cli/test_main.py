@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 
@@ -144,6 +145,29 @@ def test_gesture_learn_then_the_behavior_shows_it(tmp_path):
     assert "* greet" in listing.stdout
     bad = tangy("gesture", "learn", str(tmp_path / "missing.bvh"), "--behavior", "greet", "--activity", "bingo")
     assert bad.returncode == 2 and "cannot read" in bad.stderr
+
+
+def test_a_created_behavior_is_in_the_facilitys_schema_and_learns_a_gesture_of_the_length_asked(tmp_path):
+    from pathlib import Path
+
+    facility = ["--activity", "bingo", "--facility", str(tmp_path)]
+    created = tangy("behavior", "create", "sing_a_song", "--label", "Sing a song", "--speech", "La la la, {name}!",
+                    "--location", "player", *facility)
+    assert created.returncode == 0, created.stderr
+    schema = json.loads(tangy("schema", "bingo", "--json", "--facility", str(tmp_path)).stdout)
+    assert schema["behaviors"][-1] == "sing_a_song" and "sing_a_song" in schema["features"][0]["values"]
+    assert "sing_a_song" not in tangy("schema", "bingo", "--json", "--facility", str(tmp_path / "other")).stdout
+    clip = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap" / "wave_hello.bvh"
+    learned = tangy("gesture", "learn", str(clip), "--behavior", "sing_a_song", "--max-seconds", "30", *facility)
+    assert learned.returncode == 0, learned.stderr
+    seconds = float(re.search(r"learned its gesture from wave_hello.bvh: ([\d.]+) s on Tangy for 7.0 s shown "
+                              r"\(at most 30 s\)", learned.stdout).group(1))
+    assert 14.0 < seconds <= 30.0
+    assert "+ sing_a_song" in tangy("behavior", "list", *facility).stdout
+    refused = tangy("behavior", "delete", "greet", *facility)
+    assert refused.returncode == 2 and refused.stderr.strip().endswith("cannot be deleted, only reset to its default")
+    assert tangy("behavior", "delete", "sing_a_song", *facility).returncode == 0
+    assert "sing_a_song" not in tangy("behavior", "list", *facility).stdout
 
 
 def test_behavior_preview_writes_an_animated_gif_of_the_gesture(tmp_path):
