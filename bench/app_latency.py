@@ -94,6 +94,69 @@ def study_screenshots(browser, url: str, out: Path) -> None:
         page.close()
 
 
+WAVE = Path(__file__).resolve().parents[1] / "tests" / "data" / "mocap" / "wave_hello.bvh"
+
+
+def both_sizes(page, out: Path, name: str) -> None:
+    for size, (width, height) in SIZES:
+        page.set_viewport_size({"width": width, "height": height})
+        page.evaluate("window.scrollTo(0, 0)")  # the header is fixed: a full-page shot taken scrolled shows it mid-page
+        page.wait_for_timeout(700)
+        page.screenshot(path=str(out / f"{name}-{size}.png"), full_page=True)
+    page.set_viewport_size({"width": 1280, "height": 800})
+
+
+def behaviors_screenshots(browser, url: str, out: Path) -> None:
+    """The Behaviors page creating "Sing a song": the gesture learned from a recording, then the
+    preview playing in 3-D."""
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(url + "/behaviors")
+    page.get_by_label("New behavior's name (its button says this)").fill("Sing a song")
+    page.get_by_role("button", name="Create behavior").click()
+    page.get_by_role("checkbox", name="Gesture (how Tangy moves its arms)").click()
+    page.get_by_role("button", name="Next", exact=True).click()
+    page.locator("input[type=file]").set_input_files(str(WAVE))
+    page.get_by_role("button", name="Learn the gesture").click()
+    page.get_by_text("s on Tangy for").wait_for()
+    page.wait_for_timeout(2500)
+    both_sizes(page, out, "behaviors-gesture")
+    page.get_by_role("button", name="Next", exact=True).click()
+    page.get_by_label("What Tangy says").fill("Here is a song for you,")
+    page.get_by_role("button", name="Insert {name}").click()
+    page.get_by_role("button", name="Next: preview").click()
+    page.get_by_role("button", name="Play preview").click()
+    page.wait_for_timeout(4000)  # the arm is on its way up
+    page.screenshot(path=str(out / "behaviors-preview-desktop.png"), full_page=True)
+    page.get_by_role("button", name="Save behavior").click()
+    page.close()
+
+
+def learned_and_activity_screenshots(browser, url: str, out: Path) -> None:
+    """Learned after training on the Teach screenshots' demonstrations; Cards with a photo read;
+    Trivia's questions of one category."""
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(url + "/learned")
+    page.get_by_role("button", name="Train from the demonstrations").click()
+    page.get_by_text("Learned from").wait_for()
+    page.get_by_role("img", name="Decision tree 0 of the forest").wait_for()
+    both_sizes(page, out, "learned")
+    page.goto(url + "/activity/bingo/cards")
+    page.get_by_role("button", name="Make cards").click()
+    page.get_by_text("Made 6 cards").wait_for()
+    page.get_by_label("Numbers called so far (e.g. 5, 12, 33)").fill("5, 12, 33, 48, 61")
+    cards = Path(page.get_by_text("6 cards in").inner_text().removeprefix("6 cards in "))
+    page.locator("input[type=file]").set_input_files(str(cards / "card-0.png"))
+    page.get_by_role("img", name="The photo with what was read drawn over it").first.wait_for()
+    page.wait_for_timeout(2500)
+    both_sizes(page, out, "cards")
+    page.goto(url + "/activity/trivia/questions")
+    page.get_by_label("Show a category's questions").click()
+    page.get_by_role("option", name="Films").click()
+    page.wait_for_timeout(1000)
+    both_sizes(page, out, "questions")
+    page.close()
+
+
 def game_screenshots(browser, url: str, out: Path) -> None:
     for name, (width, height) in SIZES:
         page = browser.new_page(viewport={"width": width, "height": height})
@@ -116,6 +179,8 @@ def main() -> None:
             browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
             if args.screenshots:
                 teaching_screenshots(browser, url, args.screenshots)
+                behaviors_screenshots(browser, url, args.screenshots)
+                learned_and_activity_screenshots(browser, url, args.screenshots)
                 study_screenshots(browser, url, args.screenshots)
             tab, other = (browser.new_page(viewport={"width": 1280, "height": 800}) for _ in range(2))
             log = folder / "game.jsonl"

@@ -20,6 +20,7 @@ from tangy_bt.app.pages import header, notify_error
 from tangy_bt.app.robot_view import RobotView
 from tangy_bt.app.state import AppState
 from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, keep_upload, received
+from tangy_bt.behavior import fill
 from tangy_bt.behaviors.editor import BehaviorEditor
 from tangy_bt.behaviors.library import BehaviorLibrary, name_for
 from tangy_bt.errors import TangyError
@@ -31,7 +32,7 @@ from tangy_bt.safety import ARM_CONTROL_RATE_HZ
 PLACES = {"": "Stays where it is", "front": "Goes to the front of the room",
           "player": "Goes to the player (the one it is with, else the one asking for help)"}
 RECORDINGS = (".bvh", ".json", ".csv")
-VIDEOS = (".mp4", ".mov", ".avi", ".webm")
+VIDEOS = (".mp4", ".mov", ".avi", ".mkv")
 
 
 def recording_suffixes(state: AppState) -> tuple[str, ...]:
@@ -63,8 +64,8 @@ class BehaviorsPage:
     def build(self) -> None:
         state = self.state
         names = state.registry.activity_names
-        with ui.row().classes("w-full q-pa-md gap-4 items-start no-wrap-md"):
-            with ui.column().classes("tangy-panel gap-2"):
+        with ui.row().classes("w-full q-pa-md gap-4 items-start no-wrap"):
+            with ui.column().classes("gap-2").style("flex: 1 1 20rem; min-width: 18rem"):
                 ui.label("Create or change a behavior").classes("text-h5")
                 ui.select({n: state.activity(n).title for n in names}, value=self.activity_name, label="Activity",
                           on_change=lambda e: self._switch(e.value)).classes("w-64")
@@ -79,9 +80,9 @@ class BehaviorsPage:
                         self.step_four = ui.column().classes("w-full gap-2")
                     with ui.step("5. Preview, then save or redo"):
                         self.step_five = ui.column().classes("w-full gap-2")
-            with ui.card().classes("tangy-panel items-center"):
+            with ui.card().classes("items-center").style("flex: 0 0 auto"):
                 ui.label("Tangy").classes("text-h6")
-                self.view = RobotView(self.editor.body)
+                self.view = RobotView(self.editor.body, width=330, height=380)
                 self.view_caption = ui.label("Arms at rest").classes("tangy-muted")
         self._step_one()
 
@@ -113,7 +114,7 @@ class BehaviorsPage:
         labels = self._labels()
         with box:
             chosen = ui.select(labels, value=shown or self.editor.name or next(iter(labels)), label="Behavior",
-                               with_input=True).classes("w-96")
+                               with_input=True).classes("tangy-field")
             said = ui.label().classes("tangy-muted")
 
             def describe() -> None:
@@ -134,10 +135,10 @@ class BehaviorsPage:
             ui.separator()
             ui.label("Or create a new behavior").classes("text-subtitle1")
             with ui.row().classes("items-end gap-2"):
-                label = ui.input("New behavior's name (its button says this)").classes("w-80")
-                place = ui.select(PLACES, value="", label="Where Tangy goes").classes("w-80")
+                label = ui.input("New behavior's name (its button says this)").classes("tangy-field")
+                place = ui.select(PLACES, value="", label="Where Tangy goes").classes("tangy-field")
                 source = ui.select({"": "Nothing (start empty)", **labels}, value="",
-                                   label="Start from (copies its speech, gesture, place)").classes("w-80")
+                                   label="Start from (copies its speech, gesture, place)").classes("tangy-field")
             ui.button("Create behavior", on_click=lambda: self._create(label.value, place.value, source.value)) \
                 .props("color=teal-10")
 
@@ -199,7 +200,7 @@ class BehaviorsPage:
             gesture = ui.checkbox("Gesture (how Tangy moves its arms)")
             place = ui.checkbox("Where Tangy goes", value=False)
             where = ui.select(PLACES, value=_place_of(self.library.get(name).location), label="Goes") \
-                .classes("w-96").bind_visibility_from(place, "value")
+                .classes("tangy-field").bind_visibility_from(place, "value")
             if not created:
                 place.disable()
                 ui.label(f"Where this behavior goes is part of {self.library.activity.title}'s rules.") \
@@ -240,9 +241,11 @@ class BehaviorsPage:
                      f"{MAX_UPLOAD_BYTES // 2**20} MB).").classes("tangy-muted")
             if not set(VIDEOS) & set(suffixes):
                 ui.label("Videos need the camera extra: pip install 'tangy-bt[camera]'.").classes("tangy-muted")
+            elif any(Path("/dev").glob("video*")):
+                ui.button("Record from the camera", on_click=self._record).props("outline")
             ui.upload(label="Upload a recording", auto_upload=True, max_file_size=MAX_UPLOAD_BYTES,
                       on_upload=self._uploaded, on_rejected=self._rejected) \
-                .props(f'accept="{",".join(suffixes)}"').classes("w-96")
+                .props(f'accept="{",".join(suffixes)}"').classes("tangy-field")
             self.recording = ui.label("No recording yet").classes("text-lg")
             self.timeline_box = ui.column().classes("w-full gap-2")
 
@@ -257,9 +260,23 @@ class BehaviorsPage:
         except TangyError as exc:
             notify_error(exc)
             return
+        self._use(clip, name)
+
+    async def _record(self) -> None:
+        """A few seconds of the live camera (the camera extra's source), then the same timeline."""
+        ui.notify("Recording: do the gesture in front of the camera now")
+        try:
+            reader = self.state.registry.skeleton_reader(Path("camera:0"))
+            clip = await run.io_bound(reader, Path("camera:0"), None)
+        except TangyError as exc:
+            notify_error(exc)
+            return
+        self._use(clip, "the camera")
+
+    def _use(self, clip: Any, source: str) -> None:
         self.clip = clip
         seconds = (clip.frames - 1) / clip.fps
-        self.recording.text = f"{name}: {seconds:.1f} s, {clip.frames} frames at {clip.fps:g} per second"
+        self.recording.text = f"{source}: {seconds:.1f} s, {clip.frames} frames at {clip.fps:g} per second"
         self._timeline(seconds)
 
     def _timeline(self, seconds: float) -> None:
@@ -268,9 +285,9 @@ class BehaviorsPage:
         with box:
             ui.label("Part of the recording to learn from (seconds)")
             part = ui.range(min=0.0, max=round(seconds, 1), step=0.1, value={"min": 0.0, "max": round(seconds, 1)}) \
-                .props('label-always aria-label="Part of the recording to learn from"').classes("w-96")
-            longest = ui.number("Longest the gesture may last on Tangy (seconds; empty: twice the part, at "
-                                "least 10)", min=2, max=120).classes("w-96")
+                .props('label-always aria-label="Part of the recording to learn from"').classes("tangy-field q-mt-lg")
+            longest = ui.number("Longest on Tangy (seconds)", min=2, max=120).classes("tangy-field")
+            ui.label("Empty: twice the part used, or 10 s if that is longer.").classes("tangy-muted")
             with ui.row().classes("gap-2"):
                 ui.button("Learn the gesture", on_click=lambda: self._learn(part.value, longest.value)) \
                     .props("color=primary")
@@ -350,7 +367,7 @@ class BehaviorsPage:
         box.clear()
         with box:
             self.preview_text = ui.label("").classes("text-lg")
-            self.audio = ui.audio("").props('aria-label="Tangy\'s speech"').classes("w-96")
+            self.audio = ui.audio("").props('aria-label="Tangy\'s speech"').classes("tangy-field")
             self.audio.visible = False
             with ui.row().classes("gap-2"):
                 ui.button("Play preview", on_click=self._preview).props("color=primary")
@@ -364,8 +381,9 @@ class BehaviorsPage:
             notify_error(exc)
             return
         length = f"{preview.trajectory.duration:.1f} s of gesture" if preview.trajectory else "no gesture"
-        self.preview_text.text = f"Tangy says: {preview.speech or '(nothing)'} ({length})"
-        audio = await run.io_bound(_speech_audio, preview.speech)
+        heard = fill(preview.speech, self._examples())
+        self.preview_text.text = f"Tangy says: {heard or '(nothing)'} ({length})"
+        audio = await run.io_bound(_speech_audio, heard)
         self.audio.visible = audio is not None
         if audio is not None:
             self.audio.set_source(f"/speech/{audio.name}")
@@ -373,6 +391,13 @@ class BehaviorsPage:
         if preview.trajectory is not None:
             self.view_caption.text = "The preview, at Tangy's real speed"
             self.view.play(preview.trajectory, on_done=lambda: setattr(self.view_caption, "text", "Arms at rest"))
+
+    def _examples(self) -> dict[str, str]:
+        """What the placeholders might be in a game, so the preview says a sentence, not braces."""
+        residents = self.state.residents()[0]
+        examples = {"name": residents[0].name if residents else "Margaret", "number": "B 7", "numbers": "B 7, N 42"}
+        name = self.editor.name or ""
+        return {f: examples.get(f, f.replace("_", " ")) for f in self.library.allowed_placeholders(name)}
 
     def _save(self) -> None:
         name = self.editor.name

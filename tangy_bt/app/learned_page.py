@@ -55,11 +55,11 @@ def bars_html(distribution: Mapping[str, float], labels: Mapping[str, str]) -> s
 
 BAR_STYLE = """
 .tangy-bar { display: flex; align-items: center; gap: .5rem; margin: 2px 0; }
-.tangy-bar-name { flex: 0 0 13rem; }
-.tangy-bar-track { flex: 1 1 8rem; min-width: 6rem; height: 1rem; background: #dde3ec; border-radius: 4px;
+.tangy-bar-name { flex: 1 1 12rem; min-width: 0; }
+.tangy-bar-track { flex: 1 1 6rem; min-width: 3rem; height: 1rem; background: #dde3ec; border-radius: 4px;
                    overflow: hidden; }
 .tangy-bar-track span { display: block; height: 100%; background: #1f4e8c; }
-.tangy-bar-value { flex: 0 0 3rem; text-align: right; }
+.tangy-bar-value { flex: 0 0 2.6rem; text-align: right; }
 table.tangy-learned { border-collapse: collapse; width: 100%; table-layout: fixed; }
 table.tangy-learned th:nth-child(1) { width: 32%; } table.tangy-learned th:nth-child(2) { width: 4.5rem; }
 table.tangy-learned th:nth-child(3) { width: 14%; }

@@ -34,6 +34,7 @@ body { font-size: 18px; }
 .tangy-muted { color: #3b3b3b; }
 .tangy-bar-label { min-width: 13rem; }
 .tangy-panel { flex: 1 1 22rem; min-width: 20rem; }
+.tangy-field { width: 100%; max-width: 24rem; }
 .nicegui-log, .nicegui-log * { white-space: pre-wrap !important; word-break: break-word; }
 """
 

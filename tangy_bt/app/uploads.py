@@ -53,13 +53,13 @@ def _image(data: bytes) -> str | None:
 
 def _video(data: bytes) -> str | None:
     looks = data[4:8] in (b"ftyp", b"moov") or data.startswith((b"RIFF", b"\x1a\x45\xdf\xa3"))
-    return None if looks else "it is not an MP4, MOV, AVI or WebM video"
+    return None if looks else "it is not an MP4, MOV, AVI or MKV video"
 
 
 #: What a file of each suffix must look like: None, or the reason it does not.
 CHECKS: dict[str, Callable[[bytes], str | None]] = {
     ".bvh": _bvh, ".json": _json, ".csv": _csv, ".png": _image, ".jpg": _image, ".jpeg": _image,
-    ".webp": _image, ".mp4": _video, ".mov": _video, ".avi": _video, ".webm": _video,
+    ".webp": _image, ".mp4": _video, ".mov": _video, ".avi": _video, ".mkv": _video,
 }
 
 

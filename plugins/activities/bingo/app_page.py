@@ -110,6 +110,8 @@ def build(context: Any) -> None:
                               ("missing", "Called but not marked")):
                 if shown[key]:
                     ui.label(f"{what}: {', '.join(shown[key])}").classes("text-lg")
+            ui.label("Outlined on the photo: green, marked; red, marked but never called; orange, called but not "
+                     "marked.").classes("tangy-muted")
             ui.image(_png(overlay(image, view, registry))).props(
                 f'alt="The photo with what was read drawn over it: {view.state.replace("_", " ")}"') \
                 .classes("w-full").style("max-width: 40rem")

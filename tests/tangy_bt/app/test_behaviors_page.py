@@ -53,7 +53,8 @@ def test_a_caregiver_creates_teaches_and_plays_sing_a_song(page, app, start_teac
     expect(page.get_by_text("Ready.")).to_be_visible()
     page.get_by_role("button", name="Next: preview").click()
     page.get_by_role("button", name="Play preview").click()
-    expect(page.get_by_text(re.compile(r"Tangy says: Here is a song for you, \{name\} \([\d.]+ s of gesture\)"))) \
+    # the preview says it to the first resident, as a game would
+    expect(page.get_by_text(re.compile(r"Tangy says: Here is a song for you, Margaret \([\d.]+ s of gesture\)"))) \
         .to_be_visible()
     expect(page.get_by_text("The preview, at Tangy's real speed")).to_be_visible()
     expect(page.get_by_label("Tangy's speech")).to_have_attribute("src", re.compile(r"/speech/[0-9a-f]{20}\.wav"))
