@@ -57,8 +57,6 @@ class BehaviorsPage:
         self.editor = BehaviorEditor(self.library, planning_body())
         self.clip: Any = None
         self.learned: LearnedGesture | None = None
-        self.change_location = False
-        self.location: str | None = None
 
     # layout ------------------------------------------------------------------------------
     def build(self) -> None:
@@ -212,14 +210,12 @@ class BehaviorsPage:
 
     def _choose(self, speech: bool, gesture: bool, place: bool, where: str) -> None:
         try:
-            if place and not (speech or gesture):
-                self.editor.change_speech = self.editor.change_gesture = False
-            else:
-                self.editor.choose(speech=speech, gesture=gesture)
+            self.editor.choose(speech=speech, gesture=gesture, location=place)
+            if place:
+                self.editor.go(where or None)
         except TangyError as exc:
             notify_error(exc)
             return
-        self.change_location, self.location = place, where or None
         self._step_three()
         self._step_four()
         self._step_five()
@@ -400,12 +396,8 @@ class BehaviorsPage:
         return {f: examples.get(f, f.replace("_", " ")) for f in self.library.allowed_placeholders(name)}
 
     def _save(self) -> None:
-        name = self.editor.name
         try:
-            if self.change_location and name is not None:
-                self.library.set_location(name, self.location)
-            spec = self.editor.save() if (self.editor.change_speech or self.editor.change_gesture) else \
-                self.library.get(name or "")
+            spec = self.editor.save()
         except TangyError as exc:
             notify_error(exc)
             return

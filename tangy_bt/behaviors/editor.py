@@ -1,7 +1,8 @@
 """Creating or customising a behavior in the paper's five steps (Sect. 4.3.2, Fig. 4).
 
-1 select a behavior → 2 choose to change its speech and/or gesture → 3 demonstrate the gesture
-→ 4 enter the speech → 5 preview, redo (back to 1) or save. The GUI drives this object; each
+1 select a behavior → 2 choose to change its speech, gesture and/or where it goes (a behavior
+the facility created) → 3 demonstrate the gesture → 4 enter the speech → 5 preview, redo (back
+to 1) or save. The GUI drives this object; each
 step refuses to run out of order with a sentence saying what comes first.
 """
 
@@ -11,7 +12,7 @@ import dataclasses
 from dataclasses import dataclass
 
 from tangy_bt.behavior import BehaviorSpec, Gesture
-from tangy_bt.behaviors.library import BehaviorLibrary
+from tangy_bt.behaviors.library import LOCATIONS, BehaviorLibrary
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.body import Body, planning_body
 from tangy_bt.motion.learn import LearnedGesture, gesture_trajectory, learn_gesture
@@ -35,9 +36,10 @@ class BehaviorEditor:
     def redo(self) -> None:
         """Back to step 1, dropping the draft."""
         self.name: str | None = None
-        self.change_speech = self.change_gesture = False
+        self.change_speech = self.change_gesture = self.change_location = False
         self.speech: str | None = None
         self.gesture: Gesture | None = None
+        self.location: str | None = None
 
     def select(self, name: str) -> BehaviorSpec:
         """Step 1."""
@@ -46,13 +48,23 @@ class BehaviorEditor:
         self.name = name
         return spec
 
-    def choose(self, *, speech: bool, gesture: bool) -> None:
-        """Step 2."""
+    def choose(self, *, speech: bool, gesture: bool, location: bool = False) -> None:
+        """Step 2; ``location`` only for a behavior the facility created (an activity's own go
+        where its rules say)."""
         if self.name is None:
             raise TangyError("first select the behavior to change")
-        if not (speech or gesture):
-            raise TangyError("choose to change the speech, the gesture, or both")
-        self.change_speech, self.change_gesture = speech, gesture
+        if not (speech or gesture or location):
+            raise TangyError("choose to change the speech, the gesture, where it goes, or several")
+        if location and not self.library.is_created(self.name):
+            raise TangyError(f"where {self.name} goes is part of {self.library.activity.title}'s rules; only a "
+                             f"behavior this facility created can be moved")
+        self.change_speech, self.change_gesture, self.change_location = speech, gesture, location
+
+    def go(self, location: str | None) -> None:
+        """Where the robot goes for it: ``front``, ``player``, or None (it stays)."""
+        if not self.change_location:
+            raise TangyError("choose to change where it goes first")
+        self.location = location
 
     def demonstrate(self, clip: SkeletonClip, *, start: float = 0.0, end: float | None = None,
                     label: str | None = None, max_seconds: float | None = None) -> LearnedGesture:
@@ -82,6 +94,8 @@ class BehaviorEditor:
         """Step 5: keep it (in the facility's behavior files), with who changed it."""
         self._draft()
         assert self.name is not None
+        if self.change_location:
+            self.library.set_location(self.name, self.location)
         saved = self.library.save(self.name, speech=self.speech, gesture=self.gesture, by=by)
         self.redo()
         return saved
@@ -94,4 +108,6 @@ class BehaviorEditor:
         if self.change_speech and self.speech is None:
             raise TangyError("enter the speech first")
         spec = self.library.get(self.name)
-        return dataclasses.replace(spec, speech=self.speech or spec.speech, gesture=self.gesture or spec.gesture)
+        location = LOCATIONS.get(self.location or "") if self.change_location else spec.location
+        return dataclasses.replace(spec, speech=self.speech or spec.speech, gesture=self.gesture or spec.gesture,
+                                   location=location)

@@ -170,3 +170,18 @@ def test_deleting_needs_leave_to_delete_its_demonstrations(library, registry, tm
     with DemonstrationStore(tmp_path / "demonstrations.db") as store:
         assert [p.behavior for p in store.pairs("bingo")] == ["call_number"]
     assert library.created_names() == []
+
+
+def test_the_editor_moves_only_a_created_behavior(library):
+    from tangy_bt.behaviors.editor import BehaviorEditor
+
+    _sing(library)
+    editor = BehaviorEditor(library)
+    editor.select("encourage")
+    with pytest.raises(TangyError, match="where encourage goes is part of Bingo's rules"):
+        editor.choose(speech=False, gesture=False, location=True)
+    editor.select("sing_a_song")
+    editor.choose(speech=False, gesture=False, location=True)
+    editor.go("front")
+    assert editor.preview().speech == "La la la, {name}!"
+    assert editor.save().location == "front" and library.get("sing_a_song").to_group
