@@ -38,6 +38,7 @@ def test_a_caregiver_answers_the_sus_one_question_at_a_time(page, app):
     assert [(p["participant"], p["score"]) for p in scored["participants"]] == [("C1", 75.0)]
     begin(page, app, "C1", "System Usability Scale (caregivers)")  # the same id again is refused at the end
     for number in range(1, 11):
+        expect(page.get_by_text(f"Question {number} of 10")).to_be_visible()
         page.get_by_role("radio", name="3: Neither agree nor disagree").click()
         page.get_by_role("button", name="Finish" if number == 10 else "Next").click()
     expect(page.get_by_text("participant C1 has already answered this questionnaire")).to_be_visible()
@@ -45,7 +46,9 @@ def test_a_caregiver_answers_the_sus_one_question_at_a_time(page, app):
 
 def test_the_tlx_takes_six_ratings_then_fifteen_choices_and_scores(page, app):
     begin(page, app, "C2", "NASA-TLX workload (caregivers)")
-    for rating in (10, 1, 11, 3, 10, 4):  # participant 1 of the paper's Table 2
+    for number, rating in enumerate((10, 1, 11, 3, 10, 4), start=1):  # participant 1 of the paper's Table 2
+        # the page draws each question anew: fill only once this one is drawn, not the last one's field
+        expect(page.get_by_text(f"Question {number} of 21")).to_be_visible()
         page.get_by_label("Rating (0 to 20)").fill(str(rating))
         page.get_by_role("button", name="Next").click()
     # a tournament giving tallies 3, 0, 3, 3, 5, 1 (Table 2's weights x 15): effort beats all, physical
