@@ -30,6 +30,8 @@ from tangy_bt.safety import JOINT_ACCELERATION, JOINT_JERK, SafetyLimits
 
 #: The shortest budget a caregiver may ask for (a gesture still needs time to be seen).
 MIN_SECONDS = 2.0
+#: A pose closer than this to the path through the others is not a key pose (largest joint deviation).
+KEY_TOLERANCE = math.radians(8.0)
 #: Poses are dropped before the amplitude falls below this share of what was shown.
 MIN_AMPLITUDE = 0.5
 _TABLE_STEP = math.radians(0.25)
@@ -69,11 +71,12 @@ def duration(keys: np.ndarray, limits: SafetyLimits | None = None) -> float:
     return float(np.sum(np.interp(moves[moves > 1e-9], distances, times)))
 
 
-def ranked_poses(path: np.ndarray) -> list[int]:
-    """Indices of ``path``'s poses, most important first. The robot's gesture starts and ends at
-    rest, so importance is measured from there: first the pose farthest from rest (largest
+def ranked_poses(path: np.ndarray, tolerance: float = KEY_TOLERANCE) -> list[int]:
+    """Indices of ``path``'s key poses, most important first. The robot's gesture starts and ends
+    at rest, so importance is measured from there: first the pose farthest from rest (largest
     joint deviation), then each time the pose farthest from the straight lines through rest and
-    the poses chosen so far (Ramer–Douglas–Peucker's order)."""
+    the poses chosen so far (Ramer–Douglas–Peucker's order), until every pose left is within
+    ``tolerance`` of those lines."""
     padded = np.vstack([np.zeros((1, path.shape[1])), path, np.zeros((1, path.shape[1]))])
     ranked: list[int] = []
     heap: list[tuple[float, int, int, int]] = []
@@ -88,7 +91,9 @@ def ranked_poses(path: np.ndarray) -> list[int]:
 
     push(0, len(padded) - 1)
     while heap:
-        _, middle, a, b = heapq.heappop(heap)
+        deviation, middle, a, b = heapq.heappop(heap)
+        if ranked and -deviation <= tolerance:
+            break  # the rest lie on the lines already drawn: no stop of the arm is worth them
         ranked.append(middle - 1)
         push(a, middle)
         push(middle, b)

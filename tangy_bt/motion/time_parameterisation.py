@@ -1,7 +1,7 @@
 """Time-parameterisation within the joint limits, with ruckig (community edition).
 
-The open-source ruckig has no intermediate waypoints, so the path is reduced to key poses
-(Ramer-Douglas-Peucker in joint space) and a state-to-state segment is computed between each
+The open-source ruckig has no intermediate waypoints, so a path is given as key poses
+(:mod:`tangy_bt.motion.fit_length` chooses them) and a state-to-state segment is computed between each
 pair: each segment starts and ends at rest and is time-optimal under the velocity (15 deg/s),
 acceleration and jerk limits, with the joints phase-synchronised so that the arm moves along
 the straight joint-space line between the two poses. Those lines are checked for
@@ -25,7 +25,6 @@ from tangy_bt.motion.body import PLANNING_MARGIN, Body
 from tangy_bt.motion.collision import nearest_free
 from tangy_bt.safety import ARM_CONTROL_RATE_HZ, JOINT_ACCELERATION, JOINT_JERK, SafetyLimits
 
-KEY_TOLERANCE = math.radians(8.0)
 CHECK_STEP = math.radians(2.0)  # collision checks along a segment, at most this far apart
 DETOUR_DEPTH = 3
 
@@ -44,24 +43,6 @@ class JointTrajectory:
     def to_json(self) -> dict[str, object]:
         return {"joints": list(ARM_JOINTS), "dt": self.dt,
                 "positions": [[float(v) for v in row] for row in self.positions]}
-
-
-def key_poses(path: np.ndarray, tolerance: float = KEY_TOLERANCE) -> list[int]:
-    """Indices of the poses that keep the path within ``tolerance`` (max over joints)."""
-    keep = {0, len(path) - 1}
-    stack = [(0, len(path) - 1)]
-    while stack:
-        a, b = stack.pop()
-        if b - a < 2:
-            continue
-        t = np.linspace(0, 1, b - a + 1)[1:-1, None]
-        chord = path[a] + t * (path[b] - path[a])
-        deviation = np.max(np.abs(path[a + 1:b] - chord), axis=1)
-        worst = int(np.argmax(deviation))
-        if deviation[worst] > tolerance:
-            keep.add(a + 1 + worst)
-            stack += [(a, a + 1 + worst), (a + 1 + worst, b)]
-    return sorted(keep)
 
 
 def _segments(keys: list[np.ndarray], limits: SafetyLimits, dt: float) -> np.ndarray:
