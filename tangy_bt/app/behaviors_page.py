@@ -178,11 +178,10 @@ class BehaviorsPage:
         dialog.open()
 
     def _delete(self, name: str) -> None:
-        schema = self.library.activity_for_facility().schema
-        forgotten = self.state.store.forget(schema, name)
-        spec = self.library.delete(name)
+        label = self.library.get(name).label
+        forgotten = self.library.delete(name, self.state.store, with_demonstrations=True)  # the dialog said so
         also = f" and its {forgotten} demonstrations" if forgotten else ""
-        ui.notify(f"Deleted {spec.label}{also}", type="positive")
+        ui.notify(f"Deleted {label}{also}", type="positive")
         self._restart()
 
     # step 2 --------------------------------------------------------------------------------

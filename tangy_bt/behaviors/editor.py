@@ -55,9 +55,8 @@ class BehaviorEditor:
             raise TangyError("first select the behavior to change")
         if not (speech or gesture or location):
             raise TangyError("choose to change the speech, the gesture, where it goes, or several")
-        if location and not self.library.is_created(self.name):
-            raise TangyError(f"where {self.name} goes is part of {self.library.activity.title}'s rules; only a "
-                             f"behavior this facility created can be moved")
+        if location:
+            self.library.check_movable(self.name)
         self.change_speech, self.change_gesture, self.change_location = speech, gesture, location
 
     def go(self, location: str | None) -> None:

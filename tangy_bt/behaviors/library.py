@@ -25,6 +25,7 @@ from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
 
 if TYPE_CHECKING:
+    from tangy_bt.learning.store import DemonstrationStore
     from tangy_bt.registry import PluginRegistry
 
 
@@ -81,8 +82,10 @@ class BehaviorLibrary:
             return []
         found = []
         for path in self.folder.glob("*.json"):
-            if path.stem not in self.defaults and NAME.fullmatch(path.stem) and CREATED in self._read(path):
-                found.append((self._read(path)[CREATED].get("order", 0), path.stem))
+            if path.stem not in self.defaults and NAME.fullmatch(path.stem):
+                created = self._read(path).get(CREATED)
+                if created is not None:
+                    found.append((created.get("order", 0), path.stem))
         return [name for _, name in sorted(found)]
 
     def names(self) -> list[str]:
@@ -113,18 +116,18 @@ class BehaviorLibrary:
     def is_created(self, name: str) -> bool:
         return name not in self.defaults and CREATED in self.changes(name)
 
-    def base(self, name: str) -> BehaviorSpec:
+    def base(self, name: str, changes: dict[str, Any] | None = None) -> BehaviorSpec:
         """The behavior before this facility's changes: the default, or what it was created as."""
         if name in self.defaults:
             return self.defaults[name]
-        created = self.changes(name)[CREATED]
+        created = (self.changes(name) if changes is None else changes)[CREATED]
         location = created.get("location")
         return BehaviorSpec(name, str(created["label"]), location=LOCATIONS.get(location),
                             to_group=location == "front")
 
     def get(self, name: str) -> BehaviorSpec:
-        spec = self.base(name)
         changes = self.changes(name)
+        spec = self.base(name, changes)
         if "speech" in changes:
             spec = dataclasses.replace(spec, speech=str(changes["speech"]))
         if "gesture" in changes:
@@ -194,8 +197,7 @@ class BehaviorLibrary:
             raise TangyError(f"{self.activity.title} already has a behavior named {name!r}")
         if not label or len(label) > MAX_LABEL:
             raise TangyError(f"give the behavior a label of 1 to {MAX_LABEL} characters (what its button says)")
-        if location is not None and location not in LOCATIONS:
-            raise TangyError(f"unknown location {location!r}; choose front or player (or none: it stays)")
+        _check_location(location)
         origin = self.get(source) if source is not None else None
         if location is None and origin is not None and origin.location is not None:
             location = {v: k for k, v in LOCATIONS.items()}[origin.location]
@@ -212,27 +214,39 @@ class BehaviorLibrary:
             (self.folder / f"{name}.json").unlink()  # a refused speech leaves no half-made behavior
             raise
 
+    def check_movable(self, name: str) -> None:
+        if not self.is_created(name):
+            raise TangyError(f"where {name} goes is part of {self.activity.title}'s rules; only a behavior this "
+                             f"facility created can be moved")
+
     def set_location(self, name: str, location: str | None) -> BehaviorSpec:
         """Where a created behavior takes the robot (an activity's own behaviors go where its
         rules say)."""
+        self.check_movable(name)
+        _check_location(location)
         changes = self.changes(name)
-        if CREATED not in changes:
-            raise TangyError(f"where {name} goes is part of {self.activity.title}'s rules; only a behavior this "
-                             f"facility created can be moved")
-        if location is not None and location not in LOCATIONS:
-            raise TangyError(f"unknown location {location!r}; choose front or player (or none: it stays)")
         changes[CREATED] = {**changes[CREATED], "location": location}
         self._write(name, changes)
         return self.get(name)
 
-    def delete(self, name: str) -> BehaviorSpec:
-        """Remove a behavior this facility created (its demonstrations are the caller's to settle)."""
+    def delete(self, name: str, store: DemonstrationStore | None = None, *,
+               with_demonstrations: bool = False) -> int:
+        """Remove a behavior this facility created, and from ``store`` the demonstrations naming
+        it — which stop the deletion unless ``with_demonstrations``. Returns how many went."""
         if name in self.defaults:
             raise TangyError(f"{name} is one of {self.activity.title}'s own behaviors: it cannot be deleted, "
                              f"only reset to its default")
-        spec = self.get(name)
-        self._path(name).unlink()
-        return spec
+        path = self._path(name)
+        forgotten = 0
+        if store is not None:
+            schema = self.activity_for_facility().schema
+            using = store.using(schema, name)
+            if using and not with_demonstrations:
+                raise TangyError(f"{name} appears in {len(using)} demonstrations in {store.path}: add "
+                                 f"--with-demonstrations to delete them too")
+            forgotten = store.forget(schema, name) if using else 0
+        path.unlink()
+        return forgotten
 
     def reset(self, name: str) -> BehaviorSpec:
         """Back to the default; a created behavior goes back to what it was created as."""
@@ -253,6 +267,11 @@ class BehaviorLibrary:
     def activity_for_facility(self) -> Activity:
         """The activity with this facility's created behaviors in its behavior set."""
         return with_created(self.activity, self.created())
+
+
+def _check_location(location: str | None) -> None:
+    if location is not None and location not in LOCATIONS:
+        raise TangyError(f"unknown location {location!r}; choose front or player (or none: it stays)")
 
 
 def facility_activity(registry: PluginRegistry, name: str, facility: Path | None) -> Activity:

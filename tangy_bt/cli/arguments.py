@@ -4,11 +4,6 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
-from typing import TYPE_CHECKING
-
-if TYPE_CHECKING:
-    from tangy_bt.activity import Activity
-    from tangy_bt.registry import PluginRegistry
 
 
 def seed(text: str) -> int:
@@ -26,10 +21,3 @@ def add_facility(parser: argparse.ArgumentParser) -> None:
     from tangy_bt.facility import FACILITY_HELP
 
     parser.add_argument("--facility", type=Path, help=FACILITY_HELP)
-
-
-def facility_activity(registry: PluginRegistry, name: str, facility: Path | None) -> Activity:
-    """The activity as this facility has it: with the behaviors it created."""
-    from tangy_bt.behaviors.library import facility_activity as of_facility
-
-    return of_facility(registry, name, facility)

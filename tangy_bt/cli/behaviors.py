@@ -141,19 +141,13 @@ def _delete(library: BehaviorLibrary, args: argparse.Namespace) -> int:
     from tangy_bt.learning.store import DemonstrationStore
 
     library.get(args.name)  # a behavior that does not exist is named before anything is opened
-    if args.name in library.defaults:
-        library.delete(args.name)  # refused with the reason
     store_path = args.store or library.facility / "demonstrations.db"
-    forgotten = 0
-    if store_path.exists():
-        schema = library.activity_for_facility().schema
+    if args.name in library.defaults or not store_path.exists():
+        library.delete(args.name)  # an activity's own: refused with the reason
+        forgotten = 0
+    else:
         with DemonstrationStore(store_path) as store:
-            using = store.using(schema, args.name)
-            if using and not args.with_demonstrations:
-                raise TangyError(f"{args.name} appears in {len(using)} demonstrations in {store_path}: add "
-                                 f"--with-demonstrations to delete them too")
-            forgotten = store.forget(schema, args.name) if using else 0
-    library.delete(args.name)
+            forgotten = library.delete(args.name, store, with_demonstrations=args.with_demonstrations)
     also = f", and {forgotten} demonstrations naming it" if forgotten else ""
     print(f"deleted {args.name}{also}; policies trained with it must be trained again")
     return 0

@@ -24,7 +24,8 @@ from tangy_bt.cli import new_activity as cli_new
 from tangy_bt.cli import room as cli_room
 from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
-from tangy_bt.cli.arguments import add_facility, facility_activity, seed
+from tangy_bt.behaviors.library import facility_activity
+from tangy_bt.cli.arguments import add_facility, seed
 from tangy_bt.errors import PluginFault, TangyError
 from tangy_bt.registry import PluginRegistry, load_plugins
 

@@ -8,7 +8,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from tangy_bt.activity import Activity
-from tangy_bt.cli.arguments import add_facility, facility_activity, seed
+from tangy_bt.behaviors.library import facility_activity
+from tangy_bt.cli.arguments import add_facility, seed
 from tangy_bt.cli.game_options import add_option_argument
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
