@@ -5,7 +5,6 @@ and one line saying so, once per process, when the robot first speaks.
 
 from __future__ import annotations
 
-import shutil
 import sys
 from pathlib import Path
 from typing import Any
@@ -13,11 +12,10 @@ from typing import Any
 from tangy_bt.behavior import Command
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.sim.timed import TimedExecutor
-from tangy_bt.speech_audio import SPEECH_DIR_ENV, Espeak
+from tangy_bt.speech_audio import Espeak
 
 WORDS_PER_SECOND = 2.2  # about 130 words a minute: slow and clear, for older listeners
 LEAD_IN_SECONDS = 0.3
-__all__ = ["SPEECH_DIR_ENV", "SimSpeech", "speech_seconds"]
 
 _warned = False
 
@@ -39,8 +37,7 @@ def _say_once_that_speech_is_text() -> None:
 class SimSpeech(TimedExecutor):
     def __init__(self, robot: Any) -> None:
         super().__init__(robot)
-        program = shutil.which("espeak-ng")
-        self.engine = Espeak(program) if program else None
+        self.engine = Espeak.installed()
         self.last_audio: Path | None = None
 
     def duration(self, command: Command) -> float:

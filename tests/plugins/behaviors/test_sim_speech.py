@@ -7,13 +7,14 @@ import pytest
 from tangy_plugins.behaviors import sim_speech
 
 from tangy_bt.behavior import Command
+from tangy_bt.speech_audio import SPEECH_DIR_ENV
 from tangy_bt.runtime.clock import SimClock
 from tangy_bt.runtime.robot import Robot
 
 
 @pytest.fixture
 def speech(tmp_path, monkeypatch):
-    monkeypatch.setenv(sim_speech.SPEECH_DIR_ENV, str(tmp_path))
+    monkeypatch.setenv(SPEECH_DIR_ENV, str(tmp_path))
     return sim_speech.SimSpeech(Robot(clock=SimClock(), env=None))
 
 
@@ -31,7 +32,7 @@ def test_espeak_writes_the_audio_and_the_behavior_lasts_as_long_as_it(speech, tm
 
 
 def test_without_espeak_speech_is_timed_text_and_said_once(monkeypatch, capsys):
-    monkeypatch.setattr(sim_speech.shutil, "which", lambda name: None)
+    monkeypatch.setattr(shutil, "which", lambda name: None)
     monkeypatch.setattr(sim_speech, "_warned", False)
     first = sim_speech.SimSpeech(Robot(clock=SimClock(), env=None))
     second = sim_speech.SimSpeech(Robot(clock=SimClock(), env=None))
