@@ -3,8 +3,10 @@ assets bundled, so it works offline)."""
 
 from __future__ import annotations
 
+import logging
 import re
 import socket
+from urllib.parse import quote
 
 from fastapi import Response
 from nicegui import app, ui
@@ -14,7 +16,8 @@ from tangy_bt.app.learned_page import learned_page
 from tangy_bt.app.pages import facilitate_page, teach_page
 from tangy_bt.app.plugin_pages import plugin_page
 from tangy_bt.app.study_page import study_page
-from tangy_bt.app.security import LOCAL_HOSTS, PassphraseGuard
+from tangy_bt.app.network import install_guards, server_options
+from tangy_bt.app.security import LOCAL_HOSTS, check_passphrase
 from tangy_bt.app.state import AppSettings, AppState
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
@@ -22,7 +25,8 @@ from tangy_bt.registry import PluginRegistry
 
 def address(settings: AppSettings) -> str:
     host = "127.0.0.1" if settings.host in ("0.0.0.0", "::") else settings.host
-    key = f"/?key={settings.passphrase}" if settings.passphrase else "/"
+    host = f"[{host}]" if ":" in host else host
+    key = f"/?key={quote(settings.passphrase, safe='')}" if settings.passphrase else "/"
     return f"http://{host}:{settings.port}{key}"
 
 
@@ -31,6 +35,8 @@ def check(settings: AppSettings) -> None:
     if settings.host not in LOCAL_HOSTS and not settings.passphrase:
         raise TangyError(f"listening on {settings.host} lets other computers reach Tangy: give --passphrase TEXT, "
                          "or --passphrase generate")
+    if settings.passphrase:
+        check_passphrase(settings.passphrase)
     try:
         with socket.socket(socket.AF_INET6 if ":" in settings.host else socket.AF_INET) as probe:
             probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as the web server will
@@ -69,9 +75,10 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
         if jpeg is None:
             return Response(status_code=404)
         return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
-    if settings.passphrase:
-        app.add_middleware(PassphraseGuard, passphrase=settings.passphrase)
+    install_guards(app, settings)
+    logging.basicConfig(format="%(asctime)s %(message)s")  # the guards' refusals, one line each
     app.on_shutdown(state.close)
     print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it)", flush=True)
     ui.run(host=settings.host, port=settings.port, title="Tangy", reload=False, show=show,
-           show_welcome_message=False, favicon="🤖", uvicorn_logging_level="warning")
+           show_welcome_message=False, favicon="🤖", uvicorn_logging_level="warning",
+           **server_options(settings))

@@ -10,6 +10,7 @@ from typing import Any
 
 from tangy_bt.activity import Activity
 from tangy_bt.app.live import GameRequest, LiveGame
+from tangy_bt.app.uploads import MAX_UPLOAD_BYTES
 from tangy_bt.behaviors.library import BehaviorLibrary, facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
@@ -28,6 +29,12 @@ class AppSettings:
     port: int = 8080
     passphrase: str | None = None
     drivers: dict[str, str] = field(default_factory=dict)
+    #: What one client may take (README, "The app on a network"); see tangy_bt.app.limits.
+    max_connections: int = 500
+    max_client_requests: int = 100
+    request_rate: str = "50/second;1000/minute"
+    max_body_bytes: int = 2**20
+    max_upload_bytes: int = MAX_UPLOAD_BYTES
 
 
 class AppState:

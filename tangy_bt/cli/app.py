@@ -9,9 +9,20 @@ from tangy_bt.facility import FACILITY_HELP, default_facility
 from tangy_bt.registry import PluginRegistry
 
 
+def port(text: str) -> int:
+    """A TCP port the app can listen on (0, "any free one", would print a wrong address)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"the port is a whole number from 1 to 65535, not {text!r}") from None
+    if not 1 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"the port is a whole number from 1 to 65535, not {value}")
+    return value
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
     app = sub.add_parser("app", help="the caregivers' app in a browser: facilitate and teach")
-    app.add_argument("--port", type=int, default=8080)
+    app.add_argument("--port", type=port, default=8080, help="the port to listen on (default 8080)")
     app.add_argument("--host", default="127.0.0.1",
                      help="the address to listen on (default 127.0.0.1: this computer only)")
     app.add_argument("--passphrase", help="needed with another --host: a passphrase, or 'generate'")
