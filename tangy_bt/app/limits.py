@@ -18,8 +18,9 @@ from typing import Any
 from limits import parse_many
 from limits.storage import MemoryStorage
 from limits.strategies import SlidingWindowCounterRateLimiter
+from starlette.middleware.body_limit import RequestBodyLimitMiddleware
 
-from tangy_bt.app.asgi import ASGIApp, Receive, Scope, Send, client_address, guarded, header, refuse
+from tangy_bt.app.asgi import ASGIApp, Receive, Scope, Send, client_address, guarded, refuse
 
 #: NiceGUI's upload route (``ui.upload`` registers one per uploader).
 UPLOAD_PATH = re.compile(r"/_nicegui/client/[^/]+/upload/[^/]+")
@@ -27,60 +28,29 @@ UPLOAD_PATH = re.compile(r"/_nicegui/client/[^/]+/upload/[^/]+")
 MULTIPART_ALLOWANCE = 64 * 1024
 
 
-class BodyTooLarge(Exception):
-    """Raised from ``receive`` the moment a body passes its limit, so the app stops reading."""
-
-
 class BodyLimit:
     """Refuse (413) a request body over its limit while it streams in, not after it was read:
-    a declared Content-Length over the limit is refused before a byte of the body is read, and a
-    chunked body as soon as the bytes received pass it; the connection is then closed, so the
-    rest is never read. Upload addresses take the largest upload, everything else ``max_bytes``."""
+    Starlette's body limit, which refuses a declared Content-Length over the limit before a byte
+    of the body is read and a chunked body as soon as the bytes received pass it. Upload
+    addresses take the largest upload, everything else ``max_bytes``; a refused request's
+    connection is closed, so the rest of its body is never read either."""
 
     def __init__(self, app: ASGIApp, *, max_bytes: int, max_upload_bytes: int) -> None:
-        self.app = app
-        self.max_bytes = max_bytes
-        self.max_upload_bytes = max_upload_bytes + MULTIPART_ALLOWANCE
-
-    def limit(self, path: str) -> int:
-        return self.max_upload_bytes if UPLOAD_PATH.fullmatch(path) else self.max_bytes
+        self.uploads = RequestBodyLimitMiddleware(app, max_body_size=max_upload_bytes + MULTIPART_ALLOWANCE)
+        self.others = RequestBodyLimitMiddleware(app, max_body_size=max_bytes)
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
-            await self.app(scope, receive, send)
+            await self.others(scope, receive, send)
             return
-        limit = self.limit(scope["path"])
-        declared = header(scope, b"content-length")
-        if declared is not None and declared.isdigit() and int(declared) > limit:
-            await self._refuse(scope, send, limit)
-            return
-        received = 0
-        started = False
+        limited = self.uploads if UPLOAD_PATH.fullmatch(scope["path"]) else self.others
 
-        async def counting() -> Any:
-            nonlocal received
-            message = await receive()
-            if message["type"] == "http.request":
-                received += len(message.get("body", b""))
-                if received > limit:
-                    raise BodyTooLarge
-            return message
-
-        async def watching(message: Any) -> None:
-            nonlocal started
-            started = started or message["type"] == "http.response.start"
+        async def closing_when_refused(message: Any) -> None:
+            if message["type"] == "http.response.start" and message["status"] == 413:
+                message = {**message, "headers": [*message.get("headers", []), (b"connection", b"close")]}
             await send(message)
 
-        try:
-            await self.app(scope, counting, watching)
-        except BodyTooLarge:
-            if not started:  # else the app answered without reading it all; the connection ends here
-                await self._refuse(scope, send, limit)
-
-    @staticmethod
-    async def _refuse(scope: Scope, send: Send, limit: int) -> None:
-        await refuse(scope, send, 413, f"the request is larger than {limit / 2**20:.1f} MB, the most this app takes",
-                     headers=((b"connection", b"close"),))
+        await limited(scope, receive, closing_when_refused)
 
 
 class ClientLimits:
