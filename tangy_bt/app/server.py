@@ -37,6 +37,10 @@ def check(settings: AppSettings) -> None:
                          "or --passphrase generate")
     if settings.passphrase:
         check_passphrase(settings.passphrase)
+    if settings.facility.exists() and not settings.facility.is_dir():
+        raise TangyError(f"the facility folder {settings.facility} is a file, not a folder")
+    if settings.store.exists() and not settings.store.is_file():
+        raise TangyError(f"the store {settings.store} is not a file: give a .db file with --store")
     try:
         with socket.socket(socket.AF_INET6 if ":" in settings.host else socket.AF_INET) as probe:
             probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as the web server will

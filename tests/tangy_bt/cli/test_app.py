@@ -1,0 +1,39 @@
+"""``tangy app``'s own flags: a bad value is one line and exit 2, before anything starts."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+
+@pytest.mark.parametrize("port, says", [
+    ("70000", "the port is a whole number from 1 to 65535, not 70000"),
+    ("-1", "the port is a whole number from 1 to 65535, not -1"),
+    ("0", "the port is a whole number from 1 to 65535, not 0"),
+    ("abc", "the port is a whole number from 1 to 65535, not 'abc'"),
+    ("80.5", "the port is a whole number from 1 to 65535, not '80.5'"),
+])
+def test_a_port_that_cannot_be_listened_on_is_one_line_exit_2(tmp_path, port, says):
+    assert_one_line(tangy_app(f"--port={port}", "--facility", str(tmp_path)), says)
+
+
+def test_a_store_or_facility_of_the_wrong_kind_is_one_line_exit_2(tmp_path):
+    a_file = tmp_path / "notes.txt"
+    a_file.write_text("not a folder")
+    assert_one_line(tangy_app("--facility", str(a_file)), f"the facility folder {a_file} is a file, not a folder")
+    assert_one_line(tangy_app("--facility", str(tmp_path), "--store", str(tmp_path)),
+                    f"the store {tmp_path} is not a file: give a .db file with --store")
+    assert a_file.read_text() == "not a folder"
+
+
+def tangy_app(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "tangy_bt.cli", "app", "--no-browser", *args], capture_output=True,
+                          text=True, timeout=60)
+
+
+def assert_one_line(done: subprocess.CompletedProcess, says: str) -> None:
+    assert done.returncode == 2 and done.stdout == ""
+    lines = done.stderr.splitlines()
+    assert len(lines) == 1 and says in lines[0], done.stderr
