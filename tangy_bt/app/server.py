@@ -3,6 +3,7 @@ assets bundled, so it works offline)."""
 
 from __future__ import annotations
 
+import errno
 import logging
 import re
 import socket
@@ -46,8 +47,9 @@ def check(settings: AppSettings) -> None:
             probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as the web server will
             probe.bind((settings.host, settings.port))
     except OSError as exc:
-        raise TangyError(f"cannot listen on {settings.host}:{settings.port} ({exc.strerror}); is the app already "
-                         f"running there? Choose another with --port") from None
+        hint = ("is the app already running there? Choose another with --port" if exc.errno == errno.EADDRINUSE
+                else "check --host: it must be an address of this computer")
+        raise TangyError(f"cannot listen on {settings.host}:{settings.port} ({exc.strerror}); {hint}") from None
 
 
 def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> None:

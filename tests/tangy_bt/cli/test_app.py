@@ -28,6 +28,13 @@ def test_a_store_or_facility_of_the_wrong_kind_is_one_line_exit_2(tmp_path):
     assert a_file.read_text() == "not a folder"
 
 
+@pytest.mark.parametrize("host", ["nohost.invalid", "192.0.2.1"])  # no such name; an address not this computer's
+def test_an_address_this_computer_does_not_have_is_one_line_exit_2(tmp_path, host):
+    done = tangy_app("--host", host, "--passphrase", "generate", "--facility", str(tmp_path))
+    assert_one_line(done, f"cannot listen on {host}:8080")
+    assert "check --host: it must be an address of this computer" in done.stderr
+
+
 def tangy_app(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "tangy_bt.cli", "app", "--no-browser", *args], capture_output=True,
                           text=True, timeout=60)
