@@ -3,7 +3,7 @@
 Starts ``tangy app`` on a free loopback port, opens the Behaviors page in Chromium (Playwright)
 to find its uploader's address as the browser uses it, then POSTs a multipart body of
 ``--megabytes`` zeros made on the fly (nothing is held in the client either), in 1 MiB chunks,
-until the app answers or the body is sent. Prints the app's resident set size before and after,
+until the app answers or the body is sent. Prints the app's resident set size (and its peak) before and after,
 how much was sent before the answer, the answer, and how long it took.
 
 Run: python bench/app_upload_memory.py [--megabytes 1024]
@@ -25,11 +25,12 @@ MiB = 2**20
 WAVE = Path(__file__).resolve().parents[1] / "tests" / "data" / "mocap" / "wave_hello.bvh"
 
 
-def rss_mib(pid: int) -> float:
+def memory_mib(pid: int, field: str = "VmRSS") -> float:
+    """The process's resident set size now (VmRSS) or at its peak so far (VmHWM)."""
     for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
+        if line.startswith(f"{field}:"):
             return int(line.split()[1]) / 1024
-    raise SystemExit("no VmRSS in /proc")
+    raise SystemExit(f"no {field} in /proc")
 
 
 def upload_path(page, url: str) -> str:
@@ -77,19 +78,20 @@ def main() -> None:
             page = browser.new_page()
             path = upload_path(page, url)
             time.sleep(1)
-            before = rss_mib(app.pid)
+            before, peak_before = memory_mib(app.pid), memory_mib(app.pid, "VmHWM")
             start = time.perf_counter()
             sent, answer = post_until_answered(int(url.rsplit(":", 1)[1]), path, args.megabytes)
             took = time.perf_counter() - start
             time.sleep(1)  # let the app finish what the upload set off
-            after = rss_mib(app.pid)
+            after, peak = memory_mib(app.pid), memory_mib(app.pid, "VmHWM")
         finally:
             browser.close()
             app.terminate()
             app.wait(10)
-    print(f"posted {args.megabytes} MiB to {path.split('/upload/')[0]}/upload/...: the app answered "
+    print(f"began posting {args.megabytes} MiB to {path.split('/upload/')[0]}/upload/...: the app answered "
           f"{answer.decode(errors='replace')!r} after {sent} MiB, in {took:.1f} s")
-    print(f"app RSS: {before:.0f} MiB before, {after:.0f} MiB after ({after - before:+.0f} MiB)")
+    print(f"app RSS: {before:.0f} MiB before, {after:.0f} MiB after ({after - before:+.0f} MiB); "
+          f"peak {peak_before:.0f} MiB before, {peak:.0f} MiB after")
 
 
 if __name__ == "__main__":

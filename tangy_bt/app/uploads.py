@@ -3,7 +3,9 @@ only inside the facility's folder under a name the app chose.
 
 A browser sends whatever it is given: a 200 MB video named ``wave.bvh``, a photo renamed
 ``.csv``, a name like ``../../etc/passwd``. Nothing is written until the content has been
-checked, and a refusal is one sentence naming the file and what is wrong with it.
+checked, and a refusal is one sentence naming the file and what is wrong with it. A body
+larger than the largest upload never gets here: the server refuses it while it streams in
+(:class:`tangy_bt.app.limits.BodyLimit`), so no more than that is ever read.
 """
 
 from __future__ import annotations
