@@ -116,7 +116,8 @@ class PassphraseGuard:
             return
         if _query_keys(query):  # a guess; a missing or stale cookie is not one
             self.wrong.hit(self.wrong_rate, who)
-            LOG.warning("a wrong passphrase from %s for %s", who, scope.get("path", "/"))
+            # the path as sent (still percent-encoded: a %0A cannot forge a second log line)
+            LOG.warning("a wrong passphrase from %s for %s", who, scope.get("raw_path", b"/").decode("latin-1"))
         if scope["type"] == "websocket":
             await refuse(scope, send, 401, "")
             return

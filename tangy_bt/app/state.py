@@ -29,7 +29,7 @@ class AppSettings:
     port: int = 8080
     passphrase: str | None = None
     drivers: dict[str, str] = field(default_factory=dict)
-    #: What one client may take (README, "The app on a network"); see tangy_bt.app.limits.
+    #: What one client may take (the README's app section has the table); see tangy_bt.app.network.
     max_connections: int = 500
     max_client_requests: int = 100
     request_rate: str = "50/second;1000/minute"
