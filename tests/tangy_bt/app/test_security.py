@@ -16,6 +16,7 @@ from urllib.parse import quote
 
 import pytest
 
+from tangy_bt.app.hosts import HostGuard
 from tangy_bt.app.security import check_key, session_token
 
 PASSPHRASE = "blue-teapot-42"
@@ -146,3 +147,14 @@ def test_on_every_address_the_app_answers_to_ip_addresses_and_this_machines_name
     for name in ("10.1.2.3", "[fe80::1]", socket.gethostname()):
         assert status(f"{guarded.url}{key}", {"Host": f"{name}:{guarded.port}"}) == 200, name
     assert status(f"{guarded.url}{key}", {"Host": f"evil.example:{guarded.port}"}) == 421
+
+
+@pytest.mark.parametrize("listen, host, allowed", [
+    ("127.0.0.1", "127.0.0.1:8080", True), ("127.0.0.1", "LOCALHOST:8080", True), ("127.0.0.1", "[::1]:8080", True),
+    ("127.0.0.1", "10.1.2.3:8080", False),  # an IP address, but not one this app listens on
+    ("127.0.0.1", "evil.example@127.0.0.1", False), ("127.0.0.1", "[::1", False), ("127.0.0.1", "", False),
+    ("192.168.1.5", "192.168.1.5:8080", True), ("192.168.1.5", "tangy.evil.example", False),
+    ("0.0.0.0", "[fe80::1%eth0]:8080", True), ("0.0.0.0", f"{socket.gethostname()}.local", True),
+])
+def test_the_names_an_app_answers_to_follow_its_listening_address(listen, host, allowed):
+    assert HostGuard(lambda *_: None, listen_host=listen).host_allowed(host) is allowed
