@@ -17,6 +17,7 @@ import uvicorn
 from playwright.sync_api import expect
 
 from tangy_bt.app.limits import BodyLimit, ClientLimits
+from tangy_bt.app.state import AppSettings
 
 MiB = 2**20
 CHUNK = 64 * 1024
@@ -207,4 +208,26 @@ def test_too_many_requests_at_once_from_one_address_are_refused_until_some_finis
         assert answer_of(socks[3])[0] == 200
     finally:
         for sock in socks:
+            sock.close()
+
+
+def test_past_the_servers_connections_every_client_waits_for_one_to_close(app):
+    """500 open connections (AppSettings.max_connections): the next request is refused."""
+    def status() -> int:
+        connection = http.client.HTTPConnection("127.0.0.1", app.port, timeout=10)
+        connection.request("GET", "/speech/0.wav")
+        got = connection.getresponse().status
+        connection.close()
+        return got
+
+    held = [socket.create_connection(("127.0.0.1", app.port), timeout=10)
+            for _ in range(AppSettings.max_connections)]
+    try:
+        assert status() == 503
+        for sock in held[:5]:
+            sock.close()
+        time.sleep(0.5)
+        assert status() == 404
+    finally:
+        for sock in held:
             sock.close()
