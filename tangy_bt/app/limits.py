@@ -24,7 +24,7 @@ from tangy_bt.app.asgi import ASGIApp, Receive, Scope, Send, client_address, gua
 
 #: NiceGUI's upload route (``ui.upload`` registers one per uploader).
 UPLOAD_PATH = re.compile(r"/_nicegui/client/[^/]+/upload/[^/]+")
-#: A multipart body is the file plus its part headers and boundaries: a few hundred bytes.
+#: A multipart body is the file plus its part headers and boundaries (a few hundred bytes), with room to spare.
 MULTIPART_ALLOWANCE = 64 * 1024
 
 
