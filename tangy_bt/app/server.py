@@ -71,6 +71,7 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
         return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
     if settings.passphrase:
         app.add_middleware(PassphraseGuard, passphrase=settings.passphrase)
+    app.on_startup(state.workers.start)
     app.on_shutdown(state.close)
     print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it)", flush=True)
     ui.run(host=settings.host, port=settings.port, title="Tangy", reload=False, show=show,

@@ -10,6 +10,7 @@ from typing import Any
 
 from tangy_bt.activity import Activity
 from tangy_bt.app.live import GameRequest, LiveGame
+from tangy_bt.app.workers import Workers
 from tangy_bt.behaviors.library import BehaviorLibrary, facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
@@ -39,6 +40,7 @@ class AppState:
         self._store: DemonstrationStore | None = None
         self.lock = threading.RLock()  # one teaching command or game start at a time
         self._jpegs: dict[str, tuple[int, bytes]] = {}
+        self.workers = Workers()  # heavy jobs, off the event loop the stop shares
 
     def activity(self, name: str) -> Activity:
         """The activity as this facility has it, with the behaviors it created."""
@@ -159,5 +161,6 @@ class AppState:
             self.game.end()
             self.game.wait(5)
         self.end_teaching()
+        self.workers.stop()
         if self._store is not None:
             self._store.close()

@@ -1,0 +1,243 @@
+"""Heavy jobs off the web server's event loop: the emergency stop shares that loop, so nothing a
+page does may hold it for long (a 32 s stop once, while a second tab loaded a large policy).
+
+Where a job runs is decided per job, by what holds Python's GIL — measured with a 5 ms ticker on
+an asyncio loop while the job ran (2 cores; ``bench/app_latency.py`` has the app's figures):
+
+- **A thread** (:meth:`Workers.in_thread`) for work that waits (files, sqlite, a program such as
+  Graphviz's ``dot`` or espeak-ng) or runs in C that releases the GIL: fitting a forest on data
+  already in memory, OpenCV and Pillow pictures, ruckig and pybullet steps. It shares the page's
+  objects (a behavior editor, the store), which a process could not.
+- **The process pool** (:meth:`Workers.in_process`) for pure-Python CPU work, which in a thread
+  keeps the GIL in 5 ms slices and starves the loop: loading a policy file (``json.loads`` holds
+  the GIL for the whole file, and a million demonstrations are expanded and encoded in Python:
+  a 1 000 000-demonstration file stalled the loop by up to 227 ms in a thread, 44 ms in a
+  process), training (the same expansion), and coverage's simulated games, which also need a
+  py_trees blackboard of their own (it is process-global).
+
+The pool uses the "spawn" start method — NiceGUI's ``run.cpu_bound`` forks a process that
+already runs threads, which can deadlock a child, and warns so — with workers that ignore
+Ctrl-C and run at a lower priority (nice 10), so the loop wins the CPU when a stop arrives. It
+starts once with the app (the first worker is started and its imports made then, not at the
+first click) and is shut down, its workers ended, when the app stops.
+
+Jobs report progress through ``progress(done, total)``; from a process, through one queue the
+pool's workers share, relayed by a thread to the page's :class:`Progress`, which a ``ui.timer``
+reads on the loop. A job's :class:`TangyError` reaches the page as its one-line notice; any
+other exception is logged with its traceback and becomes one line too — never a traceback on
+the page, never HTTP 500.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import functools
+import itertools
+import logging
+import multiprocessing
+import os
+import signal
+import threading
+import traceback
+from collections.abc import Awaitable, Callable
+from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any, ParamSpec, TypeVar
+
+from nicegui import ui
+
+from tangy_bt.errors import TangyError
+
+log = logging.getLogger(__name__)
+T = TypeVar("T")
+P = ParamSpec("P")
+#: Below the web server's priority: on 2 shared cores the loop must still get the CPU at once.
+WORKER_NICENESS = 10
+PROCESSES = 2
+THREADS = 4
+
+
+def notify_error(exc: Exception) -> None:
+    """The page's one-line error notice, kept until the caregiver closes it."""
+    ui.notify(str(exc), type="negative", multi_line=True, close_button="OK", timeout=0)
+
+
+class JobFailed(TangyError):
+    """A job failed for a reason that is not the caregiver's input: a bug, said in one line (the
+    app's log has the traceback)."""
+
+
+class Progress:
+    """The latest ``(done, total)`` a job reported: written from a worker's thread, read by a
+    page's timer. One tuple, replaced whole, so no lock is needed."""
+
+    def __init__(self) -> None:
+        self.latest: tuple[int, int] = (0, 1)
+
+    def __call__(self, done: int, total: int) -> None:
+        self.latest = (done, max(1, total))
+
+    @property
+    def fraction(self) -> float:
+        done, total = self.latest
+        return done / total
+
+
+class _Fault(Exception):
+    """What a worker process sends back for an unexpected exception: its text, always picklable
+    (the original may not be)."""
+
+    def __init__(self, summary: str, details: str) -> None:
+        super().__init__(summary, details)
+        self.summary, self.details = summary, details
+
+
+#: In a worker process: the queue its jobs report progress on (set by :func:`_start_worker`).
+_progress_queue: Any = None
+
+
+def _start_worker(progress_queue: Any) -> None:
+    global _progress_queue  # one per worker process, set once as it starts
+    _progress_queue = progress_queue
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the app's to handle
+    os.nice(WORKER_NICENESS)
+    import sklearn.ensemble  # noqa: F401 - a second's import, paid when the worker starts, not at a click
+
+
+def _ready() -> int:
+    return os.getpid()
+
+
+class _Report:
+    """``progress`` inside a worker process: puts ``(job, done, total)`` on the pool's queue."""
+
+    def __init__(self, job: int) -> None:
+        self.job = job
+
+    def __call__(self, done: int, total: int) -> None:
+        _progress_queue.put((self.job, done, total))
+
+
+def _in_worker(job: Callable[..., T], args: tuple[Any, ...], kwargs: dict[str, Any], report: int | None) -> T:
+    if report is not None:
+        kwargs = {**kwargs, "progress": _Report(report)}
+    try:
+        return job(*args, **kwargs)
+    except TangyError:
+        raise
+    except Exception as exc:
+        raise _Fault(f"{type(exc).__name__}: {exc}", traceback.format_exc()) from None
+
+
+class Workers:
+    """The app's threads and process pool for heavy jobs (one per app, see the module's text)."""
+
+    def __init__(self, *, processes: int = PROCESSES, threads: int = THREADS) -> None:
+        self._processes = processes
+        self._threads = ThreadPoolExecutor(threads, thread_name_prefix="tangy-job")
+        self._pool: ProcessPoolExecutor | None = None
+        self._queue: Any = None
+        self._relay: threading.Thread | None = None
+        self._reporting: dict[int, Callable[[int, int], None]] = {}
+        self._numbers = itertools.count(1)
+        self._lock = threading.Lock()
+
+    def start(self) -> None:
+        """Start the process pool and its first worker now (idempotent)."""
+        with self._lock:
+            if self._pool is not None:
+                return
+            context = multiprocessing.get_context("spawn")
+            self._queue = context.Queue()
+            self._pool = ProcessPoolExecutor(self._processes, mp_context=context, initializer=_start_worker,
+                                             initargs=(self._queue,))
+            self._relay = threading.Thread(target=self._relay_progress, name="tangy-job-progress", daemon=True)
+            self._relay.start()
+            self._pool.submit(_ready)
+
+    def stop(self) -> None:
+        """Cancel what waits, end the workers (a job half-way is not waited for), stop the relay."""
+        self._end_pool()
+        self._threads.shutdown(wait=False, cancel_futures=True)
+
+    def _end_pool(self) -> None:
+        with self._lock:
+            pool, self._pool = self._pool, None
+            if pool is None:
+                return
+            workers = list((pool._processes or {}).values())  # no terminate_workers() before 3.14
+            pool.shutdown(wait=False, cancel_futures=True)
+            for worker in workers:
+                worker.terminate()
+            for worker in workers:
+                worker.join(5)
+            self._queue.put(None)
+            if self._relay is not None:
+                self._relay.join(5)
+            self._queue.close()
+
+    def _relay_progress(self) -> None:
+        for message in iter(self._queue.get, None):
+            job, done, total = message
+            shown = self._reporting.get(job)
+            if shown is not None:
+                shown(done, total)
+
+    async def in_thread(self, job: Callable[..., T], *args: Any, progress: Callable[[int, int], None] | None = None,
+                        **kwargs: Any) -> T:
+        """``job(*args, **kwargs)`` in one of the app's threads (``progress=`` passed on if given)."""
+        if progress is not None:
+            kwargs["progress"] = progress
+        return await self._run(self._threads, job, functools.partial(job, *args, **kwargs))
+
+    async def in_process(self, job: Callable[..., T], *args: Any,
+                         progress: Callable[[int, int], None] | None = None, **kwargs: Any) -> T:
+        """``job(*args, **kwargs)`` in the process pool: ``job`` and its arguments are pickled, so
+        a module-level function of plain data; ``progress`` is called here with what it reports."""
+        self.start()
+        assert self._pool is not None
+        number = next(self._numbers) if progress is not None else None
+        if number is not None:
+            self._reporting[number] = progress
+        try:
+            return await self._run(self._pool, job, functools.partial(_in_worker, job, args, kwargs, number))
+        except BrokenProcessPool:
+            log.exception("the app's worker process died running %s", _named(job))
+            self._end_pool()  # the next process job starts a new pool
+            raise JobFailed(f"{_named(job)} failed: its worker process died (the app's log says more)") from None
+        finally:
+            if number is not None:
+                self._reporting.pop(number, None)
+
+    async def _run(self, executor: Executor, job: Callable[..., Any], call: Callable[[], T]) -> T:
+        try:
+            return await asyncio.get_running_loop().run_in_executor(executor, call)
+        except TangyError:
+            raise
+        except _Fault as fault:
+            log.error("%s failed in a worker process:\n%s", _named(job), fault.details)
+            raise JobFailed(f"{_named(job)} failed ({fault.summary}); the app's log has the details") from None
+        except BrokenProcessPool:
+            raise
+        except Exception as exc:
+            log.exception("%s failed", _named(job))
+            raise JobFailed(f"{_named(job)} failed ({type(exc).__name__}: {exc}); the app's log has the details") \
+                from None
+
+
+def _named(job: Callable[..., Any]) -> str:
+    name = getattr(job, "__name__", type(job).__name__).strip("_").replace("_", " ")
+    return name[:1].upper() + name[1:]
+
+
+def reports_errors(handler: Callable[P, Awaitable[None]]) -> Callable[P, Awaitable[None]]:
+    """A page's handler whose :class:`TangyError` (its jobs' too) becomes the one-line notice."""
+
+    @functools.wraps(handler)
+    async def reported(*args: P.args, **kwargs: P.kwargs) -> None:
+        try:
+            await handler(*args, **kwargs)
+        except TangyError as exc:
+            notify_error(exc)
+
+    return reported
