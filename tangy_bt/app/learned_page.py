@@ -12,15 +12,15 @@ from __future__ import annotations
 import html
 import shutil
 import subprocess
-import threading
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from nicegui import run, ui
+from nicegui import ui
 
-from tangy_bt.app.pages import coverage_gaps, header, notify_error
+from tangy_bt.app.pages import coverage_gaps, header
 from tangy_bt.app.state import AppState
+from tangy_bt.app.workers import Progress, notify_error, reports_errors
 from tangy_bt.errors import TangyError
 
 MAX_BARS = 4
@@ -97,60 +97,55 @@ class LearnedPage:
                 self.progress.visible = False
                 self.status = ui.label("").classes("text-lg")
             self.results = ui.column().classes("w-full gap-4")
-        self._switch(self.activity_name)
+            ui.timer(0, lambda: self._switch(self.activity_name), once=True)  # the page shows first
 
-    def _switch(self, activity: str) -> None:
+    async def _switch(self, activity: str) -> None:
         self.activity_name = activity
         self.policy = None
         self.results.clear()
         path = policy_path(self.state.settings.facility, activity)
         self.download.visible = path.exists()
         if path.exists():
+            self.status.text = f"Loading the policy trained last ({path.name}) ..."
             try:
-                from tangy_bt.learning import policy_file
-
-                self.policy = policy_file.load(path, self.activity.schema)
+                self.policy, taught = await self.state.workers.in_process(_load_and_inspect, path,
+                                                                          self.activity.schema)
             except TangyError as exc:
                 self.status.text = f"The last policy cannot be shown ({exc}); train again."
                 return
+            if activity != self.activity_name:  # the caregiver chose another activity meanwhile
+                return
             self.status.text = f"Showing the policy trained last ({path.name}). Train again after teaching more."
-            self._show()
+            await self._show(taught)
         else:
             self.status.text = "Nothing trained yet for this activity."
 
+    @reports_errors
     async def _train(self) -> None:
         activity = self.activity
-        try:
-            demos = self.state.store.demonstrations(activity.schema)
-            if not len(demos):
-                raise TangyError(f"no {activity.title} demonstrations yet: teach some on the Teach page first")
-        except TangyError as exc:
-            notify_error(exc)
-            return
-        done = {"trees": 0, "total": 1}
-        lock = threading.Lock()
-
-        def progress(trees: int, total: int) -> None:
-            with lock:
-                done.update(trees=trees, total=total)
+        demos = await self.state.workers.in_thread(self.state.store.demonstrations, activity.schema)
+        if not len(demos):
+            raise TangyError(f"no {activity.title} demonstrations yet: teach some on the Teach page first")
+        progress = Progress()
 
         def tick() -> None:
-            with lock:
-                self.progress.value = done["trees"] / done["total"]
-                self.status.text = f"Training: {done['trees']} of {done['total']} trees"
+            trees, total = progress.latest
+            self.progress.value = progress.fraction
+            self.status.text = f"Training: {trees} of {total} trees"
 
         self.progress.visible = True
         timer = ui.timer(0.2, tick)
         try:
-            self.policy = await run.io_bound(_train_and_save, activity, demos, progress,
-                                             policy_path(self.state.settings.facility, activity.name))
+            self.policy, taught = await self.state.workers.in_process(
+                _train_and_save, activity.schema, demos, policy_path(self.state.settings.facility, activity.name),
+                progress=progress)
         finally:
             timer.cancel()
         tick()
         self.status.text = (f"Learned from {len(demos)} demonstrations in {len(demos.by_state())} situations; "
                             f"saved as {policy_path(self.state.settings.facility, activity.name)}")
         self.download.visible = True
-        self._show()
+        await self._show(taught)
 
     def _download(self) -> None:
         path = policy_path(self.state.settings.facility, self.activity_name)
@@ -158,19 +153,17 @@ class LearnedPage:
             ui.download(path, f"tangy-{self.activity_name}-policy.json")
 
     # what was learned --------------------------------------------------------------------------
-    def _show(self) -> None:
-        from tangy_bt.learning.disagreements import disagreements
-        from tangy_bt.learning.inspection import demonstrated_states
-
+    async def _show(self, taught_states: list[Any]) -> None:
         activity, policy = self.activity, self.policy
         labels = {b.name: b.label for b in activity.behaviors()}
-        teachers = self.state.store.teachers_by_state(activity.schema)
+        teachers, found = await self.state.workers.in_thread(_teachers_and_disagreements, self.state.store,
+                                                             activity.schema)
         self.results.clear()
         with self.results:
             with ui.card().classes("tangy-card"):
                 ui.label("Every taught situation").classes("text-h6")
                 rows = []
-                for taught, support, distribution in demonstrated_states(policy):
+                for taught, support, distribution in taught_states:
                     who = teachers.get(activity.schema.key(taught), {})
                     names = ", ".join(f"{html.escape(t)} ({n})" for t, n in sorted(who.items())) or "built in"
                     rows.append(f"<tr><td>{html.escape(situation(taught))}</td><td>{support}</td><td>{names}</td>"
@@ -181,7 +174,6 @@ class LearnedPage:
                         + "".join(rows) + "</tbody></table>", sanitize=False).classes("w-full")
             with ui.card().classes("tangy-card"):
                 ui.label("Where teachers disagreed").classes("text-h6")
-                found = disagreements(self.state.store, activity.schema)
                 if not found:
                     ui.label("No situation where teachers chose differently.").classes("tangy-muted")
                 for d in found[:15]:
@@ -202,12 +194,14 @@ class LearnedPage:
                                       max=policy.n_estimators - 1, precision=0).classes("w-64")
                     ui.button("Draw the tree", on_click=lambda: self._tree(picture, index.value)).props("outline")
                 picture = ui.column().classes("w-full")
-                self._tree(picture, 0)
+        await self._tree(picture, 0)
 
+    @reports_errors
     async def _untaught(self, box: ui.column) -> None:
         demos = self.policy.demonstrations_
         ui.notify("Playing simulated games to find the situations Tangy meets ...")
-        found = await run.cpu_bound(coverage_gaps, self.activity_name, self.state.settings.facility, demos)
+        found = await self.state.workers.in_process(coverage_gaps, self.activity_name, self.state.settings.facility,
+                                                    demos)
         box.clear()
         with box:
             missing = [g for g in found if g.support == 0]
@@ -216,18 +210,19 @@ class LearnedPage:
             for gap in missing[:12]:
                 ui.label(f"{gap.share:.0%} of decisions: {situation(gap.state)}")
 
-    def _tree(self, box: ui.column, index: Any) -> None:
+    async def _tree(self, box: ui.column, index: Any) -> None:
         from tangy_bt.learning.inspection import tree_dot, tree_text
 
         box.clear()
         try:
             number = int(index or 0)
             dot = tree_dot(self.policy, number)
+            svg = await self.state.workers.in_thread(_draw, dot)  # Graphviz, a program: waited for in a thread
         except (TangyError, ValueError) as exc:
-            notify_error(exc if isinstance(exc, TangyError) else TangyError("give the tree's number"))
+            with box:
+                notify_error(exc if isinstance(exc, TangyError) else TangyError("give the tree's number"))
             return
         with box:
-            svg = _draw(dot)
             if svg is None:
                 ui.label("Install Graphviz (apt-get install graphviz) to see the tree drawn; as text:") \
                     .classes("tangy-muted")
@@ -237,14 +232,35 @@ class LearnedPage:
                         f'style="overflow:auto;max-height:36rem">{svg}</div>', sanitize=False).classes("w-full")
 
 
-def _train_and_save(activity: Any, demos: Any, progress: Any, path: Path) -> Any:
+# the page's jobs (module-level functions of plain data: the process pool pickles them) ------------
+def _load_and_inspect(path: Path, schema: Any) -> tuple[Any, list[Any]]:
+    """The policy file rebuilt, and what it does in every taught situation (a forest's answers:
+    computed where it was built, not on the event loop)."""
+    from tangy_bt.learning import policy_file
+
+    return _inspected(policy_file.load(path, schema))
+
+
+def _train_and_save(schema: Any, demos: Any, path: Path, progress: Any) -> tuple[Any, list[Any]]:
     from tangy_bt.learning import policy_file
     from tangy_bt.learning.policy import ActivityPolicy
 
-    policy = ActivityPolicy(activity.schema).fit(demos, progress=progress)
+    policy = ActivityPolicy(schema).fit(demos, progress=progress)
     path.parent.mkdir(parents=True, exist_ok=True)
     policy_file.save(policy, path)
-    return policy
+    return _inspected(policy)
+
+
+def _inspected(policy: Any) -> tuple[Any, list[Any]]:
+    from tangy_bt.learning.inspection import demonstrated_states
+
+    return policy, demonstrated_states(policy)
+
+
+def _teachers_and_disagreements(store: Any, schema: Any) -> tuple[dict[Any, Any], list[Any]]:
+    from tangy_bt.learning.disagreements import disagreements
+
+    return store.teachers_by_state(schema), disagreements(store, schema)
 
 
 def _draw(dot: str) -> str | None:

@@ -15,10 +15,11 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from nicegui import run, ui
+from nicegui import ui
 
 from tangy_bt.app.live import GameRequest, LiveGame, RoomView, room_view
 from tangy_bt.app.state import AppState
+from tangy_bt.app.workers import notify_error, reports_errors
 from tangy_bt.errors import TangyError
 from tangy_bt.roster import RosterEntry
 from tangy_bt.sim.room import MAX_SEATS
@@ -46,10 +47,6 @@ new MutationObserver(() => document.querySelectorAll('.q-uploader').forEach(u =>
   if (title && button && !button.getAttribute('aria-label')) button.setAttribute('aria-label', title.textContent);
 })).observe(document.documentElement, {childList: true, subtree: true});
 """
-
-
-def notify_error(exc: Exception) -> None:
-    ui.notify(str(exc), type="negative", multi_line=True, close_button="OK", timeout=0)
 
 
 def header(state: AppState, current: str) -> None:
@@ -189,13 +186,10 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
                     policy=_path(policy.value), vision=bool(vision.value), events=_path(events.value),
                     room=rooms[room.value](),
                     supervised_by=_supervisor(bool(supervised.value), caregiver.value))
-                await run.io_bound(state.start_game, request)  # trains the forest: not on the event loop
-            except TangyError as exc:
+                await state.workers.in_thread(state.start_game, request)  # loads or trains the forest
+            except TangyError as exc:  # a bug too, in one line (the app's log has the rest)
                 notify_error(exc)
                 return
-            except Exception as exc:  # a bug: said in one line, the page goes on (the log has the rest)
-                notify_error(TangyError(f"the game could not start ({type(exc).__name__}: {exc})"))
-                raise
             ui.notify("The game has started", type="positive")
 
         ui.button("Start game", on_click=start).props("color=primary size=lg")
@@ -467,14 +461,11 @@ def _teach_form(state: AppState, box: ui.column, show: Any) -> None:
             speed = ui.number("Speed (1 to 3)", value=1.0, min=1.0, max=3.0, step=0.5).classes("w-40")
             vision = ui.checkbox("Use the cameras (vision)")
 
-        def start() -> None:
-            try:
-                state.start_teaching(activity.value, teacher.value or "", residents=residents(),
-                                     skip_motion=bool(skip.value), speed=float(speed.value or 1.0),
-                                     vision=bool(vision.value))
-            except TangyError as exc:
-                notify_error(exc)
-                return
+        @reports_errors
+        async def start() -> None:
+            await state.workers.in_thread(state.start_teaching, activity.value, teacher.value or "",
+                                          residents=residents(), skip_motion=bool(skip.value),
+                                          speed=float(speed.value or 1.0), vision=bool(vision.value))
             show()
 
         ui.button("Start teaching", on_click=start).props("color=primary size=lg")
@@ -577,13 +568,14 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
             ui.notify(f"#{pair_id} now teaches {labels.get(behavior, behavior)}")
         refresh()
 
+    @reports_errors
     async def teach_next() -> None:
-        demos = session.store.demonstrations(activity.schema)
+        demos = await state.workers.in_thread(session.store.demonstrations, activity.schema)
         if not len(demos):
             ui.notify("Teach a few demonstrations first")
             return
         ui.notify("Playing simulated games to find the situations not taught yet ...")
-        found = await run.cpu_bound(coverage_gaps, activity.name, state.settings.facility, demos)  # own blackboard
+        found = await state.workers.in_process(coverage_gaps, activity.name, state.settings.facility, demos)
         next_box.clear()
         with next_box:
             ui.label("Teach next (most likely first):").classes("text-subtitle1")
