@@ -1,0 +1,52 @@
+"""The Learned page loads a policy off the event loop: another tab's emergency stop is answered
+while a large policy is still being rebuilt."""
+
+from __future__ import annotations
+
+from playwright.sync_api import expect
+
+from tangy_bt.learning import policy_file
+from tangy_bt.learning.demonstrations import Demonstrations
+from tangy_bt.learning.policy import ActivityPolicy
+from tangy_bt.registry import load_plugins
+
+#: Every built-in demonstration taught 250 times: 100 000, well within policy_file.MAX_PAIRS, and
+#: seconds to rebuild (a million took 32 s here, on the event loop).
+TIMES_TAUGHT = 250
+LOADING, LOADED = "Loading the policy trained last", "Showing the policy trained last"
+
+
+def large_policy(path) -> None:
+    bingo = load_plugins().activity("bingo")
+    taught = [(state, behavior, count * TIMES_TAUGHT)
+              for state, behavior, count in bingo.default_demonstrations().canonical()]
+    policy = ActivityPolicy(bingo.schema).fit(Demonstrations.from_pairs(bingo.schema, taught))
+    path.parent.mkdir(parents=True)
+    policy_file.save(policy, path)
+
+
+def shows(page, text: str) -> bool:
+    return page.evaluate("text => document.body !== null && document.body.innerText.includes(text)", text)
+
+
+def test_a_stop_in_one_tab_is_answered_while_another_loads_a_large_policy(browser, page, app):
+    large_policy(app.facility / "policies" / "bingo.json")
+    page.goto(app.url)  # the caregiver's tab, with the stop button
+    stop = page.get_by_role("button", name="Emergency stop (Esc)")
+    expect(stop).to_be_visible()
+    context = browser.new_context()
+    try:
+        learned = context.new_page()
+        learned.goto(f"{app.url}/learned", wait_until="commit")  # before the fix: once the policy is loaded
+        learned.wait_for_function("texts => document.body !== null && texts.some(t => "
+                                  "document.body.innerText.includes(t))", arg=[LOADING, LOADED],
+                                  polling=100)
+
+        stop.click()
+        expect(page.get_by_text("Nothing is moving: no game is running")).to_be_visible()
+        loaded_when_answered = shows(learned, LOADED)  # read after the answer: it was so when answered
+
+        expect(learned.get_by_text(LOADED)).to_be_visible(timeout=180_000)  # workers yield the CPU: slow here
+        assert not loaded_when_answered, "the stop was answered only once the other tab's policy had loaded"
+    finally:
+        context.close()
