@@ -14,12 +14,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from nicegui import events, run, ui
+from nicegui import events, ui
 
 from tangy_bt.app.pages import header, notify_error
 from tangy_bt.app.robot_view import RobotView
 from tangy_bt.app.state import AppState
 from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, keep_upload, received
+from tangy_bt.app.workers import reports_errors
 from tangy_bt.behavior import fill
 from tangy_bt.behaviors.editor import BehaviorEditor
 from tangy_bt.behaviors.library import BehaviorLibrary, name_for
@@ -248,25 +249,17 @@ class BehaviorsPage:
         notify_error(TangyError(f"that file is larger than {MAX_UPLOAD_BYTES // 2**20} MB or not a "
                                 f"{', '.join(recording_suffixes(self.state))} recording: nothing was changed"))
 
+    @reports_errors
     async def _uploaded(self, event: events.UploadEventArguments) -> None:
         name, data = await received(event)
-        try:
-            clip = read_recording(self.state, name, data)
-        except TangyError as exc:
-            notify_error(exc)
-            return
-        self._use(clip, name)
+        self._use(await self.state.workers.in_thread(read_recording, self.state, name, data), name)
 
+    @reports_errors
     async def _record(self) -> None:
         """A few seconds of the live camera (the camera extra's source), then the same timeline."""
         ui.notify("Recording: do the gesture in front of the camera now")
-        try:
-            reader = self.state.registry.skeleton_reader(Path("camera:0"))
-            clip = await run.io_bound(reader, Path("camera:0"), None)
-        except TangyError as exc:
-            notify_error(exc)
-            return
-        self._use(clip, "the camera")
+        reader = self.state.registry.skeleton_reader(Path("camera:0"))
+        self._use(await self.state.workers.in_thread(reader, Path("camera:0"), None), "the camera")
 
     def _use(self, clip: Any, source: str) -> None:
         self.clip = clip
@@ -289,13 +282,12 @@ class BehaviorsPage:
                 ui.button("Back", on_click=self.stepper.previous).props("flat")
             self.learned_box = ui.column().classes("w-full gap-2")
 
+    @reports_errors
     async def _learn(self, part: dict[str, float], longest: float | None) -> None:
-        try:
-            learned = self.editor.demonstrate(self.clip, start=float(part["min"]), end=float(part["max"]),
-                                              max_seconds=float(longest) if longest else None)
-        except TangyError as exc:
-            notify_error(exc)
-            return
+        # retargeting, ruckig and collision checks: numpy and C, so a thread (it shares the editor)
+        learned = await self.state.workers.in_thread(
+            self.editor.demonstrate, self.clip, start=float(part["min"]), end=float(part["max"]),
+            max_seconds=float(longest) if longest else None)
         self.learned = learned
         box = self.learned_box
         box.clear()
@@ -369,16 +361,13 @@ class BehaviorsPage:
                 ui.button("Save behavior", on_click=self._save).props("color=teal-10")
                 ui.button("Redo (back to step 1)", on_click=self._restart).props("outline")
 
+    @reports_errors
     async def _preview(self) -> None:
-        try:
-            preview = self.editor.preview()
-        except TangyError as exc:
-            notify_error(exc)
-            return
+        preview = await self.state.workers.in_thread(self.editor.preview)
         length = f"{preview.trajectory.duration:.1f} s of gesture" if preview.trajectory else "no gesture"
         heard = fill(preview.speech, self._examples())
         self.preview_text.text = f"Tangy says: {heard or '(nothing)'} ({length})"
-        audio = await run.io_bound(_speech_audio, heard)
+        audio = await self.state.workers.in_thread(_speech_audio, heard)  # espeak-ng, a program
         self.audio.visible = audio is not None
         if audio is not None:
             self.audio.set_source(f"/speech/{audio.name}")

@@ -2,17 +2,19 @@
 
 A plugin's page is built inside the app's frame — the header with every page and the
 emergency stop — from a :class:`PageContext`: the facility's folder and residents, a checked
-way to take an upload, and the app's one-line error notice. A plugin that fails while building
-its page shows one line saying so, never a traceback.
+way to take an upload, a thread for heavy work (the event loop is the emergency stop's too), and
+the app's one-line error notice. A plugin that fails while building its page shows one line
+saying so, never a traceback.
 """
 
 from __future__ import annotations
 
 import io
 import zipfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from nicegui import ui
 
@@ -22,6 +24,8 @@ from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, check_upload, keep_upload, re
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import AppPageSpec
 from tangy_bt.roster import RosterEntry
+
+T = TypeVar("T")
 
 
 @dataclass
@@ -57,6 +61,22 @@ class PageContext:
     @staticmethod
     def notify_error(exc: Exception) -> None:
         notify_error(exc)
+
+    async def in_thread(self, job: Callable[..., T], *args: Any, **kwargs: Any) -> T:
+        """``job(*args, **kwargs)`` off the event loop that the emergency stop shares: anything
+        longer than a few milliseconds (pictures, PDFs, files). A :class:`TangyError` in it is
+        raised here; any other failure becomes one (the app's log has the traceback)."""
+        return await self.state.workers.in_thread(job, *args, **kwargs)
+
+    async def download(self, make_file: Callable[..., Path | bytes], *args: Any, name: str) -> None:
+        """Make a file in a thread (:meth:`pdf_of`, :meth:`zip_of`, ...) and hand it to the browser as
+        ``name``; a :class:`TangyError` is the one-line notice."""
+        try:
+            made = await self.in_thread(make_file, *args)
+        except TangyError as exc:
+            notify_error(exc)
+            return
+        ui.download(made, name)
 
     @staticmethod
     def pdf_of(pictures: list[Path], out: Path, dpi: int) -> Path:

@@ -1,6 +1,8 @@
 """The app's "Cards" page, which the Bingo plugin adds: print a card for every resident (one PDF
 to print, or the PNGs), and read a photo of a card to see what the robot's camera would read,
-drawn over the photo."""
+drawn over the photo. Making cards, the PDF and reading a photo run in the app's threads
+(``context.in_thread``): OpenCV and Pillow release the GIL, and the event loop is the
+emergency stop's."""
 
 from __future__ import annotations
 
@@ -65,38 +67,33 @@ def build(context: Any) -> None:
         with made:
             ui.label(f"{len(pngs)} cards in {folder}").classes("text-lg")
             with ui.row().classes("gap-2"):
-                ui.button("Download the cards (PDF)", on_click=lambda: ui.download(
-                    context.pdf_of(card_pictures(folder), folder / "bingo-cards.pdf", DPI), "bingo-cards.pdf")) \
+                ui.button("Download the cards (PDF)", on_click=lambda: context.download(
+                    context.pdf_of, card_pictures(folder), folder / "bingo-cards.pdf", DPI, name="bingo-cards.pdf")) \
                     .props("color=teal-10")
-                ui.button("Download the cards (PNG pictures, zip)", on_click=lambda: ui.download(
-                    context.zip_of(card_pictures(folder)), "bingo-cards.zip")).props("outline")
+                ui.button("Download the cards (PNG pictures, zip)", on_click=lambda: context.download(
+                    context.zip_of, card_pictures(folder), name="bingo-cards.zip")).props("outline")
             with ui.row().classes("gap-2"):
                 for png in pngs[:12]:
                     ui.image(png).props(f'alt="Bingo card {png.stem}"').classes("w-40")
 
-    def make(seed_value: int) -> None:
-        from tangy_plugins.activities.bingo.printed_cards import make_cards
-
+    async def make(seed_value: int) -> None:
         residents = context.residents()
-        for old in folder.glob("card-*.png"):
-            old.unlink()
-        make_cards(residents, folder, seed=seed_value)
+        try:
+            await context.in_thread(_make_cards, residents, folder, seed_value)
+        except TangyError as exc:
+            context.notify_error(exc)
+            return
         ui.notify(f"Made {len(residents)} cards", type="positive")
         show_made()
 
     async def read(event: Any) -> None:
-        from tangy_plugins.activities.bingo.card_reader import CardReader, Registry, overlay
         from tangy_plugins.activities.bingo.cli import called_numbers
 
         name, data = await context.received(event)
         try:
             context.check_upload(name, data, PHOTOS)
-            registry_path = folder / "registry.json"
-            if not registry_path.exists():
-                raise TangyError("make the cards first: a photo is read against the cards this facility printed")
-            registry = Registry.load(registry_path)
-            image = _decode(data, name)
-            view = CardReader(registry).read(image, called_numbers(called.value or ""), PATTERNS[pattern.value])
+            view, drawn = await context.in_thread(_read_photo, data, name, folder / "registry.json",
+                                                  called_numbers(called.value or ""), pattern.value)
         except TangyError as exc:
             context.notify_error(exc)
             return
@@ -112,11 +109,31 @@ def build(context: Any) -> None:
                     ui.label(f"{what}: {', '.join(shown[key])}").classes("text-lg")
             ui.label("Outlined on the photo: green, marked; red, marked but never called; orange, called but not "
                      "marked.").classes("tangy-muted")
-            ui.image(_png(overlay(image, view, registry))).props(
+            ui.image(drawn).props(
                 f'alt="The photo with what was read drawn over it: {view.state.replace("_", " ")}"') \
                 .classes("w-full").style("max-width: 40rem")
 
     show_made()
+
+
+def _make_cards(residents: list[Any], folder: Path, seed: int) -> None:
+    from tangy_plugins.activities.bingo.printed_cards import make_cards
+
+    for old in folder.glob("card-*.png"):
+        old.unlink()
+    make_cards(residents, folder, seed=seed)
+
+
+def _read_photo(data: bytes, name: str, registry_path: Path, called: Any, pattern: str) -> tuple[Any, str]:
+    """What the card camera reads in the photo, and the photo with it drawn over (a PNG data URL)."""
+    from tangy_plugins.activities.bingo.card_reader import CardReader, Registry, overlay
+
+    if not registry_path.exists():
+        raise TangyError("make the cards first: a photo is read against the cards this facility printed")
+    registry = Registry.load(registry_path)
+    image = _decode(data, name)
+    view = CardReader(registry).read(image, called, PATTERNS[pattern])
+    return view, _png(overlay(image, view, registry))
 
 
 def _decode(data: bytes, name: str) -> Any:

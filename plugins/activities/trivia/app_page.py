@@ -1,6 +1,7 @@
 """The app's "Questions" page, which the Trivia plugin adds: the questions Tangy can ask (the
 built-in ones and the facility's own, imported from a CSV file), and answer paddles A–D to
-print for every resident."""
+print for every resident. Importing and making paddles run in the app's threads
+(``context.in_thread``): the event loop is the emergency stop's."""
 
 from __future__ import annotations
 
@@ -69,31 +70,41 @@ def build(context: Any) -> None:
         name, data = await context.received(event)
         try:
             context.check_upload(name, data, QUESTION_FILES)
-            added = bank.import_data(data, name, context.facility)
+            added = await context.in_thread(bank.import_data, data, name, context.facility)
         except TangyError as exc:
             context.notify_error(exc)
             return
         ui.notify(f"Imported {len(added)} questions", type="positive")
         show_bank()
 
-    def make() -> None:
-        from tangy_plugins.activities.trivia.paddles import DPI, make_paddles
+    async def make() -> None:
+        from tangy_plugins.activities.trivia.paddles import DPI
 
         folder = paddles_folder(context.facility)
-        for old in folder.glob("*.png"):
-            old.unlink()
         residents = context.residents()
-        make_paddles(residents, folder)
-        pictures = sorted(folder.glob("*.png"))
+        try:
+            pictures = await context.in_thread(_make_paddles, residents, folder)  # seconds: OpenCV drawing
+        except TangyError as exc:
+            context.notify_error(exc)
+            return
         made.clear()
         with made:
             ui.label(f"{len(pictures)} paddles for {len(residents)} residents in {folder}").classes("text-lg")
             with ui.row().classes("gap-2"):
-                ui.button("Download the paddles (PDF)", on_click=lambda: ui.download(
-                    context.pdf_of(pictures, folder / "trivia-paddles.pdf", DPI), "trivia-paddles.pdf")) \
+                ui.button("Download the paddles (PDF)", on_click=lambda: context.download(
+                    context.pdf_of, pictures, folder / "trivia-paddles.pdf", DPI, name="trivia-paddles.pdf")) \
                     .props("color=teal-10")
-                ui.button("Download the paddles (PNG pictures, zip)", on_click=lambda: ui.download(
-                    context.zip_of(pictures), "trivia-paddles.zip")).props("outline")
+                ui.button("Download the paddles (PNG pictures, zip)", on_click=lambda: context.download(
+                    context.zip_of, pictures, name="trivia-paddles.zip")).props("outline")
         ui.notify(f"Made {len(pictures)} paddles", type="positive")
 
     show_bank()
+
+
+def _make_paddles(residents: list[Any], folder: Path) -> list[Path]:
+    from tangy_plugins.activities.trivia.paddles import make_paddles
+
+    for old in folder.glob("*.png"):
+        old.unlink()
+    make_paddles(residents, folder)
+    return sorted(folder.glob("*.png"))
