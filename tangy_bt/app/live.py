@@ -23,6 +23,7 @@ from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, JsonLinesSink, TranscriptSink
+from tangy_bt.learning.policy import ActivityPolicy
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.session import Session, SessionSettings, load_policy
@@ -107,13 +108,15 @@ class LiveGame:
 
     def __init__(self, registry: PluginRegistry, request: GameRequest, facility: Path | None,
                  drivers: Mapping[str, str], save_pick: Callable[[Activity, dict[str, str], str, str], None]
-                 | None = None, teachers: Mapping[tuple[str, ...], Mapping[str, int]] | None = None) -> None:
+                 | None = None, teachers: Mapping[tuple[str, ...], Mapping[str, int]] | None = None,
+                 policy: ActivityPolicy | None = None) -> None:
+        """``policy``: ``request.policy`` already loaded (the app loads it in a worker process)."""
         self.registry = registry
         self.request = request
         self.activity: Activity = facility_activity(registry, request.activity, facility)
         options = self.activity.resolve_options(request.options)  # a bad option: refused before starting
         self.activity.check_players(len(request.residents) or 6)
-        self.policy = load_policy(self.activity, request.policy)
+        self.policy = policy if policy is not None else load_policy(self.activity, request.policy)
         drivers = {**drivers, **({"navigation": "planned"} if request.room is not None else {})}
         self.settings = SessionSettings(seed=request.seed, options=options, realtime=True, drivers=drivers,
                                         facility=facility, residents=list(request.residents) or None,

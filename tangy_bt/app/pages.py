@@ -179,6 +179,8 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
             caregiver = ui.input("Your name (saved with every behavior you pick)").classes("w-96")
 
         async def start() -> None:
+            from tangy_bt.learning import policy_file
+
             try:
                 request = GameRequest(
                     activity=activity.value, residents=residents(), seed=int(seed.value or 0),
@@ -186,7 +188,9 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
                     policy=_path(policy.value), vision=bool(vision.value), events=_path(events.value),
                     room=rooms[room.value](),
                     supervised_by=_supervisor(bool(supervised.value), caregiver.value))
-                await state.workers.in_thread(state.start_game, request)  # loads or trains the forest
+                loaded = None if request.policy is None else await state.workers.in_process(
+                    policy_file.load, request.policy, state.activity(request.activity).schema)
+                await state.workers.in_thread(state.start_game, request, loaded)  # or trains the built-in forest
             except TangyError as exc:  # a bug too, in one line (the app's log has the rest)
                 notify_error(exc)
                 return

@@ -14,6 +14,7 @@ from tangy_bt.app.workers import Workers
 from tangy_bt.behaviors.library import BehaviorLibrary, facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
+from tangy_bt.learning.policy import ActivityPolicy
 from tangy_bt.learning.store import DemonstrationStore
 from tangy_bt.registry import AppPageSpec, PluginRegistry
 from tangy_bt.roster import RosterEntry, facility_residents, residents_file, write_roster
@@ -72,7 +73,8 @@ class AppState:
             return write_roster(residents_file(self.settings.facility), entries)
 
     # facilitating ---------------------------------------------------------------------------
-    def start_game(self, request: GameRequest) -> LiveGame:
+    def start_game(self, request: GameRequest, policy: ActivityPolicy | None = None) -> LiveGame:
+        """``policy``: ``request.policy`` already loaded (else it is loaded here)."""
         with self.lock:
             if self.teaching is not None:
                 raise TangyError("a teaching session is open: end it on the Teach page first")
@@ -82,7 +84,7 @@ class AppState:
             schema = self.activity(request.activity).schema
             teachers = self.store.teachers_by_state(schema) if request.policy is not None else None
             game = LiveGame(self.registry, request, self.settings.facility, drivers, save_pick=self.save_pick,
-                            teachers=teachers)
+                            teachers=teachers, policy=policy)
             game.start()
             self.game = game
             return game
