@@ -16,9 +16,12 @@ an asyncio loop while the job ran (2 cores; ``bench/app_latency.py`` has the app
   py_trees blackboard of their own (it is process-global).
 
 The pool uses the "spawn" start method — NiceGUI's ``run.cpu_bound`` forks a process that
-already runs threads, which can deadlock a child, and warns so — with workers that ignore
-Ctrl-C and run at a lower priority (nice 10), so the loop wins the CPU when a stop arrives. It
-starts once with the app (the first worker is started and its imports made then, not at the
+already runs threads, which can deadlock a child, and warns so. It has one worker fewer than
+the machine has cores (one on 2 cores), so a core stays for the web server and the game's
+thread; jobs queue behind each other instead. Workers keep the server's priority: at nice 10
+they starved for minutes on a loaded machine, and the loop, asleep most of the time, is woken
+ahead of them by the kernel's scheduler anyway. Workers ignore Ctrl-C (the app's to handle).
+The pool starts once with the app (its worker started and its imports made then, not at the
 first click) and is shut down, its workers ended, when the app stops.
 
 Jobs report progress through ``progress(done, total)``; from a process, through one queue the
@@ -51,9 +54,7 @@ from tangy_bt.errors import TangyError
 log = logging.getLogger(__name__)
 T = TypeVar("T")
 P = ParamSpec("P")
-#: Below the web server's priority: on 2 shared cores the loop must still get the CPU at once.
-WORKER_NICENESS = 10
-PROCESSES = 2
+PROCESSES = max(1, (os.cpu_count() or 2) - 1)
 THREADS = 4
 
 
@@ -100,7 +101,6 @@ def _start_worker(progress_queue: Any) -> None:
     global _progress_queue  # one per worker process, set once as it starts
     _progress_queue = progress_queue
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the app's to handle
-    os.nice(WORKER_NICENESS)
     import sklearn.ensemble  # noqa: F401 - a second's import, paid when the worker starts, not at a click
 
 

@@ -46,7 +46,7 @@ def test_a_stop_in_one_tab_is_answered_while_another_loads_a_large_policy(browse
         expect(page.get_by_text("Nothing is moving: no game is running")).to_be_visible()
         loaded_when_answered = shows(learned, LOADED)  # read after the answer: it was so when answered
 
-        expect(learned.get_by_text(LOADED)).to_be_visible(timeout=180_000)  # workers yield the CPU: slow here
+        expect(learned.get_by_text(LOADED)).to_be_visible(timeout=180_000)  # slow on a shared machine
         assert not loaded_when_answered, "the stop was answered only once the other tab's policy had loaded"
     finally:
         context.close()
