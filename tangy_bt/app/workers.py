@@ -1,17 +1,18 @@
 """Heavy jobs off the web server's event loop: the emergency stop shares that loop, so nothing a
 page does may hold it for long (a 32 s stop once, while a second tab loaded a large policy).
 
-Where a job runs is decided per job, by what holds Python's GIL — measured with a 5 ms ticker on
-an asyncio loop while the job ran (2 cores; ``bench/app_latency.py`` has the app's figures):
+Where a job runs is decided per job, by what holds Python's GIL, from the event loop's worst
+stall while it ran (``bench/job_placement.py``; a loaded 2-core machine):
 
 - **A thread** (:meth:`Workers.in_thread`) for work that waits (files, sqlite, a program such as
-  Graphviz's ``dot`` or espeak-ng) or runs in C that releases the GIL: fitting a forest on data
-  already in memory, OpenCV and Pillow pictures, ruckig and pybullet steps. It shares the page's
-  objects (a behavior editor, the store), which a process could not.
+  Graphviz's ``dot`` or espeak-ng) or runs in C that releases the GIL: OpenCV and Pillow
+  pictures, ruckig and pybullet steps (learning a gesture: 597 ms on the loop, 17 ms in a
+  thread; a resident's paddles: 2 s, 91 ms). It shares the page's objects (a behavior editor,
+  the store), which a process could not.
 - **The process pool** (:meth:`Workers.in_process`) for pure-Python CPU work, which in a thread
   keeps the GIL in 5 ms slices and starves the loop: loading a policy file (``json.loads`` holds
-  the GIL for the whole file, and a million demonstrations are expanded and encoded in Python:
-  a 1 000 000-demonstration file stalled the loop by up to 227 ms in a thread, 44 ms in a
+  the GIL for the whole file, and the demonstrations are expanded and encoded in Python; a
+  100 000-demonstration file: 14.6 s on the loop, up to 1.06 s in a thread, 51 ms in a
   process), training (the same expansion), and coverage's simulated games, which also need a
   py_trees blackboard of their own (it is process-global).
 
