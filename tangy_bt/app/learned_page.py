@@ -219,8 +219,7 @@ class LearnedPage:
             dot = tree_dot(self.policy, number)
             svg = await self.state.workers.in_thread(_draw, dot)  # Graphviz, a program: waited for in a thread
         except (TangyError, ValueError) as exc:
-            with box:
-                notify_error(exc if isinstance(exc, TangyError) else TangyError("give the tree's number"))
+            notify_error(exc if isinstance(exc, TangyError) else TangyError("give the tree's number"))
             return
         with box:
             if svg is None:

@@ -82,6 +82,7 @@ def build(context: Any) -> None:
 
         folder = paddles_folder(context.facility)
         residents = context.residents()
+        ui.notify(f"Making paddles for {len(residents)} residents ...")
         try:
             pictures = await context.in_thread(_make_paddles, residents, folder)  # seconds: OpenCV drawing
         except TangyError as exc:

@@ -101,6 +101,26 @@ def page(browser):
 
 
 @pytest.fixture
+def stop_in_another_tab(browser, app):
+    """Press the emergency stop in a second tab (on the Facilitate page, opened first); returns
+    once its answer is on that page (no game runs: "Nothing is moving")."""
+    from playwright.sync_api import expect
+
+    context = browser.new_context()
+    tab = context.new_page()
+    tab.goto(app.url)
+    stop = tab.get_by_role("button", name="Emergency stop (Esc)")
+    expect(stop).to_be_visible()
+
+    def press() -> None:
+        stop.click()
+        expect(tab.get_by_text("Nothing is moving: no game is running").last).to_be_visible()
+
+    yield press
+    context.close()
+
+
+@pytest.fixture
 def start_teaching():
     """Open the Teach page and start a session as ``teacher``."""
     from playwright.sync_api import expect

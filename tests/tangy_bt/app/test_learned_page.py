@@ -29,24 +29,14 @@ def shows(page, text: str) -> bool:
     return page.evaluate("text => document.body !== null && document.body.innerText.includes(text)", text)
 
 
-def test_a_stop_in_one_tab_is_answered_while_another_loads_a_large_policy(browser, page, app):
+def test_a_stop_in_one_tab_is_answered_while_another_loads_a_large_policy(page, app, stop_in_another_tab):
     large_policy(app.facility / "policies" / "bingo.json")
-    page.goto(app.url)  # the caregiver's tab, with the stop button
-    stop = page.get_by_role("button", name="Emergency stop (Esc)")
-    expect(stop).to_be_visible()
-    context = browser.new_context()
-    try:
-        learned = context.new_page()
-        learned.goto(f"{app.url}/learned", wait_until="commit")  # before the fix: once the policy is loaded
-        learned.wait_for_function("texts => document.body !== null && texts.some(t => "
-                                  "document.body.innerText.includes(t))", arg=[LOADING, LOADED],
-                                  polling=100)
+    page.goto(f"{app.url}/learned", wait_until="commit")  # before the fix: once the policy is loaded
+    page.wait_for_function("texts => document.body !== null && texts.some(t => document.body.innerText.includes(t))",
+                           arg=[LOADING, LOADED], polling=100)
 
-        stop.click()
-        expect(page.get_by_text("Nothing is moving: no game is running")).to_be_visible()
-        loaded_when_answered = shows(learned, LOADED)  # read after the answer: it was so when answered
+    stop_in_another_tab()
+    loaded_when_answered = shows(page, LOADED)  # read after the answer: it was so when answered
 
-        expect(learned.get_by_text(LOADED)).to_be_visible(timeout=180_000)  # slow on a shared machine
-        assert not loaded_when_answered, "the stop was answered only once the other tab's policy had loaded"
-    finally:
-        context.close()
+    expect(page.get_by_text(LOADED)).to_be_visible(timeout=180_000)  # slow on a shared machine
+    assert not loaded_when_answered, "the stop was answered only once the other tab's policy had loaded"

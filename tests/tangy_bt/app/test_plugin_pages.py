@@ -73,3 +73,15 @@ def test_every_new_page_names_its_controls(page, app):
             name = control.evaluate("e => e.getAttribute('aria-label') || e.labels?.[0]?.textContent || "
                                     "e.innerText || e.closest('label')?.innerText || ''")
             assert name.strip(), f"{path}: " + control.evaluate("e => e.outerHTML")[:200]
+
+
+
+def test_a_stop_in_another_tab_is_answered_while_paddles_are_made(page, app, stop_in_another_tab):
+    page.goto(f"{app.url}/activity/trivia/questions")
+    page.get_by_role("button", name="Make paddles").click()  # seconds of drawing: 24 paddles
+    page.wait_for_function("() => /Making paddles for 6 residents|^24 paddles for 6/m.test(document.body.innerText)",
+                           polling=100)
+    stop_in_another_tab()
+    made_when_answered = page.get_by_text(re.compile(r"^24 paddles for 6 residents")).count() > 0
+    expect(page.get_by_text(re.compile(r"^24 paddles for 6 residents"))).to_be_visible(timeout=120_000)
+    assert not made_when_answered, "the stop was answered only once the other tab's paddles were made"
