@@ -74,6 +74,21 @@ def test_a_decision_says_which_teachers_taught_its_situation(state, tmp_path):
     assert game.decision.behavior == "greet" and game.decision.teachers == {"Ann": 2, "Ben": 1}
 
 
+def test_a_game_plays_the_policy_the_page_loaded_in_a_worker_without_loading_it_again(state, tmp_path):
+    from tangy_bt.learning import policy_file
+    from tangy_bt.learning.policy import train
+
+    bingo = state.registry.activity("bingo")
+    path = tmp_path / "policy.json"
+    policy_file.save(train(bingo.default_demonstrations()), path)
+    loaded = policy_file.load(path, bingo.schema)
+    path.write_text("{damaged since}")  # loading it again would fail
+    game = state.start_game(GameRequest("bingo", policy=path), loaded)
+    game.end()
+    game.wait(10)
+    assert game.policy is loaded
+
+
 def test_a_game_in_a_room_shows_its_tables_and_plans_its_trips(state):
     import time
 
