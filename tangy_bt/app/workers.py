@@ -175,6 +175,7 @@ class Workers:
             self._queue.put(None)
             if self._relay is not None:
                 self._relay.join(5)
+            self._queue.cancel_join_thread()  # a worker ended while reporting must not hold up the exit
             self._queue.close()
 
     def _relay_progress(self) -> None:
