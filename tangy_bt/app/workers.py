@@ -172,11 +172,13 @@ class Workers:
                 worker.terminate()
             for worker in workers:
                 worker.join(5)
+            pool.shutdown(wait=True)  # its queues closed now, not left to the exit (leaked semaphores)
             self._queue.put(None)
             if self._relay is not None:
                 self._relay.join(5)
             self._queue.cancel_join_thread()  # a worker ended while reporting must not hold up the exit
             self._queue.close()
+            self._queue = self._relay = None
 
     def _relay_progress(self) -> None:
         for message in iter(self._queue.get, None):
