@@ -142,11 +142,12 @@ class Workers:
         self._reporting: dict[int, Callable[[int, int], None]] = {}
         self._numbers = itertools.count(1)
         self._lock = threading.Lock()
+        self._stopped = False
 
     def start(self) -> None:
         """Start the process pool and its first worker now (idempotent)."""
         with self._lock:
-            if self._pool is not None:
+            if self._pool is not None or self._stopped:
                 return
             context = multiprocessing.get_context("spawn")
             self._queue = context.Queue()
@@ -158,6 +159,7 @@ class Workers:
 
     def stop(self) -> None:
         """Cancel what waits, end the workers (a job half-way is not waited for), stop the relay."""
+        self._stopped = True  # no new pool while the app goes: its exit would wait for the job
         self._end_pool()
         self._threads.shutdown(wait=False, cancel_futures=True)
 
@@ -199,7 +201,8 @@ class Workers:
         """``job(*args, **kwargs)`` in the process pool: ``job`` and its arguments are pickled, so
         a module-level function of plain data; ``progress`` is called here with what it reports."""
         self.start()
-        assert self._pool is not None
+        if self._pool is None:
+            raise JobFailed(f"{_named(job)} was not started: the app is stopping")
         number = next(self._numbers) if progress is not None else None
         if number is not None:
             self._reporting[number] = progress
@@ -207,7 +210,7 @@ class Workers:
             return await self._run(self._pool, job, functools.partial(_in_worker, job, args, kwargs, number))
         except BrokenProcessPool:
             log.exception("the app's worker process died running %s", _named(job))
-            self._end_pool()  # the next process job starts a new pool
+            await asyncio.to_thread(self._end_pool)  # joins what is left; the next job starts a new pool
             raise JobFailed(f"{_named(job)} failed: its worker process died (the app's log says more)") from None
         finally:
             if number is not None:

@@ -81,3 +81,10 @@ def test_a_worker_that_dies_is_one_line_and_the_next_job_gets_a_new_one():
         assert asyncio.run(workers.in_process(pow, 2, 10)) == 1024
     finally:
         workers.stop()
+
+
+def test_no_job_starts_a_pool_once_the_app_has_stopped_its_workers():
+    workers = Workers(processes=1)
+    workers.stop()
+    with pytest.raises(JobFailed, match="^Pow was not started: the app is stopping$"):
+        asyncio.run(workers.in_process(pow, 2, 10))
