@@ -83,6 +83,7 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
         return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
     install_guards(app, settings)
     logging.basicConfig(format="%(asctime)s %(message)s")  # the guards' refusals, one line each
+    app.on_startup(state.workers.start)
     app.on_shutdown(state.close)
     print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it)", flush=True)
     ui.run(host=settings.host, port=settings.port, title="Tangy", reload=False, show=show,

@@ -11,9 +11,11 @@ from typing import Any
 from tangy_bt.activity import Activity
 from tangy_bt.app.live import GameRequest, LiveGame
 from tangy_bt.app.uploads import MAX_UPLOAD_BYTES
+from tangy_bt.app.workers import Workers
 from tangy_bt.behaviors.library import BehaviorLibrary, facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
+from tangy_bt.learning.policy import ActivityPolicy
 from tangy_bt.learning.store import DemonstrationStore
 from tangy_bt.registry import AppPageSpec, PluginRegistry
 from tangy_bt.roster import RosterEntry, facility_residents, residents_file, write_roster
@@ -46,6 +48,7 @@ class AppState:
         self._store: DemonstrationStore | None = None
         self.lock = threading.RLock()  # one teaching command or game start at a time
         self._jpegs: dict[str, tuple[int, bytes]] = {}
+        self.workers = Workers()  # heavy jobs, off the event loop the stop shares
 
     def activity(self, name: str) -> Activity:
         """The activity as this facility has it, with the behaviors it created."""
@@ -77,7 +80,8 @@ class AppState:
             return write_roster(residents_file(self.settings.facility), entries)
 
     # facilitating ---------------------------------------------------------------------------
-    def start_game(self, request: GameRequest) -> LiveGame:
+    def start_game(self, request: GameRequest, policy: ActivityPolicy | None = None) -> LiveGame:
+        """``policy``: ``request.policy`` already loaded (else it is loaded here)."""
         with self.lock:
             if self.teaching is not None:
                 raise TangyError("a teaching session is open: end it on the Teach page first")
@@ -87,7 +91,7 @@ class AppState:
             schema = self.activity(request.activity).schema
             teachers = self.store.teachers_by_state(schema) if request.policy is not None else None
             game = LiveGame(self.registry, request, self.settings.facility, drivers, save_pick=self.save_pick,
-                            teachers=teachers)
+                            teachers=teachers, policy=policy)
             game.start()
             self.game = game
             return game
@@ -166,5 +170,6 @@ class AppState:
             self.game.end()
             self.game.wait(5)
         self.end_teaching()
+        self.workers.stop()
         if self._store is not None:
             self._store.close()
