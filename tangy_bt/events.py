@@ -73,7 +73,8 @@ CONSOLE_ACTIONS = {"pause": "pause", "resume": "resume", "emergency_stop": "EMER
 class TranscriptSink:
     """A readable live transcript: what the robot says and does, to whom, and what it sees.
 
-    The core formats its own events (behavior, interrupted, console, supervision, navigation, end); ``formatter`` (the
+    The core formats its own events (behavior, interrupted, behavior_failed, link, console, supervision,
+    navigation, end); ``formatter`` (the
     activity's ``format_event``) formats the activity's. An event neither formats, or whose
     formatter fails, is shown generically: never dropped, never a crash. A formatter that
     returns ``""`` hides its event on purpose (it repeats what a behavior line said).
@@ -101,12 +102,16 @@ class TranscriptSink:
             if kind == "console":
                 return f"The facilitator: {CONSOLE_ACTIONS.get(event['action'], event['action'])}"
             if kind == "navigation":
-                if event["status"] == "arrived":
-                    return (f"{self.robot} arrives at {event['destination']} ({event['path_length']:.1f} m in "
-                            f"{event['seconds']:.0f} s)")
+                if event["status"] == "arrived":  # a robot's own planner may not say how far it drove
+                    length = f"{event['path_length']:.1f} m in " if "path_length" in event else ""
+                    return f"{self.robot} arrives at {event['destination']} ({length}{event['seconds']:.0f} s)"
                 if event["status"] == "waiting":
                     return f"{self.robot} waits for the way to {event['destination']} to clear ({event['reason']})"
                 return f"{self.robot} cannot get to {event['destination']}: {event['reason']}"
+            if kind == "behavior_failed":
+                return f"{self.robot} could not carry out {event['name']}: {event['reason']}"
+            if kind == "link":
+                return f"The robot: {event['message']}"
             if kind == "supervision":
                 did = f"picks {event['picked']}" if event["verdict"] == "pick" else "skips it"
                 return f"{event.get('caregiver') or 'The caregiver'} stops {event['drawn']} before it starts and {did}"

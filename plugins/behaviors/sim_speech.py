@@ -34,6 +34,16 @@ def _say_once_that_speech_is_text() -> None:
               file=sys.stderr)
 
 
+def spoken_seconds(engine: Espeak | None, text: str) -> tuple[Path | None, float]:
+    """How long saying ``text`` takes (and its audio): espeak-ng's synthesis, else an estimate."""
+    if not text.strip():
+        return None, 0.0
+    if engine is None:
+        _say_once_that_speech_is_text()
+        return None, speech_seconds(text)
+    return engine.synthesise(text)
+
+
 class SimSpeech(TimedExecutor):
     def __init__(self, robot: Any) -> None:
         super().__init__(robot)
@@ -41,12 +51,8 @@ class SimSpeech(TimedExecutor):
         self.last_audio: Path | None = None
 
     def duration(self, command: Command) -> float:
-        if not command.speech.strip():
-            return 0.0
-        if self.engine is None:
-            _say_once_that_speech_is_text()
-            return speech_seconds(command.speech)
-        self.last_audio, seconds = self.engine.synthesise(command.speech)
+        audio, seconds = spoken_seconds(self.engine, command.speech)
+        self.last_audio = audio or self.last_audio
         return seconds
 
 

@@ -2,7 +2,9 @@
 
 Lifecycle (py_trees): ``initialise`` binds the behavior to the world (``Game.bind``) and starts
 it on every executor (``Game.started``); ``update`` is RUNNING while any executor is busy, then
-SUCCESS (``Game.completed``); ``terminate(INVALID)`` — a preemption by the emergency stop, a
+SUCCESS (``Game.completed``), or FAILURE when an executor says it could not carry the command out
+(``Robot.failure``: the robot rejected or aborted it, or it timed out) — the other executors are
+stopped, the game hears it was interrupted, and the selector above draws again; ``terminate(INVALID)`` — a preemption by the emergency stop, a
 pause, or for an interruptible behavior a change the game watches — cancels the executors
 (``Game.interrupted``).
 """
@@ -81,7 +83,16 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
     def update(self) -> Status:
         if self.command is None:
             return Status.FAILURE
-        if self.robot.busy():
+        busy = self.robot.busy()  # busy() is where an executor notices a goal timed out
+        failure = self.robot.failure()
+        if failure is not None:
+            command, self.command = self.command, None
+            self.robot.cancel(command)
+            self.game.interrupted(command)
+            self.feedback_message = f"failed: {failure}"
+            self.events.emit(self.robot.clock.now(), "behavior_failed", name=self.name, reason=failure)
+            return Status.FAILURE
+        if busy:
             return Status.RUNNING
         command, self.command = self.command, None
         self.game.completed(command)

@@ -29,6 +29,9 @@ class Clock:
     def __init__(self) -> None:
         self._queue: list[_Entry] = []
         self._order = itertools.count()
+        #: How many callbacks have run: a driver in lockstep with a simulator behind a bridge
+        #: knows from it (and :meth:`now`) whether anything can have happened since it last looked.
+        self.ran = 0
 
     def now(self) -> float:
         raise NotImplementedError
@@ -55,6 +58,7 @@ class Clock:
         while self._queue and self._queue[0].t <= now:
             entry = heapq.heappop(self._queue)
             if not entry.cancelled:
+                self.ran += 1
                 entry.callback()
 
     def advance(self) -> None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from tangy_bt.activity import Activity, Game, Player
 from tangy_bt.behavior import Command
@@ -40,6 +40,8 @@ class EnvironmentRequest:
     residents: Sequence[RosterEntry] | None = None
     #: The activity room (walls, tables, seats, front); None: the 2-D room model without furniture.
     room: Room | None = None
+    #: The robot's profile for a hardware environment (``--robot FILE``: a path or a parsed profile).
+    robot: Any = None
 
 
 class Environment(Protocol):

@@ -46,6 +46,8 @@ class GameSettings:
     residents: Sequence[RosterEntry] | None = None
     #: The activity room to seat them in and navigate (``tangy run --room``); None: no furniture.
     room: Any = None
+    #: The robot's profile (``--robot FILE``) for a hardware environment such as ``ros``.
+    robot: Any = None
 
     @property
     def player_count(self) -> int:
@@ -71,7 +73,8 @@ class GameParts:
         self.clock: Clock = WallClock() if settings.realtime else SimClock()
         self.events = EventLog(sinks)
         request = EnvironmentRequest(activity=activity, players=settings.player_count, rng=rng, clock=self.clock,
-                                     staged=settings.staged, residents=settings.residents, room=settings.room)
+                                     staged=settings.staged, residents=settings.residents, room=settings.room,
+                                     robot=settings.robot)
         self.env: Environment = registry.environment(settings.environment)(request)
         library = BehaviorLibrary(activity, settings.facility) if settings.facility is not None else None
         behaviors = ({name: library.get(name) for name in activity.schema.behaviors} if library

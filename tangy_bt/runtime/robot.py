@@ -26,7 +26,9 @@ MIN_BEHAVIOR_SECONDS = 1.0
 class Executor(Protocol):
     """Carries out one modality of a command (speech, gesture, tablet, navigation, ...).
 
-    ``close()``, when an executor has it, is called once when the session ends.
+    ``close()``, when an executor has it, is called once when the session ends. ``failure()``,
+    when it has it, returns why the command it was given did not complete (a goal the robot
+    rejected or aborted, a result that never came) or None; the behavior then ends as failed.
     """
 
     def start(self, command: Command) -> None: ...
@@ -106,7 +108,17 @@ class Robot:
         self.env.robot_started(command)
 
     def busy(self) -> bool:
-        return self.clock.now() < self._beat_until or any(e.busy() for e in self.executors.values())
+        busy = [e.busy() for e in self.executors.values()]  # each looks, so each can notice its timeout
+        return self.clock.now() < self._beat_until or any(busy)
+
+    def failure(self) -> str | None:
+        """Why an executor could not carry out the current command, or None (executors without
+        ``failure()`` never fail)."""
+        for modality, executor in self.executors.items():
+            reason = getattr(executor, "failure", lambda: None)()
+            if reason is not None:
+                return f"{modality}: {reason}"
+        return None
 
     def completed(self, command: Command) -> None:
         self.env.robot_completed(command)

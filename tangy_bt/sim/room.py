@@ -72,6 +72,39 @@ def seat_people(residents: Sequence[RosterEntry], plan: Room | None = None) -> l
             for i, r in enumerate(residents)]
 
 
+def place_pose(name: str, players: Sequence[Player], plan: Room | None = None) -> tuple[float, float, float]:
+    """Where the robot stands for a place (``"front"`` or a player's id), and its heading there
+    (radians): the room file's front and approach poses, else in front of the seat. A real room
+    and the simulated one share it, so both send the robot to the same spots."""
+    if name == "front":
+        if plan is not None:
+            return (*plan.front[:2], math.radians(plan.front[2]))
+        return (*FRONT, math.radians(90.0))
+    player = next((p for p in players if p.id == name), None)
+    if player is None:
+        raise KeyError(name)
+    if plan is not None:
+        from tangy_bt.navigation.planner import approach_pose
+
+        x, y, heading = approach_pose(plan.seat(player.seat), plan)
+        return (x, y, math.radians(heading))
+    x, y = player.position
+    return (x, y - APPROACH, math.radians(90.0))
+
+
+def user_at(position: Position, players: Sequence[Player], plan: Room | None = None) -> Player | None:
+    """Whose seat a robot at ``position`` stands at (within :data:`AT_TOLERANCE`)."""
+    for p in players:
+        if math.dist(place_pose(p.id, players, plan)[:2], position) <= AT_TOLERANCE:
+            return p
+    return None
+
+
+def place_at(position: Position, plan: Room | None = None) -> str | None:
+    front = plan.front[:2] if plan is not None else FRONT
+    return "front" if math.dist(front, position) <= AT_TOLERANCE else None
+
+
 class SimRoom:
     """``people`` are who the simulated group seats (``seats[i]`` is where ``people[i]`` sits):
     the facility's residents by name and seat, or default names in seats 1, 2, 3 ..."""
@@ -109,17 +142,7 @@ class SimRoom:
 
     def pose(self, name: str) -> tuple[float, float, float]:
         """Where the robot stands for a place, and its heading there (radians)."""
-        if name == "front":
-            heading = self.plan.front[2] if self.plan is not None else 90.0
-            return (*self.front, math.radians(heading))
-        player = self.player(name)
-        if self.plan is not None:
-            from tangy_bt.navigation.planner import approach_pose
-
-            x, y, heading = approach_pose(self.plan.seat(player.seat), self.plan)
-            return (x, y, math.radians(heading))
-        x, y = player.position
-        return (x, y - APPROACH, math.radians(90.0))
+        return place_pose(name, self._players, self.plan)
 
     def begin(self, game: Game) -> None:
         self.group.join(game)
@@ -151,15 +174,10 @@ class SimRoom:
 
     def user_at_robot(self, position: Position | None = None) -> Player | None:
         """Whose seat the robot stands at: really (the default), or at ``position``."""
-        at = self.robot_position if position is None else position
-        for p in self._players:
-            if math.dist(self.place(p.id), at) <= AT_TOLERANCE:
-                return p
-        return None
+        return user_at(self.robot_position if position is None else position, self._players, self.plan)
 
     def place_at_robot(self, position: Position | None = None) -> str | None:
-        at = self.robot_position if position is None else position
-        return "front" if math.dist(self.front, at) <= AT_TOLERANCE else None
+        return place_at(self.robot_position if position is None else position, self.plan)
 
     def localised_position(self) -> Position:
         """Where the robot's localisation puts it (the truth when nothing localises it)."""

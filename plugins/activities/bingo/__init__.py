@@ -35,6 +35,8 @@ def _card_camera(robot: Any) -> Any:
 def tangy_register_sensors(register: Callable[..., None]) -> None:
     register(percept="user_view", name="sim", factory=_sim_card_view)
     register(percept="user_view", name="vision", factory=_card_camera)
+    # on a robot over ROS: the robot's own reader publishes it as JSON (see docs/robot.md)
+    register(percept="user_view", name="ros", factory=lambda robot: robot.env.percept("user_view"))
 
 
 @hookimpl

@@ -34,6 +34,8 @@ def _paddle_camera(robot: Any) -> Any:
 def tangy_register_sensors(register: Callable[..., None]) -> None:
     register(percept="paddles", name="sim", factory=_sim_paddles)
     register(percept="paddles", name="vision", factory=_paddle_camera)
+    # on a robot over ROS: the robot's own reader publishes it as JSON (see docs/robot.md)
+    register(percept="paddles", name="ros", factory=lambda robot: robot.env.percept("paddles"))
 
 
 @hookimpl

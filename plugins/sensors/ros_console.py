@@ -1,0 +1,41 @@
+"""The console of a robot on ROS (``console=ros``): its own emergency stop or bumper
+(``std_msgs/Bool``), and the pause that holds the game while the link is down and until the
+caregiver resumes. When the e-stop goes on, every goal is cancelled and the base gets a zero
+velocity at once; what happens to the link goes into the transcript."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tangy_bt.hookspecs import hookimpl
+from tangy_bt.ros import environment
+from tangy_bt.ros.latest import Latest
+from tangy_bt.world import Console
+
+
+class RosConsole:
+    def __init__(self, robot: Any) -> None:
+        self.robot = robot
+        self.env = environment.of(robot)
+        topic = self.env.profile.percepts.get("console")
+        self.estop = Latest(self.env.link, topic, lambda m: bool(m.get("data")), False) if topic else None
+        if self.estop is not None:
+            self.estop.listen(self._estop_heard)
+
+    def _estop_heard(self, pressed: bool) -> None:
+        if pressed:  # on the transport's thread: stop now, not at the next tick
+            for tracker in list(self.env.trackers):
+                tracker.abandon()
+            self.env.zero_velocity()
+
+    def read(self) -> Console:
+        for news in self.env.link_news():
+            if self.robot.events is not None:
+                self.robot.events.emit(self.robot.clock.now(), "link", message=news, connected=self.env.link.connected)
+        estop = bool(self.estop.get()) if self.estop is not None else False
+        return Console(estop=estop, paused=self.env.held)
+
+
+@hookimpl
+def tangy_register_sensors(register: Any) -> None:
+    register(percept="console", name="ros", factory=RosConsole)

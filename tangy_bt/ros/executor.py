@@ -1,0 +1,57 @@
+"""What every ROS executor shares: one action goal at a time, tracked by :class:`GoalTracker`,
+and the executor side of the stop contract and of the failure channel (``failure()``: why the
+last command did not complete, which ends the behavior as failed)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from tangy_bt.errors import TangyError
+from tangy_bt.ros import environment
+from tangy_bt.ros.actions import GoalTracker
+from tangy_bt.ros.environment import Confirmed
+from tangy_bt.ros.profile import Endpoint
+
+
+class ActionExecutor:
+    modality = ""
+    #: Seconds without feedback before a goal counts as stalled (None: the action sends none).
+    feedback = True
+
+    def __init__(self, robot: Any, endpoint: Endpoint | None = None) -> None:
+        self.robot = robot
+        self.env = environment.of(robot)
+        self.profile = self.env.profile
+        endpoint = endpoint or getattr(self.profile, self.modality)
+        if endpoint is None:
+            raise TangyError(f"the robot profile has no [{self.modality}]: add it, or choose another "
+                             f"{self.modality} driver with --driver {self.modality}=NAME")
+        self.goals = GoalTracker(self.env.link, endpoint, timeout=self.profile.timeouts[self.modality],
+                                 stall=self.profile.feedback_stall if self.feedback else None,
+                                 on_feedback=self.heard)
+        self.env.trackers.append(self.goals)
+
+    def heard(self, feedback: dict[str, Any]) -> None:
+        """Feedback on the running goal (on the transport's thread)."""
+
+    def busy(self) -> bool:
+        return self.goals.busy()
+
+    def failure(self) -> str | None:
+        return self.goals.failure()
+
+    def cancel(self) -> None:
+        self.goals.cancel()
+
+    def stop(self) -> Confirmed:
+        self.goals.cancel()
+        return Confirmed(self.env.link.connected)
+
+    def pause(self) -> Confirmed:
+        return self.stop()
+
+    def resume(self) -> Confirmed:
+        return Confirmed(self.env.link.connected)
+
+    def release(self) -> Confirmed:
+        return Confirmed(True)

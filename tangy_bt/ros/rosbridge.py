@@ -1,0 +1,131 @@
+"""The rosbridge transport: roslibpy 2.1 on its asyncio event loop (its default Twisted one
+cannot reconnect within a process once terminated, roslibpy#56). roslibpy is imported when a
+connection is made, so nothing else needs the ``ros`` extra."""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from typing import Any
+from urllib.parse import urlsplit
+
+from tangy_bt.errors import TangyError
+from tangy_bt.ros.transport import ActionOutcome, Feedback, GoalStatus, LinkLost, Outcome
+
+#: Seconds between reconnection attempts at first (roslibpy backs off from there).
+RECONNECT_DELAY = 0.2
+MAX_RECONNECT_DELAY = 2.0
+
+
+def _roslibpy() -> Any:
+    try:
+        import roslibpy
+    except ImportError:
+        raise TangyError("the ROS bridge needs roslibpy: pip install 'tangy-bt[ros]'") from None
+    return roslibpy
+
+
+class RosbridgeTransport:
+    def __init__(self, url: str) -> None:
+        parts = urlsplit(url)
+        if parts.scheme not in ("ws", "wss") or not parts.hostname:
+            raise TangyError(f"a rosbridge address is ws://HOST:PORT, not {url!r}")
+        self.url = url
+        self._parts = parts
+        self._ros: Any = None
+        self._topics: dict[tuple[str, str], Any] = {}
+        self._actions: dict[tuple[str, str], Any] = {}
+        self._link_callbacks: list[Callable[[bool], None]] = []
+        self._lock = threading.Lock()
+        self._up = threading.Event()
+
+    def connect(self, timeout: float) -> None:
+        roslibpy = _roslibpy()
+        from roslibpy.comm.comm_asyncio import AsyncioRosBridgeClientFactory
+
+        AsyncioRosBridgeClientFactory.set_initial_delay(RECONNECT_DELAY)
+        AsyncioRosBridgeClientFactory.set_max_delay(MAX_RECONNECT_DELAY)
+        self._ros = roslibpy.Ros(self._parts.hostname, self._parts.port or 9090, is_secure=self._parts.scheme == "wss",
+                                 transport=roslibpy.comm.TRANSPORT_ASYNCIO)
+        self._ros.on("ready", lambda _proto: self._link(True))
+        self._ros.on("close", lambda _proto: self._link(False))
+        self._ros.connect()
+        if not self._up.wait(timeout):
+            self.close()
+            raise TangyError(f"no rosbridge answers at {self.url} (is rosbridge_server running on the robot?)")
+
+    def _link(self, up: bool) -> None:
+        (self._up.set if up else self._up.clear)()
+        for callback in list(self._link_callbacks):
+            callback(up)
+
+    @property
+    def connected(self) -> bool:
+        return self._up.is_set()
+
+    def on_link(self, callback: Callable[[bool], None]) -> None:
+        self._link_callbacks.append(callback)
+
+    def _topic(self, topic: str, msg_type: str) -> Any:
+        roslibpy = _roslibpy()
+        with self._lock:
+            key = (topic, msg_type)
+            if key not in self._topics:
+                self._topics[key] = roslibpy.Topic(self._ros, topic, msg_type)
+            return self._topics[key]
+
+    def publish(self, topic: str, msg_type: str, msg: dict[str, Any]) -> None:
+        if not self.connected:
+            raise LinkLost(f"cannot publish on {topic}: the link to the robot is down")
+        self._topic(topic, msg_type).publish(_roslibpy().Message(msg))
+
+    def subscribe(self, topic: str, msg_type: str, callback: Callable[[dict[str, Any]], None]) -> None:
+        self._topic(topic, msg_type).subscribe(lambda message: callback(dict(message)))
+
+    def call_service(self, service: str, srv_type: str, args: dict[str, Any], timeout: float) -> dict[str, Any]:
+        roslibpy = _roslibpy()
+        if not self.connected:
+            raise LinkLost(f"cannot call {service}: the link to the robot is down")
+        try:
+            return dict(roslibpy.Service(self._ros, service, srv_type).call(roslibpy.ServiceRequest(args),
+                                                                             timeout=timeout))
+        except roslibpy.core.ServiceException as exc:
+            raise TangyError(f"{service} failed: {exc}") from None
+        except Exception as exc:  # roslibpy's timeout is its own RosTimeoutError
+            if not self.connected:
+                raise LinkLost(f"the link to the robot dropped during {service}") from None
+            raise TangyError(f"{service} did not answer within {timeout:g} s ({type(exc).__name__})") from None
+
+    def send_goal(self, action: str, action_type: str, goal: dict[str, Any], on_feedback: Feedback,
+                  on_outcome: Outcome) -> str:
+        roslibpy = _roslibpy()
+        if not self.connected:
+            raise LinkLost(f"cannot send a goal to {action}: the link to the robot is down")
+        with self._lock:
+            key = (action, action_type)
+            if key not in self._actions:
+                self._actions[key] = roslibpy.ActionClient(self._ros, action, action_type)
+            client = self._actions[key]
+
+        def ended(result: Any, rejected: bool) -> None:
+            status = result.get("status") if isinstance(result, dict) or hasattr(result, "get") else None
+            status = GoalStatus(int(getattr(status, "value", status or 0)))
+            on_outcome(ActionOutcome(status, result.get("values") if hasattr(result, "get") else result, rejected))
+
+        return client.send_goal(roslibpy.Goal(goal), lambda r: ended(r, False),
+                                lambda f: on_feedback(dict(f)), lambda e: ended(e, True))
+
+    def cancel_goal(self, action: str, goal_id: str) -> None:
+        for (name, _), client in list(self._actions.items()):
+            if name == action and self.connected:
+                client.cancel_goal(goal_id)
+                return
+
+    def close(self) -> None:
+        if self._ros is not None:
+            self._link_callbacks.clear()
+            try:
+                self._ros.close()
+            except Exception:  # closing a link that already dropped: nothing left to release
+                pass
+            self._ros = None
