@@ -4,9 +4,9 @@ Lifecycle (py_trees): ``initialise`` binds the behavior to the world (``Game.bin
 it on every executor (``Game.started``); ``update`` is RUNNING while any executor is busy, then
 SUCCESS (``Game.completed``), or FAILURE when an executor says it could not carry the command out
 (``Robot.failure``: the robot rejected or aborted it, or it timed out) — the other executors are
-stopped, the game hears it was interrupted, and the selector above draws again; ``terminate(INVALID)`` — a preemption by the emergency stop, a
-pause, or for an interruptible behavior a change the game watches — cancels the executors
-(``Game.interrupted``).
+stopped, the game hears it was interrupted, and the selector above draws again;
+``terminate(INVALID)`` — a preemption by the emergency stop, a pause, or for an interruptible
+behavior a change the game watches — cancels the executors (``Game.interrupted``).
 """
 
 from __future__ import annotations

@@ -209,7 +209,9 @@ def _jsonable(value: Any) -> Any:
 
 
 def connect(request: EnvironmentRequest, profile: RobotProfile, *, lockstep: bool = False,
-            transport_factory: Callable[[str], Transport] | None = None) -> RosEnvironment:
+            kind: type[RosEnvironment] | None = None) -> RosEnvironment:
+    """Check the profile covers the activity's percepts, connect, and make the environment
+    (``kind``: a subclass, e.g. a simulator's that also seats its simulated residents)."""
     from tangy_bt.nodes.sensing import all_percepts
     from tangy_bt.ros.rosbridge import RosbridgeTransport
 
@@ -218,9 +220,9 @@ def connect(request: EnvironmentRequest, profile: RobotProfile, *, lockstep: boo
     if unmapped:
         raise TangyError(f"the robot profile maps no topic for {', '.join(unmapped)} "
                          f"({request.activity.title} needs it): add [percepts.NAME] to robot.toml")
-    transport = (transport_factory or RosbridgeTransport)(profile.url)
+    transport = RosbridgeTransport(profile.url)
     transport.connect(CONNECT_TIMEOUT)
-    return RosEnvironment(request, profile, transport, lockstep=lockstep)
+    return (kind or RosEnvironment)(request, profile, transport, lockstep=lockstep)
 
 
 def ros_environment(request: EnvironmentRequest) -> RosEnvironment:

@@ -39,6 +39,7 @@ from tangy_plugins.behaviors.sim_speech import spoken_seconds
 SUCCEEDED, CANCELED, ABORTED, UNKNOWN = 4, 5, 6, 0  # action_msgs/GoalStatus
 ROS1 = {"active": 1, "preempted": 2, "succeeded": 3, "aborted": 4, "rejected": 5}  # actionlib_msgs/GoalStatus
 FAULTS = ("reject", "abort", "silence", "stall")
+GESTURE_FEEDBACK_EVERY = 1.0  # s
 
 
 class RosbridgeServer:
@@ -499,6 +500,8 @@ class SimulatedRobot:
         stamp = points[-1]["time_from_start"]
         seconds = stamp.get("sec", stamp.get("secs", 0)) + stamp.get("nanosec", stamp.get("nsecs", 0)) / 1e9
         self._later(goal, seconds, lambda: goal.finish(SUCCEEDED))
+        for k in range(1, int(seconds / GESTURE_FEEDBACK_EVERY) + 1):  # the controller reports as it goes
+            self._later(goal, k * GESTURE_FEEDBACK_EVERY, lambda: goal.feedback({"joint_names": self.joint_names}))
 
     def _drive(self, goal: Goal, args: dict[str, Any]) -> None:
         pose = (args.get("pose") or args.get("target_pose"))["pose"]["position"]
@@ -547,3 +550,47 @@ def standalone_room(activity: Any, players: int = 4, seed: int = 0) -> SimRoom:
 
     return simulated_room(EnvironmentRequest(activity=activity, players=players, rng=np.random.default_rng(seed),
                                              clock=WallClock()))
+
+
+def bridged_registry(robot: SimulatedRobot, profile_text: str, *, lockstep: bool = True) -> Any:
+    """The installed plugins and an environment ``ros-fixture``: the simulated room built from
+    the session's request exactly as ``sim`` builds it (the same draws of the seed), put behind
+    ``robot``, and the session's ``ros`` environment connected to it over the bridge."""
+    import tomllib
+
+    from tangy_bt.hookspecs import hookimpl
+    from tangy_bt.nodes.sensing import CORE_PERCEPTS
+    from tangy_bt.registry import load_plugins
+    from tangy_bt.ros import environment
+    from tangy_bt.ros.profile import parse
+    from tangy_bt.sim.room import simulated_room
+
+    profile = parse(tomllib.loads(profile_text))
+
+    class BridgedRoom(environment.RosEnvironment):
+        def begin(self, game: Any) -> None:
+            super().begin(game)
+            robot.room.begin(game)  # the residents are handed their cards, not over the wire
+
+    def factory(request: Any) -> Any:
+        room = simulated_room(request)
+        sims = {p: registry.driver("sensor", p, "sim").value(SimpleNamespace(env=room, clock=room.clock,
+                                                                             limits=robot.limits, events=None))
+                for p in request.activity.percepts if p not in CORE_PERCEPTS and p != "help_requests"}
+        robot.attach(room, sims)
+        return environment.connect(request, profile, lockstep=lockstep, kind=BridgedRoom)
+
+    class Plugin:
+        @hookimpl
+        def tangy_register_environments(self, register: Any) -> None:
+            register(name="ros-fixture", factory=factory)
+
+    registry = load_plugins(extra=[("ros-fixture", Plugin())])
+    return registry
+
+
+def ros_drivers(activity: Any) -> dict[str, str]:
+    """Every modality and percept on the ``ros`` drivers."""
+    from tangy_bt.nodes.sensing import all_percepts
+
+    return {**{m: "ros" for m in ("speech", "gesture", "tablet", "navigation")}, **{p: "ros" for p in all_percepts(activity)}}
