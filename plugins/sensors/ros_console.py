@@ -29,9 +29,9 @@ class RosConsole:
             self.env.zero_velocity()
 
     def read(self) -> Console:
-        for news in self.env.link_news():
+        for news, up in self.env.link_news():
             if self.robot.events is not None:
-                self.robot.events.emit(self.robot.clock.now(), "link", message=news, connected=self.env.link.connected)
+                self.robot.events.emit(self.robot.clock.now(), "link", message=news, connected=up)
         estop = bool(self.estop.get()) if self.estop is not None else False
         return Console(estop=estop, paused=self.env.held)
 

@@ -48,6 +48,7 @@ class GoalTracker:
         self._heard_at = 0.0
         self._limit = timeout
         self._deadline: Any = None
+        self._stall_entry: Any = None
         #: Goals whose cancel could not be sent (the link was down): cancelled when it returns.
         self._orphans: list[str] = []
 
@@ -80,6 +81,7 @@ class GoalTracker:
         with self._lock:
             if goal_id == self._goal:
                 self.link.clock.cancel(self._deadline)
+                self.link.clock.cancel(self._stall_entry)
                 self._goal, self._outcome = None, outcome
                 if not outcome.succeeded:
                     self._failure = f"{self.endpoint.name}: {outcome.reason()}"
@@ -101,10 +103,21 @@ class GoalTracker:
             elif not self.link.connected:
                 reason = "the link to the robot dropped"
             else:
+                self._wake_at_stall()
                 return True
         self.cancel()
         self._fail(reason)
         return False
+
+    def _wake_at_stall(self) -> None:
+        """Keep a clock entry at the moment feedback would count as stalled (on the tree's thread:
+        the simulated clock must stop there, not jump past it to the next thing due)."""
+        if self.stall is None:
+            return
+        due = self._heard_at + self.stall
+        if self._stall_entry is None or self._stall_entry.t != due:
+            self.link.clock.cancel(self._stall_entry)
+            self._stall_entry = self.link.clock.call_at(due, lambda: None)
 
     def failure(self) -> str | None:
         with self._lock:
@@ -117,6 +130,8 @@ class GoalTracker:
     def cancel(self) -> bool:
         """Cancel the goal that is running, if any; True when a cancel went on the wire."""
         self.link.clock.cancel(self._deadline)
+        self.link.clock.cancel(self._stall_entry)
+        self._stall_entry = None
         with self._lock:
             goal_id, self._goal, self._failure = self._goal, None, None
         if goal_id is None:

@@ -64,7 +64,8 @@ class RosEnvironment:
         #: The game holds still: the link dropped (until the caregiver resumes) or someone paused.
         self.held = False
         self._lock = threading.Lock()
-        self._link_news: list[str] = []
+        self._link_news: list[tuple[str, bool]] = []
+        self._link_up = True
         self.link.on_link(self._link_changed)
         where = profile.percepts.get("robot_location")
         #: The robot's pose as its localisation reports it (x, y, heading), None until heard.
@@ -129,6 +130,10 @@ class RosEnvironment:
     # the link ---------------------------------------------------------------------------
     def _link_changed(self, up: bool) -> None:
         """On the transport's thread: never block here (no settling, no service calls)."""
+        with self._lock:
+            if up == self._link_up:  # a failed reconnection attempt: still down
+                return
+            self._link_up = up
         if up:
             for tracker in list(self.trackers):
                 tracker.abandon()
@@ -138,10 +143,11 @@ class RosEnvironment:
             self.held = True
             news = "the link to the robot dropped: the game is paused"
         with self._lock:
-            self._link_news.append(news)
+            self._link_news.append((news, up))
 
-    def link_news(self) -> list[str]:
-        """What happened to the link since the last call (the console driver puts it in the transcript)."""
+    def link_news(self) -> list[tuple[str, bool]]:
+        """What happened to the link since the last call, and whether it was up after it (the
+        console driver puts it in the transcript)."""
         with self._lock:
             news, self._link_news = self._link_news, []
         return news

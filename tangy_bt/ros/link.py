@@ -5,7 +5,8 @@ On a real robot the tree runs on the wall clock and messages arrive when they ar
 simulator that shares the session's simulated clock (the test robot, or any simulator that
 steps when told), the tree must not let time jump before the robot has heard what was sent and
 answered what it did; :meth:`Link.settle` is that barrier: a round trip (``/rosapi/get_time``)
-after anything was sent, and once per moment in which something could have happened.
+after anything was sent, and once per moment in which something could have happened. Simulated
+time does not pass without the simulator either: a dropped link is waited for (a while).
 """
 
 from __future__ import annotations
@@ -18,6 +19,8 @@ from tangy_bt.runtime.clock import Clock
 
 SETTLE_SERVICE = ("/rosapi/get_time", "rosapi/GetTime")
 SETTLE_TIMEOUT = 5.0
+#: In lockstep, simulated time waits this long (wall seconds) for a dropped simulator to return.
+LOCKSTEP_RECONNECT = 10.0
 
 
 class Link:
@@ -46,8 +49,10 @@ class Link:
 
     def settle(self, *, after_send: bool = True) -> None:
         """In lockstep: return once the robot has handled all we sent, and we all it sent."""
-        if not self.lockstep or not self.connected:
+        if not self.lockstep:
             return
+        if not self.connected and not self.transport.wait_connected(LOCKSTEP_RECONNECT):
+            return  # the simulator is gone: time goes on, and the game stays paused
         moment = (self.clock.now(), self.clock.ran)
         if not after_send and moment == self._settled:
             return

@@ -38,6 +38,7 @@ class RosbridgeTransport:
         self._link_callbacks: list[Callable[[bool], None]] = []
         self._lock = threading.Lock()
         self._up = threading.Event()
+        self._generation = 0  # connections made so far: a call that spans a reconnection lost its answer
 
     def connect(self, timeout: float) -> None:
         roslibpy = _roslibpy()
@@ -55,6 +56,8 @@ class RosbridgeTransport:
             raise TangyError(f"no rosbridge answers at {self.url} (is rosbridge_server running on the robot?)")
 
     def _link(self, up: bool) -> None:
+        if up:
+            self._generation += 1
         (self._up.set if up else self._up.clear)()
         for callback in list(self._link_callbacks):
             callback(up)
@@ -62,6 +65,9 @@ class RosbridgeTransport:
     @property
     def connected(self) -> bool:
         return self._up.is_set()
+
+    def wait_connected(self, timeout: float) -> bool:
+        return self._up.wait(timeout)
 
     def on_link(self, callback: Callable[[bool], None]) -> None:
         self._link_callbacks.append(callback)
@@ -86,13 +92,14 @@ class RosbridgeTransport:
         roslibpy = _roslibpy()
         if not self.connected:
             raise LinkLost(f"cannot call {service}: the link to the robot is down")
+        generation = self._generation
         try:
             return dict(roslibpy.Service(self._ros, service, srv_type).call(roslibpy.ServiceRequest(args),
                                                                              timeout=timeout))
         except roslibpy.core.ServiceException as exc:
             raise TangyError(f"{service} failed: {exc}") from None
         except Exception as exc:  # roslibpy's timeout is its own RosTimeoutError
-            if not self.connected:
+            if not self.connected or generation != self._generation:
                 raise LinkLost(f"the link to the robot dropped during {service}") from None
             raise TangyError(f"{service} did not answer within {timeout:g} s ({type(exc).__name__})") from None
 

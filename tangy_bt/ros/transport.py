@@ -62,6 +62,10 @@ class Transport(Protocol):
     @property
     def connected(self) -> bool: ...
 
+    def wait_connected(self, timeout: float) -> bool:
+        """Block until the link is up (True) or ``timeout`` s have passed (False)."""
+        ...
+
     def on_link(self, callback: Callable[[bool], None]) -> None:
         """``callback(False)`` when the link drops, ``callback(True)`` when it is back."""
         ...

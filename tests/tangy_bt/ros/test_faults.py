@@ -1,0 +1,94 @@
+"""Faults on the wire end behaviors as failed with a reason (the tree draws again), never a hang;
+a dropped link pauses the game until the caregiver resumes it; the e-stop cancels every goal."""
+
+from __future__ import annotations
+
+import threading
+import time
+
+import pytest
+
+from tangy_bt.runtime.session import Session, SessionSettings, default_policy
+
+pytest.importorskip("roslibpy")
+
+GESTURE, NAVIGATION, SPEECH = "/arm_controller/follow_joint_trajectory", "/navigate_to_pose", "/say"
+
+
+def bridged_session(rosbridge_robot, robot, activity, *, seed=3, players=4, max_minutes=60.0):
+    registry = rosbridge_robot.bridged_registry(robot, robot.profile_toml())
+    settings = SessionSettings(players=players, seed=seed, environment="ros-fixture", max_minutes=max_minutes,
+                               drivers=rosbridge_robot.ros_drivers(activity))
+    return Session(activity, default_policy(activity), registry, settings)
+
+
+@pytest.fixture
+def lockstep_robot(rosbridge_robot):
+    robot = rosbridge_robot.SimulatedRobot(ros=2, lockstep=True)
+    robot.start()
+    yield robot
+    robot.close()
+
+
+@pytest.mark.parametrize(("action", "fault", "reason"), [
+    (GESTURE, "reject", "gesture: /arm_controller/follow_joint_trajectory: the robot rejected the goal: Goal was rejected"),
+    (NAVIGATION, "abort", "navigation: /navigate_to_pose: the goal ended aborted"),
+    (SPEECH, "silence", "speech: /say: no result within"),
+    (GESTURE, "stall", "gesture: /arm_controller/follow_joint_trajectory: no feedback for 10 s"),
+])
+def test_a_goal_that_fails_on_the_robot_fails_its_behavior_and_the_tree_draws_again(
+        rosbridge_robot, lockstep_robot, bingo, action, fault, reason):
+    lockstep_robot.fault(action, fault)
+    with bridged_session(rosbridge_robot, lockstep_robot, bingo, max_minutes=20) as session:
+        session.run()  # returns: no hang
+        events = session.events.events
+    failed = [e for e in events if e["type"] == "behavior_failed"]
+    assert failed and failed[0]["reason"].startswith(reason)
+    after = events[events.index(failed[0]) + 1:]
+    redrawn = [e for e in after if e["type"] == "behavior"]
+    assert not redrawn or failed[0]["name"] in redrawn[0]["redrawn_after"]
+    assert events[-1]["type"] == "end"
+
+
+def test_a_dropped_link_pauses_the_game_until_the_caregiver_resumes_and_the_robot_is_stopped(
+        rosbridge_robot, lockstep_robot, bingo):
+    robot = lockstep_robot
+    with bridged_session(rosbridge_robot, robot, bingo) as session:
+        env = session.env
+
+        def caregiver() -> None:
+            while len(robot.behaviors) < 12:
+                time.sleep(0.005)
+            robot.server.drop()
+            time.sleep(0.3)
+            dropped_at = len(robot.cmd_vel)
+            robot.server.restore()
+            while not any(e["type"] == "link" and e["connected"] for e in list(session.events.events)):
+                time.sleep(0.005)
+            assert len(robot.cmd_vel) > dropped_at  # stopped as soon as the link came back
+            env.resume()
+        helper = threading.Thread(target=caregiver, daemon=True)
+        helper.start()
+        succeeded = session.run()
+        helper.join(5)
+        events = session.events.events
+    links = [e for e in events if e["type"] == "link"]
+    assert [e["connected"] for e in links] == [False, True]
+    assert "paused" in links[0]["message"] and "told to stop" in links[1]["message"]
+    assert robot.cmd_vel[-1] == {"linear": {"x": 0.0, "y": 0.0, "z": 0.0}, "angular": {"x": 0.0, "y": 0.0, "z": 0.0}}
+    assert succeeded, events[-1]
+    assert [e["type"] for e in events].count("end") == 1
+
+
+def test_the_robots_emergency_stop_cancels_every_goal_and_zeroes_the_base(rosbridge_robot, lockstep_robot, bingo):
+    robot = lockstep_robot
+    with bridged_session(rosbridge_robot, robot, bingo, max_minutes=5) as session:
+        def press() -> None:
+            while not robot.goals:
+                time.sleep(0.002)
+            robot.room.console.estop = True
+        threading.Thread(target=press, daemon=True).start()
+        session.run()
+    cancels = [m for _, m in robot.server.received if m["op"] == "cancel_action_goal"]
+    assert cancels and not robot.goals
+    assert robot.cmd_vel
