@@ -21,6 +21,7 @@ from tangy_bt.cli import app as cli_app
 from tangy_bt.cli import behaviors as cli_behaviors
 from tangy_bt.cli import game_options
 from tangy_bt.cli import new_activity as cli_new
+from tangy_bt.cli import robot as cli_robot
 from tangy_bt.cli import room as cli_room
 from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
@@ -98,7 +99,9 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     run.add_argument("--driver", type=_driver, action="append", default=[], metavar="SLOT=NAME",
                      help="use a named driver for a modality or percept (see 'tangy plugins')")
     run.add_argument("--environment", default="sim",
-                     help="where the game runs: sim (the simulated room, default) or an installed robot")
+                     help="where the game runs: sim (the simulated room, default), ros (a robot over ROS, with "
+                          "--robot FILE), or another installed one")
+    cli_robot.add_robot_argument(run)
     run.add_argument("--min-support", type=int, default=DEFAULT_MIN_SUPPORT, metavar="N",
                      help="in a state demonstrated fewer than N times, take the safe behavior instead of "
                           f"the forest's guess (default {DEFAULT_MIN_SUPPORT}; 0 trusts the forest everywhere)")
@@ -148,6 +151,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     cli_app.add_parser(sub)
     cli_study.add_parsers(sub, OneLineParser)
     cli_room.add_parsers(sub, OneLineParser)
+    cli_robot.add_parsers(sub, OneLineParser)
     if registry is not None:
         for provided in registry.of_kind("command"):
             spec = provided.value
@@ -171,20 +175,24 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
         except OSError as exc:
             raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
         sinks.append(jsonl)
+    on_robot = cli_robot.ros_session_settings(activity, args.robot, args.environment)  # checked before anything moves
     room = _room(args.room)
-    drivers = {**(registry.vision_drivers(activity) if args.vision else {}),
+    drivers = {**on_robot.pop("drivers", {}), **(registry.vision_drivers(activity) if args.vision else {}),
                **({"navigation": "planned"} if room is not None else {}), **dict(args.driver)}
     facility = args.facility or default_facility()
-    settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
+    realtime = args.realtime or on_robot.pop("realtime", False)
+    settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=realtime,
                                max_minutes=args.max_minutes, drivers=drivers, environment=args.environment,
                                min_support=max(0, args.min_support), facility=facility,
-                               residents=_residents(args.residents, facility), room=room)
+                               residents=_residents(args.residents, facility), room=room, **on_robot)
     if args.trace is not None and room is None:
         raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
     try:
         with Session(activity, policy, registry, settings, sinks) as session:
             if args.trace is not None:
                 session.env.trace = _trace_writer(args.trace)
+            if args.environment != "sim":
+                cli_robot.console_controls(session.env)
             succeeded = session.run()
             message = session.events.of_type("end")[-1]["message"]
     finally:
@@ -359,6 +367,7 @@ COMMANDS = {
     "run": cmd_run, "schema": cmd_schema, "tree": cmd_tree, "policy": cmd_policy, "train": cmd_train,
     "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
     "new": cli_new.cmd_new, "app": cli_app.cmd_app, "study": cli_study.cmd_study, "room": cli_room.cmd_room,
+    "robot": cli_robot.cmd_robot,
     "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
 }
 

@@ -10,6 +10,7 @@ from typing import TYPE_CHECKING
 from tangy_bt.activity import Activity
 from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.cli.arguments import add_facility, seed
+from tangy_bt.cli.robot import add_robot_argument, console_controls, ros_session_settings
 from tangy_bt.cli.game_options import add_option_argument
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
@@ -34,6 +35,9 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     teach.add_argument("--teacher", type=Path,
                        help="with --auto: a teacher model file (JSON), or 'scripted' for the activity's own")
     teach.add_argument("--games", type=int, default=5, help="with --auto: how many games (default 5)")
+    teach.add_argument("--environment", default="sim",
+                       help="where the robot is: sim (the simulated room, default) or ros (with --robot FILE)")
+    add_robot_argument(teach)
 
     demos = sub.add_parser("demos", help="import, export, list, undo or relabel stored demonstrations")
     demos_sub = demos.add_subparsers(dest="demos_command", required=True, parser_class=parser_class, metavar="ACTION")
@@ -129,11 +133,16 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             games = "1 game" if args.games == 1 else f"{args.games} games"
             print(f"{model.name} demonstrated {games}: {stored} pairs stored in {args.store}")
             return 0
+        on_robot = ros_session_settings(activity, args.robot, args.environment)
+        if on_robot and args.speed != 1.0:
+            raise TangyError("--speed is for the simulated room: a real robot keeps to its own limits")
         settings = TeachingSettings(players=args.players or 4, seed=args.seed, options=options,
                                     speed_factor=args.speed, skip_motion=args.skip_motion,
-                                    facility=args.facility or default_facility())
+                                    facility=args.facility or default_facility(), environment=args.environment,
+                                    **on_robot)
         with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher",
                              settings=settings) as session:
+            console_controls(session.parts.env)
             TeachPrompt(session).cmdloop()
     return 0
 

@@ -219,6 +219,7 @@ def connect(request: EnvironmentRequest, profile: RobotProfile, *, lockstep: boo
     """Check the profile covers the activity's percepts, connect, and make the environment
     (``kind``: a subclass, e.g. a simulator's that also seats its simulated residents)."""
     from tangy_bt.nodes.sensing import all_percepts
+    from tangy_bt.ros.check import check, problems
     from tangy_bt.ros.rosbridge import RosbridgeTransport
 
     unmapped = [p for p in all_percepts(request.activity) if p not in profile.percepts and
@@ -228,6 +229,11 @@ def connect(request: EnvironmentRequest, profile: RobotProfile, *, lockstep: boo
                          f"({request.activity.title} needs it): add [percepts.NAME] to robot.toml")
     transport = RosbridgeTransport(profile.url)
     transport.connect(CONNECT_TIMEOUT)
+    wrong = problems(check(profile, transport))
+    if wrong:  # before anything moves
+        transport.close()
+        more = f" (and {len(wrong) - 1} more)" if len(wrong) > 1 else ""
+        raise TangyError(f"the robot does not fit its profile: {wrong[0]}{more}; see 'tangy robot check'")
     return (kind or RosEnvironment)(request, profile, transport, lockstep=lockstep)
 
 

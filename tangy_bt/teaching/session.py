@@ -66,6 +66,11 @@ class TeachingSettings:
     drivers: Mapping[str, str] = field(default_factory=dict)
     #: The facility whose (customised and created) behaviors the robot performs.
     facility: Path | None = None
+    #: Where the robot is (``sim``, or ``ros`` with ``robot`` its profile), on the wall clock or not.
+    environment: str = "sim"
+    robot: Any = None
+    realtime: bool = False
+    limits: SafetyLimits | None = None
 
 
 class TeachingSession:
@@ -83,8 +88,9 @@ class TeachingSession:
         drivers = {**settings.drivers, **({"gesture": "none"} if settings.skip_motion else {})}
         self.parts = GameParts(activity, registry, GameSettings(
             players=settings.players, seed=settings.seed, options=settings.options, drivers=drivers,
-            limits=SafetyLimits(speed_factor=settings.speed_factor), staged=True, residents=settings.residents,
-            facility=settings.facility,
+            limits=settings.limits or SafetyLimits(speed_factor=settings.speed_factor), staged=True,
+            residents=settings.residents, facility=settings.facility, environment=settings.environment,
+            robot=settings.robot, realtime=settings.realtime,
         ), sinks=[self.recorder, *(sinks or [])])
         self.selector: TeleoperatedSelector | None = None
         self.root = registry.trees().create_root(activity, self._selector)

@@ -261,6 +261,8 @@ class SimulatedRobot:
         self.tablet: list[str] = []
         self.behaviors: list[dict[str, Any]] = []
         self.limits = SafetyLimits()
+        #: Called with the action's name as each goal is taken on (a test's scripted moment).
+        self.on_goal: Callable[[str], None] = lambda action: None
         self._published: dict[str, str] = {}
         self._lock = threading.Lock()
         self.engine = Espeak.installed()
@@ -468,6 +470,7 @@ class SimulatedRobot:
     # the work itself, on the room's clock -------------------------------------------------
     def _begin(self, action: str, goal: Goal, work: Callable[[Goal, dict[str, Any]], None],
                args: dict[str, Any]) -> None:
+        self.on_goal(action)
         fault = self.faults.get(action)
         if fault == "abort":
             self._later(goal, 0.0, lambda: goal.finish(ABORTED))

@@ -82,13 +82,16 @@ def test_a_dropped_link_pauses_the_game_until_the_caregiver_resumes_and_the_robo
 
 def test_the_robots_emergency_stop_cancels_every_goal_and_zeroes_the_base(rosbridge_robot, lockstep_robot, bingo):
     robot = lockstep_robot
-    with bridged_session(rosbridge_robot, robot, bingo, max_minutes=5) as session:
-        def press() -> None:
-            while not robot.goals:
-                time.sleep(0.002)
+    running = []
+
+    def press(action: str) -> None:  # someone presses the robot's e-stop as it sets off for the first time
+        if action == NAVIGATION and not running:
+            running.extend(robot.goals)
             robot.room.console.estop = True
-        threading.Thread(target=press, daemon=True).start()
+    robot.on_goal = press
+    with bridged_session(rosbridge_robot, robot, bingo, max_minutes=5) as session:
         session.run()
-    cancels = [m for _, m in robot.server.received if m["op"] == "cancel_action_goal"]
-    assert cancels and not robot.goals
-    assert robot.cmd_vel
+    cancelled = {m["id"] for _, m in robot.server.received if m["op"] == "cancel_action_goal"}
+    assert running and cancelled >= set(running)  # every goal that was running, the base's among them
+    assert not robot.goals
+    assert robot.cmd_vel[-1]["linear"] == {"x": 0.0, "y": 0.0, "z": 0.0}

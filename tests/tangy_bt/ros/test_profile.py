@@ -1,0 +1,64 @@
+"""The robot profile is checked when it is read: one line naming the key, before anything moves."""
+
+from __future__ import annotations
+
+import math
+import tomllib
+
+import pytest
+
+from tangy_bt.errors import TangyError
+from tangy_bt.ros import profile
+from tangy_bt.safety import SafetyLimits
+
+
+def template(**changes):
+    data = tomllib.loads(profile.TEMPLATE)
+    for key, value in changes.items():
+        table, _, field = key.partition("__")
+        target = data
+        for part in table.split("."):
+            target = target.setdefault(part, {})
+        target[field] = value
+    return data
+
+
+def test_the_template_parses_with_its_comments_saying_what_each_part_is():
+    robot = profile.parse(template())
+    assert robot.ros == 2 and robot.navigation.type == "nav2_msgs/action/NavigateToPose"
+    assert robot.joints[1].to_robot(0.5) == pytest.approx(-0.5)
+    assert robot.limits.base_speed == 0.4 and robot.limits.joint_speed <= SafetyLimits().joint_speed
+
+
+@pytest.mark.parametrize(("changes", "message"), [
+    ({"joints.right_wrist__name": "wrist"}, "joints.right_wrist: Tangy's URDF has no joint 'right_wrist'"),
+    ({"joints.right_elbow__sign": 2}, "joints.right_elbow.sign must be 1 or -1, not 2"),
+    ({"joints.right_elbow__offset": math.inf}, "joints.right_elbow.offset must be a finite number"),
+    ({"limits__joint_speed": 20}, "limits.joint_speed = 20 is above Tangy's safety limit 15"),
+    ({"limits__base_speed": -1}, "limits.base_speed must be a positive number"),
+    ({"bridge__ros": 3}, "bridge.ros must be 1 or 2, not 3"),
+    ({"bridge__url": "http://robot"}, "bridge.url must be a ws:// or wss:// address"),
+    ({"navigation__type": "move_base_msgs/MoveBaseAction"}, "navigation.type must be nav2_msgs/action/NavigateToPose"),
+    ({"tablet__type": "sensor_msgs/Image"}, "tablet.type must be std_msgs/String or std_msgs/msg/String"),
+    ({"tablet__topic": "tablet"}, "tablet.topic must be an absolute ROS name"),
+    ({"percepts.robot_location__type": "nav_msgs/Odometry"}, "percepts.robot_location.type must be"),
+    ({"timeouts__speech": 0}, "timeouts.speech must be a positive number"),
+])
+def test_a_profile_mistake_is_one_line_naming_the_key(changes, message):
+    with pytest.raises(TangyError) as caught:
+        profile.parse(template(**changes))
+    assert str(caught.value).startswith(message) and "\n" not in str(caught.value)
+
+
+def test_ros1_actions_are_spelled_the_ros1_way():
+    data = template(bridge__ros=1, navigation__action="/move_base", navigation__type="move_base_msgs/MoveBaseAction",
+                    gesture__type="control_msgs/FollowJointTrajectoryAction")
+    assert profile.parse(data).navigation.name == "/move_base"
+
+
+def test_a_missing_or_broken_file_is_one_line(tmp_path):
+    with pytest.raises(TangyError, match="no robot profile at .*tangy robot template"):
+        profile.load(tmp_path / "robot.toml")
+    (tmp_path / "robot.toml").write_text("[bridge\n")
+    with pytest.raises(TangyError, match="not valid TOML"):
+        profile.load(tmp_path / "robot.toml")
