@@ -22,7 +22,7 @@ class RosHelpButtons:
         self._pressed: dict[int, bool] = {}
         self._lock = threading.Lock()
         self.topics = [Latest(self.env.link, topic, self._seat_message(seat))
-                       for seat, topic in profile.seat_topics.items()]
+                       for seat, topic in profile.seat_topics.get("help_requests", {}).items()]
         if "help_requests" in profile.percepts:
             self.topics.append(Latest(self.env.link, profile.percepts["help_requests"], self._json_message))
         self.since: dict[str, float] = {}

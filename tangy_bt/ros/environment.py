@@ -222,8 +222,7 @@ def connect(request: EnvironmentRequest, profile: RobotProfile, *, lockstep: boo
     from tangy_bt.ros.check import check, problems
     from tangy_bt.ros.rosbridge import RosbridgeTransport
 
-    unmapped = [p for p in all_percepts(request.activity) if p not in profile.percepts and
-                not (p == "help_requests" and profile.seat_topics)]
+    unmapped = [p for p in all_percepts(request.activity) if p not in profile.percepts and p not in profile.seat_topics]
     if unmapped:
         raise TangyError(f"the robot profile maps no topic for {', '.join(unmapped)} "
                          f"({request.activity.title} needs it): add [percepts.NAME] to robot.toml")

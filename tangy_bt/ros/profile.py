@@ -80,9 +80,10 @@ class RobotProfile:
     frame: str
     joints: tuple[JointMap, ...]
     limits: SafetyLimits
-    #: Percept name -> its topic; help buttons may be one topic per seat (``seat_topics``).
+    #: Percept name -> its topic; a percept may also be one topic per seat (help buttons):
+    #: ``seat_topics[percept][seat]``.
     percepts: Mapping[str, Endpoint] = field(default_factory=dict)
-    seat_topics: Mapping[int, Endpoint] = field(default_factory=dict)
+    seat_topics: Mapping[str, Mapping[int, Endpoint]] = field(default_factory=dict)
     timeouts: Mapping[str, float] = field(default_factory=lambda: dict(DEFAULT_TIMEOUTS))
     feedback_stall: float = DEFAULT_FEEDBACK_STALL
     #: Where the robot says what it does (behavior, to whom): for logs and a simulator's residents.
@@ -96,7 +97,7 @@ class RobotProfile:
             "gesture": self.gesture, "navigation": self.navigation, "tablet": self.tablet, "stop": self.stop,
             "behavior_topic": self.behavior_topic,
             **{f"percepts.{k}": v for k, v in self.percepts.items()},
-            **{f"percepts.help_requests.seats.{k}": v for k, v in self.seat_topics.items()},
+            **{f"percepts.{name}.seats.{k}": v for name, seats in self.seat_topics.items() for k, v in seats.items()},
         }
         return {k: v for k, v in found.items() if v is not None}
 
@@ -195,20 +196,20 @@ def _modality(data: Mapping[str, Any], modality: str, ros: int) -> Endpoint | No
     return endpoint
 
 
-def _percepts(data: Any) -> tuple[dict[str, Endpoint], dict[int, Endpoint]]:
+def _percepts(data: Any) -> tuple[dict[str, Endpoint], dict[str, dict[int, Endpoint]]]:
     if not isinstance(data, Mapping):
         raise TangyError("percepts must be a table ([percepts.NAME])")
     percepts: dict[str, Endpoint] = {}
-    seats: dict[int, Endpoint] = {}
+    seats: dict[str, dict[int, Endpoint]] = {}
     for name, table in data.items():
         where = f"percepts.{name}"
         if not isinstance(table, Mapping):
             raise TangyError(f"{where} must be a table")
-        if name == "help_requests" and "seats" in table:
+        if "seats" in table:  # one std_msgs/Bool per seat (help buttons)
             for seat, seat_table in _table(table, "seats", where).items():
                 if not seat.isdigit() or int(seat) < 1:
                     raise TangyError(f"{where}.seats: {seat!r} is not a seat number")
-                seats[int(seat)] = _endpoint(seat_table, f"{where}.seats.{seat}", BOOL)
+                seats.setdefault(name, {})[int(seat)] = _endpoint(seat_table, f"{where}.seats.{seat}", BOOL)
             continue
         types = {"robot_location": POSE, "console": BOOL}.get(name, STRING)
         percepts[name] = _endpoint(table, where, types)
