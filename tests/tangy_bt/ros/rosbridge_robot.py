@@ -84,6 +84,9 @@ class RosbridgeServer:
             self._server.close()
             for ws in list(self._connections):
                 await ws.close()
+            for task in asyncio.all_tasks():
+                if task is not asyncio.current_task():
+                    task.cancel()
         asyncio.run_coroutine_threadsafe(stop(), self.loop).result(5)
         self.loop.call_soon_threadsafe(self.loop.stop)
         self._thread.join(5)
