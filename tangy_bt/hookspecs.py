@@ -39,8 +39,9 @@ def tangy_register_executors(register: Callable[..., None]) -> None:
 
     Call ``register(modality=..., name=..., factory=...)`` where ``modality`` is one of
     ``speech``, ``gesture``, ``tablet``, ``navigation``, and ``factory(robot)`` returns an
-    object with ``start(command)``, ``busy() -> bool`` and ``cancel()`` (see
-    :class:`tangy_bt.runtime.robot.Executor`). ``robot`` carries the clock, the safety limits and the
+    object with ``start(command)``, ``busy() -> bool`` and ``cancel()``, and optionally
+    ``failure() -> str | None`` (why the command could not be carried out: its behavior then
+    fails and the tree draws again; see :class:`tangy_bt.runtime.robot.Executor`). ``robot`` carries the clock, the safety limits and the
     environment (the simulated room, or a hardware connection).
     """
 
