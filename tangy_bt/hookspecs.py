@@ -41,8 +41,9 @@ def tangy_register_executors(register: Callable[..., None]) -> None:
     ``speech``, ``gesture``, ``tablet``, ``navigation``, and ``factory(robot)`` returns an
     object with ``start(command)``, ``busy() -> bool`` and ``cancel()``, and optionally
     ``failure() -> str | None`` (why the command could not be carried out: its behavior then
-    fails and the tree draws again; see :class:`tangy_bt.runtime.robot.Executor`). ``robot`` carries the clock, the safety limits and the
-    environment (the simulated room, or a hardware connection).
+    fails and the tree draws again; see :class:`tangy_bt.runtime.robot.Executor`). ``robot``
+    carries the clock, the safety limits and the environment (the simulated room, or a hardware
+    connection).
     """
 
 

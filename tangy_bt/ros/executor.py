@@ -15,7 +15,8 @@ from tangy_bt.ros.profile import Endpoint
 
 class ActionExecutor:
     modality = ""
-    #: Seconds without feedback before a goal counts as stalled (None: the action sends none).
+    #: Whether the action sends feedback as it goes (then silence longer than the profile's
+    #: ``feedback_stall`` fails the goal).
     feedback = True
 
     def __init__(self, robot: Any, endpoint: Endpoint | None = None) -> None:

@@ -9,13 +9,11 @@ that does not fit its modality is one line naming the key.
 from __future__ import annotations
 
 import math
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from typing import Any
-from xml.etree import ElementTree
 
 from tangy_bt.errors import TangyError
 from tangy_bt.safety import SafetyLimits
@@ -104,11 +102,15 @@ class RobotProfile:
 
 def urdf_joints() -> set[str]:
     """Tangy's movable joints, from its URDF."""
+    from xml.etree import ElementTree  # imported where used: loading plugins must stay quick
+
     urdf = ElementTree.fromstring((resources.files("tangy_bt.robot_model") / "tangy.urdf").read_text())
     return {j.get("name") for j in urdf.iter("joint") if j.get("type") != "fixed"}
 
 
 def load(path: Path) -> RobotProfile:
+    import tomllib
+
     try:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:

@@ -114,10 +114,9 @@ class RosbridgeTransport:
                 self._actions[key] = roslibpy.ActionClient(self._ros, action, action_type)
             client = self._actions[key]
 
-        def ended(result: Any, rejected: bool) -> None:
-            status = result.get("status") if isinstance(result, dict) or hasattr(result, "get") else None
-            status = GoalStatus(int(getattr(status, "value", status or 0)))
-            on_outcome(ActionOutcome(status, result.get("values") if hasattr(result, "get") else result, rejected))
+        def ended(result: Any, rejected: bool) -> None:  # roslibpy's status is its own enum
+            status = result.get("status", 0)
+            on_outcome(ActionOutcome(GoalStatus(int(getattr(status, "value", status))), result.get("values"), rejected))
 
         return client.send_goal(roslibpy.Goal(goal), lambda r: ended(r, False),
                                 lambda f: on_feedback(dict(f)), lambda e: ended(e, True))

@@ -24,7 +24,7 @@ def tangy(*args: str, cwd=None) -> subprocess.CompletedProcess:
     (["run", "bingo", "--pattern", "zigzag"], "unknown pattern 'zigzag'; choose one of: line, four_corners, x, blackout"),
     (["run", "bingo", "--policy", "/nonexistent/policy.json"], "cannot read policy file /nonexistent/policy.json"),
     (["run", "charades"], "no activity named 'charades'; installed activities: bingo, trivia"),
-    (["run", "bingo", "--driver", "speech=loud"], "no executor driver 'loud' for speech; available: sim"),
+    (["run", "bingo", "--driver", "speech=loud"], "no executor driver 'loud' for speech; available: ros, sim"),
 ])
 def test_bad_input_is_one_line_exit_2_and_no_traceback(args, says):
     result = tangy(*args)

@@ -260,6 +260,7 @@ class SimulatedRobot:
         self.faults: dict[str, str] = {}
         self.goals: dict[str, Goal] = {}
         self.joint_names: list[str] = []
+        self.trajectories: list[dict[str, Any]] = []
         self.cmd_vel: list[dict[str, Any]] = []
         self.tablet: list[str] = []
         self.behaviors: list[dict[str, Any]] = []
@@ -502,6 +503,7 @@ class SimulatedRobot:
     def _gesture(self, goal: Goal, args: dict[str, Any]) -> None:
         trajectory = args["trajectory"]
         self.joint_names = list(trajectory["joint_names"])
+        self.trajectories.append(trajectory)
         points = trajectory["points"]
         stamp = points[-1]["time_from_start"]
         seconds = stamp.get("sec", stamp.get("secs", 0)) + stamp.get("nanosec", stamp.get("nsecs", 0)) / 1e9

@@ -95,3 +95,20 @@ def test_the_robots_emergency_stop_cancels_every_goal_and_zeroes_the_base(rosbri
     assert running and cancelled >= set(running)  # every goal that was running, the base's among them
     assert not robot.goals
     assert robot.cmd_vel[-1]["linear"] == {"x": 0.0, "y": 0.0, "z": 0.0}
+
+
+@pytest.mark.parametrize(("fault", "reason"), [
+    ("reject", "navigation: /move_base: the robot rejected the goal: Goal was rejected"),
+    ("abort", "navigation: /move_base: the goal ended aborted"),
+])
+def test_ros1_actionlib_faults_fail_the_behavior_too(rosbridge_robot, bingo, fault, reason):
+    robot = rosbridge_robot.SimulatedRobot(ros=1, lockstep=True, speech_topic=True)
+    robot.start()
+    try:
+        robot.fault("/move_base", fault)
+        with bridged_session(rosbridge_robot, robot, bingo, max_minutes=10) as session:
+            session.run()
+            failed = [e for e in session.events.events if e["type"] == "behavior_failed"]
+    finally:
+        robot.close()
+    assert failed and failed[0]["reason"] == reason

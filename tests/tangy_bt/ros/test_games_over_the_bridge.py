@@ -4,6 +4,8 @@ and tells the same story as the same seed in the simulated room."""
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from tangy_bt.runtime.session import Session, SessionSettings
@@ -48,3 +50,13 @@ def test_a_whole_game_over_the_bridge_reaches_its_goal_and_tells_the_sim_rooms_s
     assert in_sim[0] and over_ros[0]
     assert story(over_ros[1]) == story(in_sim[1])
     assert robot.joint_names[:2] == ["robot_right_shoulder_pitch", "robot_right_shoulder_roll"]
+    assert robot.trajectories and max(map(fastest_joint, robot.trajectories)) <= 15.0 + 1e-6
+
+
+def fastest_joint(trajectory) -> float:
+    """The fastest any joint moves between two points of a trajectory the robot got, in deg/s."""
+    from tangy_bt.ros.messages import seconds
+
+    points = trajectory["points"]
+    return max(math.degrees(abs(b - a)) / (seconds(q["time_from_start"]) - seconds(p["time_from_start"]))
+               for p, q in zip(points, points[1:]) for a, b in zip(p["positions"], q["positions"]))
