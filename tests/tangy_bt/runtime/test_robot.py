@@ -33,3 +33,37 @@ def test_a_vision_game_shows_each_camera_last_frame_and_what_was_read(registry):
         assert f"{names[user]} {letter}" in caption, caption
     assert views["help_requests"].caption.startswith("Asking for help: ")
     assert views["help_requests"].number != paddles.number
+
+
+class _Plain:
+    """A third-party executor from before the failure channel: no failure() at all."""
+
+    def start(self, command):
+        pass
+
+    def busy(self):
+        return False
+
+    def cancel(self):
+        pass
+
+
+class _Refuses(_Plain):
+    """An executor that says why it could not carry a command out."""
+
+    def __init__(self, reason):
+        self.reason = reason
+
+    def failure(self):
+        return self.reason
+
+
+def test_the_robot_reports_the_first_executors_failure_and_plain_executors_never_fail():
+    from tangy_bt.runtime.clock import SimClock
+    from tangy_bt.runtime.robot import Robot
+
+    robot = Robot(clock=SimClock(), env=None)
+    robot.executors = {"speech": _Plain(), "gesture": _Refuses(None)}
+    assert robot.failure() is None
+    robot.executors["navigation"] = _Refuses("the goal ended aborted")
+    assert robot.failure() == "navigation: the goal ended aborted"
