@@ -36,7 +36,7 @@ class RosSpeech(ActionExecutor):
             return
         say = self.setup.say
         if say.kind == "action":
-            self.goals.send({self.setup.text_field: command.speech}, expected=seconds)
+            self.goals.send(self.setup.goal_for(command.speech), expected=seconds)
             return
         heard = self.done.heard if self.done is not None else 0
         if not self.env.link.publish(say.name, say.type, {"data": command.speech}):

@@ -8,6 +8,7 @@ that does not fit its modality is one line naming the key.
 
 from __future__ import annotations
 
+import copy
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -63,7 +64,19 @@ class SpeechSetup:
 
     say: Endpoint
     done: Endpoint | None = None
+    #: Where the text goes in the action's goal: a field, or a dotted path (``rawtext.text``).
     text_field: str = "text"
+    #: The rest of the goal, as the robot's TTS wants it (``{rawtext = {lang_id = "en_GB"}}``).
+    goal: Mapping[str, Any] = field(default_factory=dict)
+
+    def goal_for(self, text: str) -> dict[str, Any]:
+        goal = copy.deepcopy(dict(self.goal))
+        *path, last = self.text_field.split(".")
+        inner = goal
+        for part in path:
+            inner = inner.setdefault(part, {})
+        inner[last] = text
+        return goal
 
 
 @dataclass(frozen=True)
@@ -142,7 +155,7 @@ def parse(data: Mapping[str, Any]) -> RobotProfile:
         done = _endpoint(_table(table, "done", "speech"), "speech.done", STRING) if "done" in table else None
         if say.kind == "topic" and say.type not in STRING:
             raise TangyError(f"speech: a say topic is a std_msgs/String, not {say.type}")
-        speech = SpeechSetup(say, done, str(table.get("text_field", "text")))
+        speech = SpeechSetup(say, done, str(table.get("text_field", "text")), _table(table, "goal", "speech"))
     gesture = _modality(data, "gesture", ros)
     navigation = _modality(data, "navigation", ros)
     tablet = _endpoint(_table(data, "tablet"), "tablet", STRING) if "tablet" in data else None
@@ -271,7 +284,9 @@ url = "ws://robot.local:9090"
 ros = 2                       # 1 or 2
 
 [speech]
-# A text-to-speech action (its goal's text field is text_field) ...
+# A text-to-speech action (the text goes in the goal's text_field, a dotted path for a nested
+# field; [speech.goal] holds the rest of the goal, e.g. TIAGo's /tts: text_field = "rawtext.text"
+# and [speech.goal.rawtext] lang_id = "en_GB") ...
 action = "/say"
 type = "tangy_msgs/action/Say"
 text_field = "text"

@@ -62,3 +62,11 @@ def test_a_missing_or_broken_file_is_one_line(tmp_path):
     (tmp_path / "robot.toml").write_text("[bridge\n")
     with pytest.raises(TangyError, match="not valid TOML"):
         profile.load(tmp_path / "robot.toml")
+
+
+def test_a_tts_goal_can_put_the_text_in_a_nested_field_beside_fixed_ones():
+    data = template(speech__text_field="rawtext.text")
+    data["speech"]["goal"] = {"rawtext": {"lang_id": "en_GB"}, "speakerName": ""}
+    speech = profile.parse(data).speech
+    assert speech.goal_for("B 12") == {"rawtext": {"lang_id": "en_GB", "text": "B 12"}, "speakerName": ""}
+    assert speech.goal_for("N 40")["rawtext"]["text"] == "N 40"  # each goal is a fresh copy
