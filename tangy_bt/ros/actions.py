@@ -51,6 +51,7 @@ class GoalTracker:
         self._stall_entry: Any = None
         #: Goals whose cancel could not be sent (the link was down): cancelled when it returns.
         self._orphans: list[str] = []
+        self._abandoned: set[str] = set()
 
     def send(self, goal: dict[str, Any], expected: float = 0.0) -> None:
         """Send ``goal``, which should take ``expected`` s; it fails ``timeout`` s after that."""
@@ -65,8 +66,8 @@ class GoalTracker:
         self._deadline = clock.call_at(self._sent_at + self._limit, lambda: None)
         try:
             self.channel.send(goal_id, goal, lambda f: self._feedback(goal_id, f), lambda o: self._ended(goal_id, o))
-        except LinkLost as exc:
-            self._fail(str(exc))
+        except LinkLost:
+            return  # the goal stays pending: the pause that a dropped link brings preempts it
         self.link.settle()
 
     def _feedback(self, goal_id: str, values: dict[str, Any]) -> None:
@@ -79,6 +80,8 @@ class GoalTracker:
 
     def _ended(self, goal_id: str, outcome: ActionOutcome) -> None:
         with self._lock:
+            if goal_id in self._abandoned:  # we stopped it: the tree's preemption ends the behavior
+                return
             if goal_id == self._goal:
                 self.link.clock.cancel(self._deadline)
                 self.link.clock.cancel(self._stall_entry)
@@ -98,11 +101,9 @@ class GoalTracker:
             now = self.link.clock.now()
             if now - self._sent_at >= self._limit:
                 reason = f"no result within {self._limit:.1f} s"
-            elif self.stall is not None and now - self._heard_at >= self.stall:
+            elif self.link.connected and self.stall is not None and now - self._heard_at >= self.stall:
                 reason = f"no feedback for {self.stall:g} s"
-            elif not self.link.connected:
-                reason = "the link to the robot dropped"
-            else:
+            else:  # a dropped link is no failure of the goal: the game pauses, and its return stops the robot
                 self._wake_at_stall()
                 return True
         self.cancel()
@@ -145,12 +146,13 @@ class GoalTracker:
         return True
 
     def abandon(self) -> None:
-        """The link is back: cancel every goal that may still run on the robot. Called on the
-        transport's thread, so it sends and never waits."""
+        """Cancel on the wire every goal that may still run on the robot (the link is back, or the
+        robot's e-stop is pressed). Called on the transport's thread, so it sends and never
+        waits. The behavior itself stays running until the tree preempts it (the pause, the
+        e-stop) or its timeout fails it: a stop is no failure of the behavior."""
         with self._lock:
             goals, self._orphans = [*self._orphans, *([self._goal] if self._goal else [])], []
-            if self._goal is not None:
-                self._goal, self._failure = None, f"{self.endpoint.name}: the link to the robot dropped"
+            self._abandoned.update(goals)
         for goal_id in goals:
             try:
                 self.channel.cancel(goal_id)

@@ -35,7 +35,7 @@ if TYPE_CHECKING:
     from tangy_bt.ros.actions import GoalTracker
     from tangy_bt.ros.transport import Transport
 
-CONNECT_TIMEOUT = 5.0
+CONNECT_TIMEOUT = 15.0  # s: a robot on a busy Wi-Fi, a loaded laptop
 ZERO_TWIST = {"linear": {"x": 0.0, "y": 0.0, "z": 0.0}, "angular": {"x": 0.0, "y": 0.0, "z": 0.0}}
 
 

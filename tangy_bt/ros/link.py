@@ -18,9 +18,9 @@ from tangy_bt.ros.transport import LinkLost, Transport
 from tangy_bt.runtime.clock import Clock
 
 SETTLE_SERVICE = ("/rosapi/get_time", "rosapi/GetTime")
-SETTLE_TIMEOUT = 5.0
+SETTLE_TIMEOUT = 15.0
 #: In lockstep, simulated time waits this long (wall seconds) for a dropped simulator to return.
-LOCKSTEP_RECONNECT = 10.0
+LOCKSTEP_RECONNECT = 30.0
 
 
 class Link:

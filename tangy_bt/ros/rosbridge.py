@@ -5,6 +5,7 @@ connection is made, so nothing else needs the ``ros`` extra."""
 from __future__ import annotations
 
 import threading
+import time
 from collections.abc import Callable
 from typing import Any
 from urllib.parse import urlsplit
@@ -15,6 +16,7 @@ from tangy_bt.ros.transport import ActionOutcome, Feedback, GoalStatus, LinkLost
 #: Seconds between reconnection attempts at first (roslibpy backs off from there).
 RECONNECT_DELAY = 0.2
 MAX_RECONNECT_DELAY = 2.0
+LINK_POLL = 0.01  # s: how often a waiting call looks whether the link is still up
 
 
 def _roslibpy() -> Any:
@@ -89,19 +91,27 @@ class RosbridgeTransport:
         self._topic(topic, msg_type).subscribe(lambda message: callback(dict(message)))
 
     def call_service(self, service: str, srv_type: str, args: dict[str, Any], timeout: float) -> dict[str, Any]:
+        """Waits for the answer, the timeout, or the link dropping (roslibpy keeps a call that
+        was in flight when the link dropped waiting; its answer will never come)."""
         roslibpy = _roslibpy()
         if not self.connected:
             raise LinkLost(f"cannot call {service}: the link to the robot is down")
-        generation = self._generation
-        try:
-            return dict(roslibpy.Service(self._ros, service, srv_type).call(roslibpy.ServiceRequest(args),
-                                                                             timeout=timeout))
-        except roslibpy.core.ServiceException as exc:
-            raise TangyError(f"{service} failed: {exc}") from None
-        except Exception as exc:  # roslibpy's timeout is its own RosTimeoutError
+        generation, answered, box = self._generation, threading.Event(), {}
+
+        def answer(key: str, value: Any) -> None:
+            box[key] = value
+            answered.set()
+        roslibpy.Service(self._ros, service, srv_type).call(
+            roslibpy.ServiceRequest(args), callback=lambda r: answer("values", r), errback=lambda e: answer("error", e))
+        deadline = time.monotonic() + timeout
+        while not answered.wait(LINK_POLL):
             if not self.connected or generation != self._generation:
-                raise LinkLost(f"the link to the robot dropped during {service}") from None
-            raise TangyError(f"{service} did not answer within {timeout:g} s ({type(exc).__name__})") from None
+                raise LinkLost(f"the link to the robot dropped during {service}")
+            if time.monotonic() > deadline:
+                raise TangyError(f"{service} did not answer within {timeout:g} s")
+        if "error" in box:
+            raise TangyError(f"{service} failed: {box['error']}")
+        return dict(box["values"])
 
     def send_goal(self, action: str, action_type: str, goal: dict[str, Any], on_feedback: Feedback,
                   on_outcome: Outcome) -> str:
