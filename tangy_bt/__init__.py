@@ -19,6 +19,7 @@ PLUGIN_API = (
     "tangy_bt.camera",  # CameraView: what a camera driver shows the caregivers
     "tangy_bt.hookspecs",  # hookimpl
     "tangy_bt.registry",  # PluginRegistry, for commands a plugin adds
+    "tangy_bt.cli.numbers",  # seed, positive_int, finite_float: argument types for those commands
     "tangy_bt.roster",  # read_roster: the players file
     "tangy_bt.facility",  # default_facility: where a facility's files live
     "tangy_bt.runtime.clock",  # Clock

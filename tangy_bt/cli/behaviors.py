@@ -6,7 +6,10 @@ import argparse
 import json
 from pathlib import Path
 
+from tangy_bt.cli.outputs import output_file
 from tangy_bt.behaviors.library import BehaviorLibrary
+from tangy_bt.cli import numbers
+from tangy_bt.motion import bounds
 from tangy_bt.facility import FACILITY_HELP
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
@@ -45,7 +48,7 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
                         help="also delete the demonstrations that name it (else they stop the deletion)")
     preview = actions.add_parser("preview", help="render the robot performing the behavior, as a GIF")
     preview.add_argument("name")
-    preview.add_argument("--out", type=Path, required=True, help="the .gif to write")
+    preview.add_argument("--out", type=output_file, required=True, help="the .gif to write")
 
     gesture = sub.add_parser("gesture", help="teach a behavior's gesture from a recorded demonstration")
     gesture_actions = gesture.add_subparsers(dest="gesture_command", required=True, parser_class=parser_class,
@@ -53,13 +56,18 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     learn = gesture_actions.add_parser("learn", help="retarget a recording (.bvh or .json) to Tangy's arms")
     learn.add_argument("file", type=Path)
     learn.add_argument("--behavior", required=True)
-    learn.add_argument("--start", type=float, default=0.0, help="use the recording from this second")
-    learn.add_argument("--end", type=float, help="... up to this second")
-    learn.add_argument("--fps", type=float, help="the recording's real frame rate, if its header is wrong")
+    seconds = numbers.finite_float(0.0, bounds.MAX_FRAMES / bounds.MIN_FPS)
+    learn.add_argument("--start", type=seconds, default=0.0, help="use the recording from this second")
+    learn.add_argument("--end", type=seconds, help="... up to this second (at most "
+                       f"{bounds.MAX_SEGMENT_SECONDS:g} s after the start)")
+    learn.add_argument("--fps", type=numbers.finite_float(bounds.MIN_FPS, bounds.MAX_FPS),
+                       help="the recording's real frame rate, if its header is wrong")
     learn.add_argument("--teacher", help="who demonstrated it (counted by 'tangy study objective')")
-    learn.add_argument("--max-seconds", type=float,
+    learn.add_argument("--max-seconds", type=numbers.finite_float(bounds.MIN_GESTURE_SECONDS,
+                                                                  bounds.MAX_GESTURE_SECONDS),
                        help="let the robot's gesture last this long (default: twice the demonstrated segment, or "
-                            "10 s if that is longer)")
+                            f"10 s if that is longer; {bounds.MIN_GESTURE_SECONDS:g} to "
+                            f"{bounds.MAX_GESTURE_SECONDS:g} s)")
     for parser in (listing, show, speech, reset, preview, learn, create, delete):
         parser.add_argument("--activity", help="whose behaviors (default: the installed activity, if only one)")
         parser.add_argument("--facility", type=Path,

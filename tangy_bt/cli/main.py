@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
+from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt import __version__
 from tangy_bt.cli import app as cli_app
 from tangy_bt.cli import behaviors as cli_behaviors
@@ -25,11 +26,13 @@ from tangy_bt.cli import room as cli_room
 from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
 from tangy_bt.behaviors.library import facility_activity
-from tangy_bt.cli.arguments import add_facility, seed
+from tangy_bt.cli import numbers
+from tangy_bt.cli.arguments import add_facility
 from tangy_bt.errors import PluginFault, TangyError
 from tangy_bt.registry import PluginRegistry, load_plugins
 
 if TYPE_CHECKING:
+    from tangy_bt.events import Event, Sink
     from tangy_bt.roster import RosterEntry
 
 EXIT_USAGE = 2
@@ -37,6 +40,7 @@ EXIT_GAME_FAILED = 1
 EXIT_INTERNAL = 3
 DEBUG_ENV = "TANGY_DEBUG"
 DEFAULT_MIN_SUPPORT = 1  # tangy_bt.learning.support_guard.DEFAULT_MIN_SUPPORT, without importing it
+MAX_GAME_MINUTES = 24 * 60.0
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -49,16 +53,6 @@ class OneLineParser(argparse.ArgumentParser):
 
     def error(self, message: str) -> NoReturn:
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
-
-
-def _players(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"players must be a whole number from 1 to 12, not {text!r}") from None
-    if not 1 <= value <= 12:
-        raise argparse.ArgumentTypeError(f"players must be from 1 to 12, not {value}")
-    return value
 
 
 def _driver(text: str) -> tuple[str, str]:
@@ -79,27 +73,28 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
                          epilog="An activity's own options also work as flags, e.g. --pattern x for "
                                 "bingo; 'tangy schema ACTIVITY' lists them.")
     run.add_argument("activity", help="the activity to play, e.g. bingo")
-    run.add_argument("--players", type=_players, default=6, help="residents at the tables (1-12, default 6)")
+    run.add_argument("--players", type=numbers.players, default=6, help="residents at the tables (1-12, default 6)")
     run.add_argument("--residents", metavar="FILE",
                      help="who takes part: a 'name,seat' file, or 'facility' for the residents saved in the app "
                           "(default: --players residents with default names)")
     run.add_argument("--room", metavar="FILE",
                      help="the activity room (a file from 'tangy room template', or 'default'): residents sit at "
                           "its seats and the robot plans its way around tables and people")
-    run.add_argument("--seed", type=seed, default=0, help="seed for residents, cards and the robot's draws")
+    run.add_argument("--seed", type=numbers.seed, default=0, help="seed for residents, cards and the robot's draws")
     game_options.add_option_argument(run)
     run.add_argument("--policy", type=Path,
                      help="a policy file from 'tangy train' (default: learn from the built-in demonstrations)")
-    run.add_argument("--events", type=Path, help="write every behavior and game event to this JSON Lines file")
-    run.add_argument("--trace", type=Path,
+    run.add_argument("--events", type=output_file, help="write every behavior and game event to this JSON Lines file")
+    run.add_argument("--trace", type=output_file,
                      help="with --room: write the base's true and estimated pose at 10 Hz while it moves (JSON Lines)")
     run.add_argument("--realtime", action="store_true", help="run on the wall clock instead of simulated time")
-    run.add_argument("--max-minutes", type=float, default=180.0, help="give up after this much game time (default 180)")
+    run.add_argument("--max-minutes", type=numbers.finite_float(0.0, MAX_GAME_MINUTES, above_minimum=True),
+                     default=180.0, help=f"give up after this much game time (default 180, at most {MAX_GAME_MINUTES})")
     run.add_argument("--driver", type=_driver, action="append", default=[], metavar="SLOT=NAME",
                      help="use a named driver for a modality or percept (see 'tangy plugins')")
     run.add_argument("--environment", default="sim",
                      help="where the game runs: sim (the simulated room, default) or an installed robot")
-    run.add_argument("--min-support", type=int, default=DEFAULT_MIN_SUPPORT, metavar="N",
+    run.add_argument("--min-support", type=numbers.non_negative_int, default=DEFAULT_MIN_SUPPORT, metavar="N",
                      help="in a state demonstrated fewer than N times, take the safe behavior instead of "
                           f"the forest's guess (default {DEFAULT_MIN_SUPPORT}; 0 trusts the forest everywhere)")
     add_facility(run)
@@ -116,7 +111,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
 
     tree = sub.add_parser("tree", help="print the behavior tree that facilitates an activity")
     tree.add_argument("activity")
-    tree.add_argument("--dot", type=Path, metavar="FILE", help="also write the tree as Graphviz DOT to FILE")
+    tree.add_argument("--dot", type=output_file, metavar="FILE", help="also write the tree as Graphviz DOT to FILE")
     add_facility(tree)
 
     policy_cmd = sub.add_parser("policy", help="show what a policy file learned, or ask it about one state")
@@ -124,8 +119,9 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
                                            metavar="ACTION")
     show = policy_sub.add_parser("show", help="every demonstrated state with its support and distribution")
     show.add_argument("policy", type=Path)
-    show.add_argument("--tree", type=int, metavar="K", help="draw decision tree K of the forest instead")
-    show.add_argument("--dot", type=Path, metavar="FILE", help="with --tree: also write that tree as DOT")
+    show.add_argument("--tree", type=numbers.non_negative_int, metavar="K",
+                      help="draw decision tree K of the forest instead")
+    show.add_argument("--dot", type=output_file, metavar="FILE", help="with --tree: also write that tree as DOT")
     query = policy_sub.add_parser("query", help="the distribution and support for one state")
     query.add_argument("policy", type=Path)
     query.add_argument("--state", nargs="+", required=True, metavar="FEATURE=VALUE")
@@ -139,8 +135,8 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
                            help="a store (.db) or a .csv / .jsonl file of demonstrations (default: the built-in ones)")
     train_cmd.add_argument("--teacher", action="append", metavar="NAME",
                            help="learn only from this teacher's demonstrations (repeat to pool several)")
-    train_cmd.add_argument("--out", type=Path, required=True, help="where to write the policy file")
-    train_cmd.add_argument("--seed", type=seed, default=0, help="the forest's seed (default 0)")
+    train_cmd.add_argument("--out", type=output_file, required=True, help="where to write the policy file")
+    train_cmd.add_argument("--seed", type=numbers.seed, default=0, help="the forest's seed (default 0)")
     add_facility(train_cmd)
     cli_teaching.add_parsers(sub, OneLineParser)
     cli_behaviors.add_parsers(sub, OneLineParser)
@@ -157,7 +153,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
 
 def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.facility import default_facility
-    from tangy_bt.events import JsonLinesSink, Sink, TranscriptSink
+    from tangy_bt.events import JsonLinesSink, TranscriptSink
     from tangy_bt.runtime.session import Session, SessionSettings, load_policy
 
     activity = facility_activity(registry, args.activity, args.facility)
@@ -170,14 +166,14 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
             jsonl = JsonLinesSink(args.events)
         except OSError as exc:
             raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
-        sinks.append(jsonl)
+        sinks.append(_named(jsonl, args.events))
     room = _room(args.room)
     drivers = {**(registry.vision_drivers(activity) if args.vision else {}),
                **({"navigation": "planned"} if room is not None else {}), **dict(args.driver)}
     facility = args.facility or default_facility()
     settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=args.realtime,
                                max_minutes=args.max_minutes, drivers=drivers, environment=args.environment,
-                               min_support=max(0, args.min_support), facility=facility,
+                               min_support=args.min_support, facility=facility,
                                residents=_residents(args.residents, facility), room=room)
     if args.trace is not None and room is None:
         raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
@@ -189,13 +185,22 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
             message = session.events.of_type("end")[-1]["message"]
     finally:
         if jsonl is not None:
-            jsonl.close()
+            with writing(args.events):
+                jsonl.close()
     if succeeded:
         if args.quiet:  # otherwise the transcript's last line already said it
             print(f"Game over: {message.rstrip('.')}.")
         return 0
     print(f"tangy: the game did not reach its goal: {message}", file=sys.stderr)
     return EXIT_GAME_FAILED
+
+
+def _named(sink: Sink, path: Path) -> Sink:
+    """A sink whose failed writes (a full disk mid-game) name the file."""
+    def write(event: Event) -> None:
+        with writing(path):
+            sink(event)
+    return write
 
 
 def _trace_writer(path: Path) -> Any:
@@ -207,10 +212,11 @@ def _trace_writer(path: Path) -> Any:
 
     def write(t: float, truth: tuple[float, float, float], estimate: tuple[float, float, float] | None) -> None:
         est = estimate or truth
-        out.write(json.dumps({"t": round(t, 6), "x": round(truth[0], 6), "y": round(truth[1], 6),
-                              "theta": round(truth[2], 6), "est_x": round(est[0], 6), "est_y": round(est[1], 6),
-                              "est_theta": round(est[2], 6)}) + "\n")
-        out.flush()
+        with writing(path):
+            out.write(json.dumps({"t": round(t, 6), "x": round(truth[0], 6), "y": round(truth[1], 6),
+                                  "theta": round(truth[2], 6), "est_x": round(est[0], 6), "est_y": round(est[1], 6),
+                                  "est_theta": round(est[2], 6)}) + "\n")
+            out.flush()
     return write
 
 
@@ -402,6 +408,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # the reader (e.g. head) went away: not an error worth a word
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
+    except OSError as exc:  # a file a command could not read or write, not wrapped where it was used
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"tangy: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return EXIT_USAGE
     except Exception as exc:  # a bug, not the user's doing: still no traceback on their screen
         if os.environ.get(DEBUG_ENV):
             raise

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from tangy_bt.cli.outputs import output_file
+from tangy_bt.cli import numbers
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -13,16 +15,17 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     room = sub.add_parser("room", help="the activity room: a room file, its ROS map, a picture of it")
     actions = room.add_subparsers(dest="room_command", required=True, parser_class=parser_class, metavar="ACTION")
     template = actions.add_parser("template", help="write the default room file (two tables of six) to edit")
-    template.add_argument("--out", type=Path, required=True, help="the .toml file to write")
+    template.add_argument("--out", type=output_file, required=True, help="the .toml file to write")
     make = actions.add_parser("make", help="turn a room file into an occupancy grid (ROS map_server PGM + YAML)")
     make.add_argument("room", type=Path, nargs="?", help="the room file (default: the simulation's room)")
     make.add_argument("--out", type=Path, required=True, help="the map's name: writes NAME.pgm and NAME.yaml")
-    make.add_argument("--resolution", type=float, default=0.05, help="metres per cell (default 0.05)")
+    make.add_argument("--resolution", type=numbers.finite_float(0.01, 0.5), default=0.05,
+                      help="metres per cell (0.01 to 0.5, default 0.05)")
     show = actions.add_parser("show", help="draw the map, seats, approach poses, front and inflation")
     show.add_argument("room", type=Path, nargs="?",
                       help="a room file (.toml) or a ROS map (.yaml) (default: the simulation's room)")
-    show.add_argument("--out", type=Path, required=True, help="the .png to write")
-    show.add_argument("--path-to", type=int, metavar="SEAT", action="append", default=[],
+    show.add_argument("--out", type=output_file, required=True, help="the .png to write")
+    show.add_argument("--path-to", type=numbers.positive_int, metavar="SEAT", action="append", default=[],
                       help="also plan and draw the path from the front to this seat")
 
 
@@ -37,8 +40,6 @@ def cmd_room(args: argparse.Namespace, registry: PluginRegistry) -> int:
         print(f"Wrote {args.out}: edit it, then 'tangy room show {args.out} --out room.png'")
         return 0
     if args.room_command == "make":
-        if not 0.01 <= args.resolution <= 0.5:
-            raise TangyError(f"the resolution is metres per cell, from 0.01 to 0.5, not {args.resolution}")
         room = rooms.named(args.room)
         made = grids.from_room(room, args.resolution)
         pgm, meta = grids.write_ros(made, args.out)

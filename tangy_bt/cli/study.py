@@ -8,6 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from tangy_bt.cli.outputs import output_file
 from tangy_bt.facility import FACILITY_HELP, default_facility
 from tangy_bt.registry import PluginRegistry
 
@@ -37,7 +38,7 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     objective.add_argument("--activity", required=True)
     objective.add_argument("--facility", type=Path, help=FACILITY_HELP)
     objective.add_argument("--json", action="store_true")
-    objective.add_argument("--out", type=Path, help="also write a CSV (participant = teacher) to correlate")
+    objective.add_argument("--out", type=output_file, help="also write a CSV (participant = teacher) to correlate")
     games = actions.add_parser("games", help="per game, from events files of tangy run --events")
     games.add_argument("files", type=Path, nargs="+")
     games.add_argument("--json", action="store_true")

@@ -7,9 +7,11 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from tangy_bt.cli.outputs import output_file
 from tangy_bt.activity import Activity
 from tangy_bt.behaviors.library import facility_activity
-from tangy_bt.cli.arguments import add_facility, seed
+from tangy_bt.cli import numbers
+from tangy_bt.cli.arguments import add_facility
 from tangy_bt.cli.game_options import add_option_argument
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
@@ -20,20 +22,27 @@ if TYPE_CHECKING:
     from tangy_bt.learning.store import DemonstrationStore
 
 
+#: Simulated games one command plays: a few per second, so the most is about an hour's run.
+MAX_GAMES = 10_000
+GAMES = numbers.whole_number(1, MAX_GAMES)
+
+
 def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     teach = sub.add_parser("teach", help="demonstrate an activity to the robot (at a prompt, or --auto)")
     teach.add_argument("activity")
     teach.add_argument("--store", type=Path, required=True, help="the facility's demonstrations store (.db)")
     teach.add_argument("--teacher-id", default=None, help="who is teaching (recorded with every pair)")
-    teach.add_argument("--players", type=int, default=None, help="players in the room")
-    teach.add_argument("--seed", type=seed, default=0)
+    teach.add_argument("--players", type=numbers.players, default=None, help="players in the room")
+    teach.add_argument("--seed", type=numbers.seed, default=0)
     add_option_argument(teach)
-    teach.add_argument("--speed", type=float, default=1.0, help="move faster while teaching (1 to 3)")
+    teach.add_argument("--speed", type=numbers.finite_float(1.0, 3.0), default=1.0,
+                       help="move faster while teaching (1 to 3)")
     teach.add_argument("--skip-motion", action="store_true", help="do not play arm gestures while teaching")
     teach.add_argument("--auto", action="store_true", help="let a scripted teacher demonstrate whole games")
     teach.add_argument("--teacher", type=Path,
                        help="with --auto: a teacher model file (JSON), or 'scripted' for the activity's own")
-    teach.add_argument("--games", type=int, default=5, help="with --auto: how many games (default 5)")
+    teach.add_argument("--games", type=GAMES, default=5,
+                       help=f"with --auto: how many games (default 5, at most {MAX_GAMES})")
 
     demos = sub.add_parser("demos", help="import, export, list, undo or relabel stored demonstrations")
     demos_sub = demos.add_subparsers(dest="demos_command", required=True, parser_class=parser_class, metavar="ACTION")
@@ -43,18 +52,18 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     importing.add_argument("--store", type=Path, required=True)
     export = demos_sub.add_parser("export", help="write the pairs to a .csv or .jsonl file")
     export.add_argument("activity")
-    export.add_argument("--out", type=Path, required=True, help="the .csv or .jsonl file to write")
+    export.add_argument("--out", type=output_file, required=True, help="the .csv or .jsonl file to write")
     export.add_argument("--store", type=Path, required=True)
     export.add_argument("--teacher", action="append", metavar="NAME", help="only this teacher's pairs")
     starter = demos_sub.add_parser(
         "starter", help="an activity's starter demonstrations: its scripted teacher's seeded games, as counts")
     starter.add_argument("activity")
-    starter.add_argument("--out", type=Path, required=True, help="the .csv file to write")
+    starter.add_argument("--out", type=output_file, required=True, help="the .csv file to write")
     starter.add_argument("--teacher", type=Path, default=Path("scripted"),
                          help="a teacher model file (default: the activity's own scripted teacher)")
-    starter.add_argument("--games", type=int, default=200, help="how many games (default 200)")
-    starter.add_argument("--players", type=int, default=6)
-    starter.add_argument("--seed", type=seed, default=0)
+    starter.add_argument("--games", type=GAMES, default=200, help=f"how many games (default 200, at most {MAX_GAMES})")
+    starter.add_argument("--players", type=numbers.players, default=6)
+    starter.add_argument("--seed", type=numbers.seed, default=0)
     add_option_argument(starter)
     listing = demos_sub.add_parser("list", help="the pairs taught, grouped by world state")
     disagree = demos_sub.add_parser("disagreements", help="world states where teachers chose differently")
@@ -64,15 +73,16 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
         action.add_argument("activity")
         action.add_argument("--store", type=Path, required=True)
     listing.add_argument("--teacher", action="append", metavar="NAME")
-    undo.add_argument("id", type=int)
-    relabel.add_argument("id", type=int)
+    undo.add_argument("id", type=numbers.positive_int)
+    relabel.add_argument("id", type=numbers.positive_int)
     relabel.add_argument("behavior")
 
     coverage = sub.add_parser("coverage", help="the reachable situations taught 0 or 1 times: what to teach next")
     coverage.add_argument("activity")
     coverage.add_argument("--demos", type=Path, help="a store (.db), .csv or .jsonl (default: the built-in ones)")
-    coverage.add_argument("--games", type=int, default=40, help="simulated games to find reachable states")
-    coverage.add_argument("--seed", type=seed, default=0)
+    coverage.add_argument("--games", type=GAMES, default=40,
+                          help=f"simulated games to find reachable states (default 40, at most {MAX_GAMES})")
+    coverage.add_argument("--seed", type=numbers.seed, default=0)
     add_option_argument(coverage)
     for parser in (teach, importing, export, starter, listing, disagree, undo, relabel, coverage):
         add_facility(parser)
@@ -184,8 +194,6 @@ def _starter(activity: Activity, args: argparse.Namespace, registry: PluginRegis
 
     if args.out.suffix != ".csv":
         raise TangyError(f"starter demonstrations are written as .csv, not {args.out.name}")
-    if args.games < 1:
-        raise TangyError("--games must be at least 1")
     model = TeacherModel.load(_teacher_model_path(activity, args.teacher), activity.schema)
     demos = starter_demonstrations(
         activity, registry, model, games=args.games, seed=args.seed, players=args.players,

@@ -14,6 +14,10 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from tangy_bt.errors import TangyError
+from tangy_bt.motion.bounds import check_frames, check_size
+
+#: The six channels BVH defines (any letter case).
+CHANNELS = {f"{axis}{kind}" for axis in "xyz" for kind in ("position", "rotation")}
 
 
 @dataclass
@@ -68,6 +72,7 @@ class BvhClip:
 
 def read_bvh(path: Path) -> BvhClip:
     try:
+        check_size(Path(path).stat().st_size, path)
         text = Path(path).read_text(encoding="utf-8", errors="replace")
     except OSError as exc:
         raise TangyError(f"cannot read {path}: {exc.strerror}") from None
@@ -75,6 +80,8 @@ def read_bvh(path: Path) -> BvhClip:
         return _parse(text.split())
     except (ValueError, IndexError, StopIteration) as exc:
         raise TangyError(f"{path} is not a readable BVH file ({exc})") from None
+    except TangyError as exc:
+        raise TangyError(f"{path}: {exc}") from None
 
 
 def _parse(tokens: list[str]) -> BvhClip:
@@ -107,12 +114,16 @@ def _parse(tokens: list[str]) -> BvhClip:
         elif token == "CHANNELS":
             count = int(next(it))
             joints[-1].channels = [next(it) for _ in range(count)]
+            unknown = [c for c in joints[-1].channels if c.lower() not in CHANNELS]
+            if unknown:
+                raise ValueError(f"unknown channel {unknown[0]!r} of joint {joints[-1].name!r}; BVH channels are "
+                                 "Xposition ... Zrotation")
             joints[-1].first_channel = channel_count
             channel_count += count
     if next(it) != "MOTION":
         raise ValueError("no MOTION section")
     next(it)  # Frames:
-    frames = int(next(it))
+    frames = check_frames(int(next(it)))
     next(it)
     next(it)  # Frame Time:
     frame_time = float(next(it))

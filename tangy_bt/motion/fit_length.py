@@ -26,10 +26,9 @@ from functools import lru_cache
 import numpy as np
 from ruckig import InputParameter, Ruckig, Trajectory
 
+from tangy_bt.motion.bounds import MIN_GESTURE_SECONDS as MIN_SECONDS
 from tangy_bt.safety import JOINT_ACCELERATION, JOINT_JERK, SafetyLimits
 
-#: The shortest budget a caregiver may ask for (a gesture still needs time to be seen).
-MIN_SECONDS = 2.0
 #: A pose closer than this to the path through the others is not a key pose (largest joint deviation).
 KEY_TOLERANCE = math.radians(8.0)
 #: Poses are dropped before the amplitude falls below this share of what was shown.

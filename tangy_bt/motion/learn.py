@@ -11,6 +11,7 @@ import numpy as np
 from tangy_bt.behavior import ARM_JOINTS, Gesture
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.body import Body, planning_body
+from tangy_bt.motion.bounds import check_segment
 from tangy_bt.motion.collision import repair
 from tangy_bt.motion.filtering import clean
 from tangy_bt.motion.retarget import retarget
@@ -67,6 +68,7 @@ def learn_gesture(clip: SkeletonClip, name: str, *, body: Body | None = None, li
                   start: float = 0.0, end: float | None = None, max_seconds: float | None = None) -> LearnedGesture:
     """A gesture (key poses, degrees) fitted to its time budget (:mod:`tangy_bt.motion.fit_length`),
     and the checked trajectory the arms will execute."""
+    start, end = check_segment((clip.frames - 1) / clip.fps, clip.fps, start, end, max_seconds)
     body = body or planning_body()
     poses = retargeted_poses(clip, body, start=start, end=end)
     shown = (len(poses) - 1) / ARM_CONTROL_RATE_HZ

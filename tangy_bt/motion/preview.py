@@ -39,6 +39,7 @@ def frames(body: Body, trajectory: JointTrajectory, fps: float = FRAMES_PER_SECO
 def write_gif(images: list[np.ndarray], path: Path, fps: float = FRAMES_PER_SECOND) -> None:
     pictures = [Image.fromarray(image) for image in images]
     try:
-        pictures[0].save(path, save_all=True, append_images=pictures[1:], duration=int(1000 / fps), loop=0)
+        pictures[0].save(path, format="GIF", save_all=True, append_images=pictures[1:], duration=int(1000 / fps),
+                         loop=0)
     except OSError as exc:
-        raise TangyError(f"cannot write {path}: {exc}") from None
+        raise TangyError(f"cannot write {path}: {exc.strerror or exc}") from None

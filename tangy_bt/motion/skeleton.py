@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from tangy_bt.errors import TangyError
+from tangy_bt.motion.bounds import check_fps, check_frames, check_size
 from tangy_bt.motion.bvh import BvhClip, read_bvh
 
 JOINTS = ("hips", "neck", "left_shoulder", "left_elbow", "left_wrist", "right_shoulder", "right_elbow", "right_wrist")
@@ -40,6 +41,15 @@ BVH_NAMES = (
 class SkeletonClip:
     fps: float
     positions: dict[str, np.ndarray]  # joint -> frames x 3
+
+    def __post_init__(self) -> None:
+        """Every source's clip is checked here, whichever plugin read it."""
+        check_fps(self.fps)
+        if {len(v) for v in self.positions.values()} != {self.frames}:
+            raise TangyError("every joint of the recording needs the same number of frames")
+        check_frames(self.frames)
+        if any(np.isinf(v).any() for v in self.positions.values()):
+            raise TangyError("the recording holds an infinite position: it is damaged")
 
     @property
     def frames(self) -> int:
@@ -95,23 +105,29 @@ def write_json(clip: SkeletonClip, path: Path) -> None:
 def read_csv(path: Path) -> SkeletonClip:
     columns = ["t", *(f"{j}_{axis}" for j in JOINTS for axis in "xyz")]
     try:
+        check_size(Path(path).stat().st_size, path)
         with open(path, newline="", encoding="utf-8") as handle:
             rows = list(csv.DictReader(handle))
     except OSError as exc:
         raise TangyError(f"cannot read {path}: {exc.strerror}") from None
+    except (UnicodeDecodeError, csv.Error) as exc:
+        raise TangyError(f"{path} is not a UTF-8 CSV skeleton clip ({exc})") from None
     if not rows or any(c not in rows[0] for c in columns):
         missing = [c for c in columns if not rows or c not in rows[0]]
         raise TangyError(f"{path}: missing column(s) {', '.join(missing[:4])}{'...' if len(missing) > 4 else ''}")
     try:
         times = np.array([float(r["t"]) for r in rows])
         values = np.array([[float(r[c]) if r[c].strip() else np.nan for c in columns[1:]] for r in rows])
-    except ValueError as exc:
-        raise TangyError(f"{path}: {exc}") from None
+    except (ValueError, TypeError, AttributeError) as exc:  # a short row gives None cells
+        raise TangyError(f"{path}: a cell is not a number ({exc})") from None
     steps = np.diff(times)
-    if len(times) < 2 or np.any(steps <= 0):
-        raise TangyError(f"{path}: 't' must increase from row to row")
+    if len(times) < 2 or not np.isfinite(times).all() or np.any(steps <= 0):
+        raise TangyError(f"{path}: 't' must be seconds that increase from row to row")
     positions = {j: values[:, 3 * i:3 * i + 3] for i, j in enumerate(JOINTS)}
-    return SkeletonClip(1.0 / float(np.median(steps)), positions)
+    try:
+        return SkeletonClip(1.0 / float(np.median(steps)), positions)
+    except TangyError as exc:
+        raise TangyError(f"{path}: {exc}") from None
 
 
 def write_csv(clip: SkeletonClip, path: Path) -> None:

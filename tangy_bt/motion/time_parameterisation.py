@@ -17,7 +17,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from ruckig import InputParameter, Result, Ruckig, Synchronization, Trajectory
+from ruckig import InputParameter, Result, Ruckig, RuckigError, Synchronization, Trajectory
 
 from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.errors import TangyError
@@ -61,14 +61,31 @@ def _segments(keys: list[np.ndarray], limits: SafetyLimits, dt: float) -> np.nda
         inp.max_velocity = [vmax] * dofs
         inp.max_acceleration = [math.radians(JOINT_ACCELERATION) * limits.speed_factor] * dofs
         inp.max_jerk = [math.radians(JOINT_JERK) * limits.speed_factor] * dofs
-        inp.synchronization = Synchronization.Phase
-        trajectory = Trajectory(dofs)
-        if otg.calculate(inp, trajectory) not in (Result.Working, Result.Finished):
-            raise TangyError("ruckig could not plan a segment of the gesture")
+        trajectory = _plan(otg, inp, dofs)
         steps = max(1, math.ceil(trajectory.duration / dt - 1e-9))
         for k in range(1, steps + 1):
             samples.append(np.array(trajectory.at_time(min(k * dt, trajectory.duration))[0]))
     return np.array(samples)
+
+
+def _plan(otg: Ruckig, inp: InputParameter, dofs: int) -> Trajectory:
+    """Phase-synchronised, so the arm moves along a straight line in joint space. Ruckig's
+    numerics refuse a few such inputs outright (it raises "error in step 1"); the same move
+    with its positions rounded to a nanoradian, far below any joint's resolution, plans."""
+    exact = (list(inp.current_position), list(inp.target_position))
+    for synchronization, digits in ((Synchronization.Phase, None), (Synchronization.Phase, 9),
+                                    (Synchronization.Time, 9)):
+        inp.synchronization = synchronization
+        if digits is not None:
+            inp.current_position, inp.target_position = ([round(v, digits) for v in q] for q in exact)
+        trajectory = Trajectory(dofs)
+        try:
+            if otg.calculate(inp, trajectory) in (Result.Working, Result.Finished):
+                return trajectory
+        except RuckigError:
+            otg = Ruckig(dofs)  # its state after a failed calculation is not to be trusted
+    raise TangyError("the arms' planner (ruckig) could not plan a move of the gesture; "
+                     "try a shorter part of the recording")
 
 
 def segment_is_free(body: Body, a: np.ndarray, b: np.ndarray) -> bool:

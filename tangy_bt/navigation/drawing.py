@@ -48,8 +48,12 @@ def draw(grid: OccupancyGrid, room: Room | None, out: Path, paths: list[PlannedP
                     cv2.LINE_AA)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    if not cv2.imwrite(str(out), image):
-        raise TangyError(f"cannot write {out} (give a .png file)")
+    try:
+        written = cv2.imwrite(str(out), image)
+    except cv2.error:  # a name OpenCV has no writer for
+        written = False
+    if not written:
+        raise TangyError(f"cannot write {out} (give a .png file in a folder you can write to)")
     return out
 
 

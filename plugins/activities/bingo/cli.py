@@ -9,6 +9,7 @@ from pathlib import Path
 
 from tangy_plugins.activities.bingo.patterns import PATTERNS
 
+from tangy_bt.cli.numbers import seed
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -18,7 +19,7 @@ def configure(cards: argparse.ArgumentParser) -> None:
     make = actions.add_parser("make", help="one printable card per player (PNG, 200 dpi) and a registry")
     make.add_argument("--players", type=Path, required=True, help="a file of 'name,seat' lines")
     make.add_argument("--out", type=Path, required=True, help="the folder to write the cards to")
-    make.add_argument("--seed", type=int, default=0, help="seed for the cards' numbers")
+    make.add_argument("--seed", type=seed, default=0, help="seed for the cards' numbers")
     read = actions.add_parser("read", help="what a photo of a card shows: whose it is, what is marked, its state")
     read.add_argument("image", type=Path)
     read.add_argument("--registry", type=Path, required=True)

@@ -16,9 +16,9 @@ def tangy(*args: str, cwd=None) -> subprocess.CompletedProcess:
 
 
 @pytest.mark.parametrize("args, says", [
-    (["run", "bingo", "--players", "0"], "players must be from 1 to 12, not 0"),
-    (["run", "bingo", "--players", "lots"], "players must be a whole number"),
-    (["run", "bingo", "--seed", "-5"], "the seed is a whole number, 0 or more, not -5"),
+    (["run", "bingo", "--players", "0"], "argument --players: must be a whole number from 1 to 12, not '0'"),
+    (["run", "bingo", "--players", "lots"], "argument --players: must be a whole number from 1 to 12, not 'lots'"),
+    (["run", "bingo", "--seed", "-5"], "argument --seed: must be a whole number (a seed) from 0 to 4294967295, not '-5'"),
     (["run", "bingo", "--option", "pattern=zigzag"], "unknown pattern 'zigzag'; choose one of: line, four_corners, x, blackout"),
     (["run", "bingo", "--option", "colour=red"], "Bingo has no option 'colour'; its options: pattern"),
     (["run", "bingo", "--pattern", "zigzag"], "unknown pattern 'zigzag'; choose one of: line, four_corners, x, blackout"),

@@ -18,7 +18,7 @@ from tangy_bt.motion.fit_length import MIN_AMPLITUDE, duration, fit
 from tangy_bt.motion.learn import gesture_trajectory, learn_gesture, retargeted_poses
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import JOINTS, SkeletonClip, read_clip
-from tangy_bt.motion.time_parameterisation import JointTrajectory
+from tangy_bt.motion.time_parameterisation import JointTrajectory, time_parameterise
 
 MOCAP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap"
 CLIPS = sorted(MOCAP.glob("*.bvh"))
@@ -165,3 +165,14 @@ def test_random_and_adversarial_skeletons_keep_the_invariants(body, clip):
     learned = learn_gesture(clip, "random", body=body)
     assert_safe(learned.trajectory, body)
     assert learned.trajectory.duration <= learned.budget_seconds
+
+
+def test_a_move_ruckig_refuses_phase_synchronised_is_still_planned(body):
+    """Two key poses from a minute of waving (wave_hello tiled): ruckig 0.19 raises "error in
+    step 1" on them exactly as they are; the gesture must still be learned, not a ruckig dump."""
+    start = [0.041015237421866746, 0.5846852994181004, 0.0, 0.06213372137099813, -0.04537856055185257,
+             0.635299847725936, -0.12164944886400476, 0.11292280260403312]
+    end = [-0.008726646259971648, 0.5375614096142535, 0.0, 0.05585053606381855, 0.08691739674931762,
+           0.5797983775125163, -0.10471975511965978, 0.15027284859671178]
+    trajectory = time_parameterise([np.array(start), np.array(end)], body)
+    assert np.allclose(trajectory.positions[0], start) and np.allclose(trajectory.positions[-1], end, atol=1e-8)
