@@ -121,6 +121,31 @@ def write_ros(grid: OccupancyGrid, stem: Path) -> tuple[Path, Path]:
     return pgm, meta
 
 
+#: 4000 x 4000 cells: a 200 m hall at 5 cm. A map image's header claiming more is refused
+#: before any memory is allocated for it.
+MAX_MAP_CELLS = 16_000_000
+
+
+def _number(document: dict, key: str, meta: Path, default: float | None = None) -> float:
+    value = document.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise TangyError(f"{meta}: '{key}' must be a number, not {value!r}")
+    return float(value)
+
+
+def _image_size(path: Path) -> tuple[int, int] | None:
+    """Width and height from a PGM's header (P2 or P5), without reading its pixels."""
+    try:
+        with open(path, "rb") as handle:
+            head = handle.read(512)
+    except OSError:
+        return None
+    words = b" ".join(line.split(b"#")[0] for line in head.splitlines()).split()
+    if len(words) < 3 or words[0] not in (b"P2", b"P5") or not (words[1].isdigit() and words[2].isdigit()):
+        return None
+    return int(words[1]), int(words[2])
+
+
 def read_ros(meta: Path) -> OccupancyGrid:
     """A map_server map (YAML beside its image), thresholds and ``negate`` applied as ROS does."""
     import yaml
@@ -130,7 +155,7 @@ def read_ros(meta: Path) -> OccupancyGrid:
         document = yaml.safe_load(meta.read_text(encoding="utf-8"))
     except OSError as exc:
         raise TangyError(f"cannot read map {meta}: {exc.strerror}") from None
-    except yaml.YAMLError:
+    except (yaml.YAMLError, UnicodeDecodeError, RecursionError):
         raise TangyError(f"{meta} is not a map YAML file") from None
     if not isinstance(document, dict):
         raise TangyError(f"{meta} is not a map YAML file")
@@ -138,15 +163,24 @@ def read_ros(meta: Path) -> OccupancyGrid:
         if key not in document:
             raise TangyError(f"{meta}: the map has no '{key}'")
     image_path = (meta.parent / str(document["image"])).resolve()
+    size = _image_size(image_path)
+    if size is not None and size[0] * size[1] > MAX_MAP_CELLS:
+        raise TangyError(f"{meta}: its image {image_path.name} is {size[0]} x {size[1]} cells; a map may have at "
+                         f"most {MAX_MAP_CELLS} cells")
     image = cv2.imread(str(image_path), cv2.IMREAD_GRAYSCALE)
     if image is None:
         raise TangyError(f"{meta}: cannot read its image {image_path}")
-    resolution = float(document["resolution"])
+    resolution = _number(document, "resolution", meta)
     origin = document["origin"]
-    if resolution <= 0 or not isinstance(origin, list) or len(origin) != 3:
-        raise TangyError(f"{meta}: resolution must be positive and origin [x, y, yaw]")
+    if not 0 < resolution <= 10:
+        raise TangyError(f"{meta}: 'resolution' must be metres per cell above 0 (at most 10), not {resolution:g}")
+    if not isinstance(origin, list) or len(origin) != 3:
+        raise TangyError(f"{meta}: 'origin' must be [x, y, yaw], not {origin!r}")
+    x, y, yaw = (_number({"origin": v}, "origin", meta) for v in origin)
+    occupied, free = (_number(document, key, meta, default)
+                      for key, default in (("occupied_thresh", OCCUPIED_THRESH), ("free_thresh", FREE_THRESH)))
     occupancy = image.astype(float) / 255.0 if document.get("negate", 0) else (255 - image.astype(float)) / 255.0
     cells = np.full(image.shape, UNKNOWN, dtype=np.int8)
-    cells[occupancy > float(document.get("occupied_thresh", OCCUPIED_THRESH))] = OCCUPIED
-    cells[occupancy < float(document.get("free_thresh", FREE_THRESH))] = FREE
-    return OccupancyGrid(np.flipud(cells).copy(), resolution, (float(origin[0]), float(origin[1]), float(origin[2])))
+    cells[occupancy > occupied] = OCCUPIED
+    cells[occupancy < free] = FREE
+    return OccupancyGrid(np.flipud(cells).copy(), resolution, (x, y, yaw))

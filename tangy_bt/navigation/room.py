@@ -22,6 +22,12 @@ from tangy_bt.errors import TangyError
 Point = tuple[float, float]
 #: How far a seated resident reaches from the seat's centre (m): an obstacle to the robot.
 RESIDENT_RADIUS = 0.3
+#: No activity room is larger (m, either side); it bounds every length and the map made from it.
+MAX_ROOM_METRES = 100.0
+#: Seats are numbered 1 to this.
+MAX_SEAT = 99
+#: A room file is a few hundred bytes; refuse anything larger than this before parsing it.
+MAX_ROOM_FILE_BYTES = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -71,11 +77,33 @@ class Room:
         return x0 + margin < point[0] < x0 + w - margin and y0 + margin < point[1] < y0 + d - margin
 
 
+def _is_number(value: Any, limit: float) -> bool:
+    return (isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+            and abs(value) <= limit)
+
+
 def _pair(value: Any, what: str) -> Point:
-    if (not isinstance(value, list) or len(value) != 2
-            or not all(isinstance(v, (int, float)) and math.isfinite(v) for v in value)):
-        raise TangyError(f"{what} must be two numbers [x, y] in metres, not {value!r}")
+    if not isinstance(value, list) or len(value) != 2 or not all(_is_number(v, MAX_ROOM_METRES) for v in value):
+        raise TangyError(f"{what} must be two numbers [x, y] in metres (at most {MAX_ROOM_METRES:g}), not {value!r}")
     return (float(value[0]), float(value[1]))
+
+
+def _length(value: Any, what: str) -> float:
+    if not _is_number(value, MAX_ROOM_METRES) or value <= 0:
+        raise TangyError(f"{what} must be a number of metres above 0 and at most {MAX_ROOM_METRES:g}, not {value!r}")
+    return float(value)
+
+
+def _seat_number(value: Any) -> int:
+    if not isinstance(value, int) or isinstance(value, bool) or not 1 <= value <= MAX_SEAT:
+        raise TangyError(f"a seat number must be a whole number from 1 to {MAX_SEAT}, not {value!r}")
+    return value
+
+
+def _heading(value: Any) -> float:
+    if not _is_number(value, 360.0):
+        raise TangyError(f"the front's heading must be degrees from -360 to 360, not {value!r}")
+    return float(value)
 
 
 def parse(document: dict[str, Any], where: str) -> Room:
@@ -94,15 +122,15 @@ def parse(document: dict[str, Any], where: str) -> Room:
         if not isinstance(front_raw, list) or len(front_raw) != 3:
             raise TangyError("front must be [x, y, heading in degrees]")
         fx, fy = _pair(front_raw[:2], "front")
-        front = (fx, fy, float(front_raw[2]))
+        front = (fx, fy, _heading(front_raw[2]))
         tables = tuple(Rectangle(_pair(t.get("centre"), f"table {i + 1} centre"),
                                  _pair(t.get("size"), f"table {i + 1} size"))
                        for i, t in enumerate(document.get("tables", [])))
         walls = tuple((_pair(w.get("from"), f"wall {i + 1} from"), _pair(w.get("to"), f"wall {i + 1} to"))
                       for i, w in enumerate(document.get("walls", [])))
-        doors = tuple(Door(_pair(d.get("at"), f"door {i + 1} at"), float(d.get("width", 0.9)))
+        doors = tuple(Door(_pair(d.get("at"), f"door {i + 1} at"), _length(d.get("width", 0.9), f"door {i + 1} width"))
                       for i, d in enumerate(document.get("doors", [])))
-        seats = tuple(Seat(int(s["number"]), _pair(s.get("at"), f"seat {s.get('number')} at"))
+        seats = tuple(Seat(_seat_number(s["number"]), _pair(s.get("at"), f"seat {s.get('number')} at"))
                       for s in document.get("seats", []))
     except (KeyError, TypeError, ValueError, AttributeError) as exc:
         raise TangyError(f"{where}: an entry is incomplete ({exc})") from None
@@ -158,13 +186,20 @@ def _check_on_map(room: Room, where: str) -> None:
 
 def load(path: Path) -> Room:
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        with open(path, "rb") as handle:
+            data = handle.read(MAX_ROOM_FILE_BYTES + 1)
     except OSError as exc:
         raise TangyError(f"cannot read room {path}: {exc.strerror}") from None
+    if len(data) > MAX_ROOM_FILE_BYTES:
+        raise TangyError(f"{path} is larger than a room file can be ({MAX_ROOM_FILE_BYTES} bytes)")
     try:
-        document = tomllib.loads(text)
+        document = tomllib.loads(data.decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise TangyError(f"{path} is not UTF-8 text (byte {exc.start}); save the room file as UTF-8") from None
     except tomllib.TOMLDecodeError as exc:
         raise TangyError(f"{path} is not a room file (TOML): {exc}") from None
+    except RecursionError:
+        raise TangyError(f"{path} nests tables or lists too deeply to be a room file") from None
     return parse(document, str(path))
 
 

@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import cv2
+import pytest
 
 
 def tangy(*args: str) -> subprocess.CompletedProcess:
@@ -35,3 +36,71 @@ def test_a_seat_in_a_table_is_one_line_exit_2(tmp_path):
     result = tangy("make", str(room), "--out", str(tmp_path / "map"))
     assert result.returncode == 2 and result.stderr.count("\n") == 1
     assert "seat 1 at [-3.0, 1.9] is inside table 1" in result.stderr and "Traceback" not in result.stderr
+
+
+def _refused(argv: list[str], capsys) -> str:
+    from tangy_bt.cli.main import main
+
+    try:
+        status = main(argv)
+    except SystemExit as stopped:
+        status = stopped.code
+    err = capsys.readouterr().err
+    assert status == 2 and err.count("\n") == 1 and "internal error" not in err, err
+    return err
+
+
+@pytest.mark.parametrize("old, new, says", [
+    ("number = 1\n", "number = 2.5\n", "a seat number must be a whole number from 1 to 99, not 2.5"),
+    ("number = 1\n", "number = -2\n", "a seat number must be a whole number from 1 to 99, not -2"),
+    ("number = 1\n", "number = 1e20\n", "a seat number must be a whole number from 1 to 99, not 1e+20"),
+    ("width = 1.0\n", "width = 1e300\n", "door 1 width must be a number of metres above 0 and at most 100"),
+    ("width = 1.0\n", "width = nan\n", "door 1 width must be a number of metres above 0 and at most 100, not nan"),
+    ("size = [10.0, 8.0]", "size = [1e20, 8.0]", "size must be two numbers [x, y] in metres (at most 100)"),
+])
+def test_a_bad_number_in_a_room_file_names_the_file_and_the_field(tmp_path, capsys, old, new, says):
+    from tangy_bt.navigation.room import default_room_text
+
+    room = tmp_path / "room.toml"
+    room.write_text(default_room_text().replace(old, new, 1))
+    err = _refused(["room", "make", str(room), "--out", str(tmp_path / "map")], capsys)
+    assert f"{room}: {says}" in err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["room.toml"]
+
+
+@pytest.mark.parametrize("content, says", [
+    ("a = " + "[" * 5000 + "]" * 5000 + "\n", "nests tables or lists too deeply"),
+    ("name = 'Salle à manger'\n".encode("latin-1"), "is not UTF-8 text (byte 14)"),
+])
+def test_a_deep_or_latin_1_room_file_is_one_line(tmp_path, capsys, content, says):
+    room = tmp_path / "room.toml"
+    room.write_bytes(content if isinstance(content, bytes) else content.encode())
+    assert says in _refused(["room", "make", str(room), "--out", str(tmp_path / "map")], capsys)
+
+
+@pytest.fixture
+def ros_map(tmp_path):
+    """A map made from the default room: NAME.pgm and NAME.yaml."""
+    from tangy_bt.cli.main import main
+
+    assert main(["room", "make", "--out", str(tmp_path / "hall")]) == 0
+    return tmp_path / "hall.yaml"
+
+
+@pytest.mark.parametrize("old, new, says", [
+    ("resolution: 0.05", "resolution: .nan", "'resolution' must be a number, not nan"),
+    ("resolution: 0.05", "resolution: [1, 2]", "'resolution' must be a number, not [1, 2]"),
+    ("free_thresh: 0.196", "free_thresh: [0.1]", "'free_thresh' must be a number, not [0.1]"),
+])
+def test_a_bad_number_in_a_map_names_the_file_and_the_field(ros_map, tmp_path, capsys, old, new, says):
+    text = ros_map.read_text()
+    assert old in text
+    ros_map.write_text(text.replace(old, new))
+    err = _refused(["room", "show", str(ros_map), "--out", str(tmp_path / "map.png")], capsys)
+    assert f"{ros_map}: {says}" in err
+
+
+def test_a_huge_map_image_header_is_refused_before_it_is_read(ros_map, tmp_path, capsys):
+    (tmp_path / "hall.pgm").write_bytes(b"P5\n100000 100000\n255\n" + b"\0" * 1000)
+    err = _refused(["room", "show", str(ros_map), "--out", str(tmp_path / "map.png")], capsys)
+    assert "its image hall.pgm is 100000 x 100000 cells; a map may have at most 16000000 cells" in err
