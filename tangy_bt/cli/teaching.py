@@ -4,6 +4,9 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
+from collections import Counter
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -22,9 +25,31 @@ if TYPE_CHECKING:
     from tangy_bt.learning.store import DemonstrationStore
 
 
-#: Simulated games one command plays: a few per second, so the most is about an hour's run.
-MAX_GAMES = 10_000
+#: Simulated games one command plays: about one a second on a care home's laptop, so the most
+#: is about half an hour's run (Ctrl-C stops it, keeping what was done).
+MAX_GAMES = 2000
 GAMES = numbers.whole_number(1, MAX_GAMES)
+EXIT_INTERRUPTED = 130
+#: How often a long run says how far it is.
+PROGRESS_SECONDS = 5.0
+
+
+class GameProgress:
+    """"game 120 of 500" on stderr every few seconds, so a long run is seen to be alive; knows
+    how many games finished when Ctrl-C stops it."""
+
+    def __init__(self, total: int, *, every: float = PROGRESS_SECONDS,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.total, self.every, self.clock = total, every, clock
+        self.done = 0
+        self._last = clock()
+
+    def __call__(self, done: int) -> None:
+        self.done = done
+        now = self.clock()
+        if now - self._last >= self.every:
+            print(f"game {done} of {self.total}", file=sys.stderr, flush=True)
+            self._last = now
 
 
 def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
@@ -132,10 +157,19 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             if args.teacher is None:
                 raise TangyError("--auto needs --teacher FILE, a teacher model")
             model = TeacherModel.load(_teacher_model_path(activity, args.teacher), activity.schema)
-            stored = demonstrate_games(
-                activity, registry, store, model, games=args.games, seed=args.seed, players=args.players or 6,
-                teacher=args.teacher_id, options=options,
-                on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr))
+            finished: list[int] = []
+
+            def on_game(index: int, pairs: int) -> None:
+                finished.append(pairs)
+                print(f"game {index}/{args.games}: {pairs} demonstrations", file=sys.stderr)
+            try:
+                stored = demonstrate_games(
+                    activity, registry, store, model, games=args.games, seed=args.seed,
+                    players=args.players or 6, teacher=args.teacher_id, options=options, on_game=on_game)
+            except KeyboardInterrupt:
+                print(f"tangy: stopped after {len(finished)} of {args.games} games; their {sum(finished)} pairs "
+                      f"are kept in {args.store}", file=sys.stderr)
+                return EXIT_INTERRUPTED
             games = "1 game" if args.games == 1 else f"{args.games} games"
             print(f"{model.name} demonstrated {games}: {stored} pairs stored in {args.store}")
             return 0
@@ -211,10 +245,18 @@ def cmd_coverage(args: argparse.Namespace, registry: PluginRegistry) -> int:
     activity = facility_activity(registry, args.activity, args.facility)
     options = activity.resolve_options(args.activity_options)
     demos = demonstrations_arg(activity, args.demos)
-    reachable = reachable_states(activity, registry, demos, games=args.games, seed=args.seed, options=options)
+    reachable: Counter[tuple[str, ...]] = Counter()
+    progress = GameProgress(args.games)
+    try:
+        reachable_states(activity, registry, demos, games=args.games, seed=args.seed, options=options,
+                         seen=reachable, on_game=progress)
+        played, status = args.games, 0
+    except KeyboardInterrupt:
+        played, status = progress.done, EXIT_INTERRUPTED
+        print(f"tangy: stopped after {played} of {args.games} games; what they found is below", file=sys.stderr)
     missing = gaps(demos, reachable)
-    print(f"{len(reachable)} world states came up in {args.games} simulated games; "
+    print(f"{len(reachable)} world states came up in {played} simulated games; "
           f"{len(missing)} of them were demonstrated fewer than twice. Teach these next, most likely first:")
     for gap in missing:
         print(f"  {gap.share:6.1%} of decisions, taught {gap.support}x: {_situation(gap.state)}")
-    return 0
+    return status

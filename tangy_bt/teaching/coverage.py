@@ -9,7 +9,7 @@ prompts (two demonstrations per scenario suffice, the paper found).
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
@@ -39,17 +39,23 @@ class Explorer:
 
 def reachable_states(activity: Activity, registry: PluginRegistry, demos: Demonstrations, *, games: int = 40,
                      explore: float = 0.25, seed: int = 0, players: int = 6,
-                     options: Mapping[str, Any] | None = None) -> Counter[tuple[str, ...]]:
-    """How often each world state came up for a decision in ``games`` simulated games."""
+                     options: Mapping[str, Any] | None = None, seen: Counter[tuple[str, ...]] | None = None,
+                     on_game: Callable[[int], None] | None = None) -> Counter[tuple[str, ...]]:
+    """How often each world state came up for a decision in ``games`` simulated games.
+
+    Counts go into ``seen`` (a new Counter if not given) game by game, so a caller stopped
+    part-way (Ctrl-C) still has every finished game's; ``on_game`` hears each game's number."""
     policy = train(demos, seed=0)
     explorer = Explorer(SupportGuard(policy, activity), activity.schema.behaviors, explore)
-    seen: Counter[tuple[str, ...]] = Counter()
+    seen = Counter() if seen is None else seen
     for index in range(games):
         settings = SessionSettings(players=players, seed=seed * 7919 + index, max_minutes=90,
                                    options=dict(options or {}))
         with Session(activity, policy, registry, settings, decide=explorer) as session:
             session.run()
             seen.update(activity.schema.key(e["state"]) for e in session.events.of_type("behavior"))
+        if on_game is not None:
+            on_game(index + 1)
     return seen
 
 

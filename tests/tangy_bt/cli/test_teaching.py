@@ -6,6 +6,8 @@ import subprocess
 import sys
 from importlib import resources
 
+import pytest
+
 DATA = resources.files("tangy_plugins.activities.bingo") / "data"
 
 
@@ -65,3 +67,68 @@ def test_coverage_lists_what_to_teach_next():
     assert result.returncode == 0
     assert "Teach these next" in result.stdout
     assert "taught 0x: robot_behavior=navigate_to_front, robot_location=front, help=requested" in result.stdout
+
+
+def _interrupt_on_game(monkeypatch, module: str, game: int) -> None:
+    """Ctrl-C during the ``game``-th simulated game that ``module`` plays."""
+    import importlib
+
+    target = importlib.import_module(module)
+    real = target.Session
+    started = []
+
+    class Interrupted(real):
+        def run(self):
+            started.append(1)
+            if len(started) == game:
+                raise KeyboardInterrupt
+            return super().run()
+
+    monkeypatch.setattr(target, "Session", Interrupted)
+
+
+def test_ctrl_c_stops_coverage_with_what_the_finished_games_found(monkeypatch, capsys):
+    from tangy_bt.cli.main import main
+
+    _interrupt_on_game(monkeypatch, "tangy_bt.teaching.coverage", 3)
+    assert main(["coverage", "bingo", "--games", "500"]) == 130
+    captured = capsys.readouterr()
+    assert captured.err.strip().splitlines()[-1] == "tangy: stopped after 2 of 500 games; what they found is below"
+    assert "came up in 2 simulated games" in captured.out and "Teach these next" in captured.out
+
+
+def test_ctrl_c_stops_teach_auto_keeping_the_finished_games(monkeypatch, tmp_path, capsys, bingo):
+    from tangy_bt.cli.main import main
+    from tangy_bt.learning.store import DemonstrationStore
+
+    _interrupt_on_game(monkeypatch, "tangy_bt.teaching.scripted", 2)
+    store = tmp_path / "demos.db"
+    assert main(["teach", "bingo", "--auto", "--teacher", "scripted", "--games", "50", "--store", str(store)]) == 130
+    last = capsys.readouterr().err.strip().splitlines()[-1]
+    assert last.startswith("tangy: stopped after 1 of 50 games; their ") and str(store) in last
+    kept = int(last.split("their ")[1].split(" pairs")[0])
+    with DemonstrationStore(store) as reopened:
+        assert kept > 0 and len(reopened.demonstrations(bingo.schema)) >= kept
+
+
+@pytest.mark.parametrize("command", [["coverage", "bingo"], ["teach", "bingo", "--auto", "--store", "x.db"],
+                                     ["demos", "starter", "bingo", "--out", "x.csv"]])
+def test_games_have_a_documented_maximum(command, capsys):
+    from tangy_bt.cli.main import main
+    from tangy_bt.cli.teaching import MAX_GAMES
+
+    with pytest.raises(SystemExit):
+        main([*command, "--games", str(MAX_GAMES + 1)])
+    assert f"argument --games: must be a whole number from 1 to {MAX_GAMES}" in capsys.readouterr().err
+
+
+def test_a_long_run_says_how_far_it_is_every_few_seconds(capsys):
+    from tangy_bt.cli.teaching import GameProgress
+
+    now = [0.0]
+    progress = GameProgress(500, every=5.0, clock=lambda: now[0])
+    for game in range(1, 11):
+        now[0] += 2.0  # two seconds a game
+        progress(game)
+    assert capsys.readouterr().err.splitlines() == ["game 3 of 500", "game 6 of 500", "game 9 of 500"]
+    assert progress.done == 10
