@@ -11,6 +11,7 @@ real robot needs only this module.
 from __future__ import annotations
 
 import abc
+import math
 from collections.abc import Hashable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -73,7 +74,8 @@ class Option:
             raise TangyError(f"option {self.name}: {text!r} is not {self.allowed()}") from None
         if self.choices and value not in self.choices:
             raise TangyError(f"unknown {self.name} {text!r}; choose one of: {self.allowed()}")
-        if (self.minimum is not None and value < self.minimum) or (self.maximum is not None and value > self.maximum):
+        if (self.kind == "float" and not math.isfinite(value)) or (self.minimum is not None and value < self.minimum) \
+                or (self.maximum is not None and value > self.maximum):
             raise TangyError(f"option {self.name}: {text} is not {self.allowed()}")
         return value
 

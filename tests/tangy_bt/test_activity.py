@@ -127,6 +127,14 @@ def test_options_are_checked_by_kind_and_range():
         topics.parse("music,cars")
 
 
+@pytest.mark.parametrize("text", ["nan", "inf", "-inf", "1e400"])
+def test_a_number_option_is_never_nan_or_infinite(text):
+    """``nan < minimum`` is False: NaN slipped past every bound."""
+    seconds = Option("seconds", "how long", default=4.0, kind="float", minimum=1, maximum=60)
+    with pytest.raises(TangyError, match=f"option seconds: {text} is not a number from 1 to 60"):
+        seconds.parse(text)
+
+
 def test_a_plugin_that_breaks_its_own_schema_is_named_not_blamed_on_the_user(installed):
     result = tangy("run", "quiz", site=installed, QUIZ_BREAKS_ITS_SCHEMA="1")
     assert result.returncode == 3
