@@ -8,7 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from tangy_bt.cli.outputs import output_file
+from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt.facility import FACILITY_HELP, default_facility
 from tangy_bt.registry import PluginRegistry
 
@@ -95,7 +95,8 @@ def cmd_study(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if command == "objective":
         found = _teachers(args, registry)
         if args.out:
-            _write_objective_csv(found, args.out)
+            with writing(args.out):
+                _write_objective_csv(found, args.out)
         lines = [f"{t.teacher:>14}  {t.pairs:4d} pairs, {t.behaviors_customised} behaviors customised "
                  f"(objective workload {t.objective_workload}), {t.sessions} sessions, {t.teaching_minutes:.1f} min"
                  for t in found]

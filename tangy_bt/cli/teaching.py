@@ -10,7 +10,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from tangy_bt.cli.outputs import output_file
+from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt.activity import Activity
 from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.cli import numbers
@@ -195,7 +195,9 @@ def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
         if action == "import":
             print(f"imported {store.import_file(schema, args.file)} pairs into {args.store}")
         elif action == "export":
-            print(f"exported {store.export_file(schema, args.out, teachers=args.teacher)} pairs to {args.out}")
+            with writing(args.out):
+                exported = store.export_file(schema, args.out, teachers=args.teacher)
+            print(f"exported {exported} pairs to {args.out}")
         elif action == "undo":
             pair = store.delete(activity.name, args.id)
             print(f"removed #{pair.id} ({pair.behavior} by {pair.teacher})")
@@ -233,7 +235,9 @@ def _starter(activity: Activity, args: argparse.Namespace, registry: PluginRegis
         activity, registry, model, games=args.games, seed=args.seed, players=args.players,
         options=activity.resolve_options(args.activity_options),
         on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr))
-    pairs = write_counts(args.out, schema=activity.schema, counts=demos.canonical(), teacher=f"{model.name} (project)")
+    with writing(args.out):
+        pairs = write_counts(args.out, schema=activity.schema, counts=demos.canonical(),
+                             teacher=f"{model.name} (project)")
     print(f"{model.name} demonstrated {args.games} games: {pairs} pairs in {len(demos.by_state())} world states "
           f"written to {args.out}")
     return 0

@@ -39,3 +39,21 @@ def test_a_folder_where_a_file_is_expected_is_refused_before_anything_runs(comma
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and f"{tmp_path} is a folder; give the name of a file to write" in err
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.fixture
+def store(tmp_path):
+    from importlib import resources
+
+    data = resources.files("tangy_plugins.activities.bingo") / "data" / "table3.csv"
+    path = tmp_path / "home.db"
+    assert main(["demos", "import", "bingo", str(data), "--store", str(path)]) == 0
+    return path
+
+
+@pytest.mark.parametrize("command", [["demos", "export", "bingo", "--store"],
+                                     ["study", "objective", "--activity", "bingo", "--store"]])
+def test_an_export_onto_a_full_disk_is_one_line_naming_the_file(store, command, capsys):
+    capsys.readouterr()
+    assert _status([*command, str(store), "--out", FULL]) == 2
+    assert capsys.readouterr().err == f"tangy: error: cannot write {FULL}: No space left on device\n"
