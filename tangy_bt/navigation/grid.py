@@ -167,7 +167,10 @@ def read_ros(meta: Path) -> OccupancyGrid:
     if size is not None and size[0] * size[1] > MAX_MAP_CELLS:
         raise TangyError(f"{meta}: its image {image_path.name} is {size[0]} x {size[1]} cells; a map may have at "
                          f"most {MAX_MAP_CELLS} cells")
-    image = cv2.imread(str(image_path), cv2.IMREAD_GRAYSCALE)
+    try:
+        image = cv2.imread(str(image_path), cv2.IMREAD_GRAYSCALE)
+    except cv2.error:  # OpenCV's own pixel limit, for formats whose header is not read above
+        image = None
     if image is None:
         raise TangyError(f"{meta}: cannot read its image {image_path}")
     resolution = _number(document, "resolution", meta)

@@ -104,3 +104,16 @@ def test_a_huge_map_image_header_is_refused_before_it_is_read(ros_map, tmp_path,
     (tmp_path / "hall.pgm").write_bytes(b"P5\n100000 100000\n255\n" + b"\0" * 1000)
     err = _refused(["room", "show", str(ros_map), "--out", str(tmp_path / "map.png")], capsys)
     assert "its image hall.pgm is 100000 x 100000 cells; a map may have at most 16000000 cells" in err
+
+
+def test_a_huge_png_map_image_is_one_line(ros_map, tmp_path, capsys):
+    import struct
+    import zlib
+
+    chunk = struct.pack(">IIBBBBB", 200_000, 200_000, 8, 0, 0, 0, 0)
+    png = (b"\x89PNG\r\n\x1a\n" + struct.pack(">I", len(chunk)) + b"IHDR" + chunk
+           + struct.pack(">I", zlib.crc32(b"IHDR" + chunk)))
+    (tmp_path / "hall.png").write_bytes(png)
+    ros_map.write_text(ros_map.read_text().replace("hall.pgm", "hall.png"))
+    err = _refused(["room", "show", str(ros_map), "--out", str(tmp_path / "map.png")], capsys)
+    assert "cannot read its image" in err
