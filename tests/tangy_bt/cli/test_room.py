@@ -6,6 +6,7 @@ import subprocess
 import sys
 
 import cv2
+import numpy as np
 import pytest
 
 
@@ -106,14 +107,14 @@ def test_a_huge_map_image_header_is_refused_before_it_is_read(ros_map, tmp_path,
     assert "its image hall.pgm is 100000 x 100000 cells; a map may have at most 16000000 cells" in err
 
 
-def test_a_huge_png_map_image_is_one_line(ros_map, tmp_path, capsys):
+def test_a_huge_bmp_map_image_is_one_line(ros_map, tmp_path, capsys):
+    """A format whose header is not read before OpenCV's: its pixel limit is an exception."""
     import struct
-    import zlib
 
-    chunk = struct.pack(">IIBBBBB", 200_000, 200_000, 8, 0, 0, 0, 0)
-    png = (b"\x89PNG\r\n\x1a\n" + struct.pack(">I", len(chunk)) + b"IHDR" + chunk
-           + struct.pack(">I", zlib.crc32(b"IHDR" + chunk)))
-    (tmp_path / "hall.png").write_bytes(png)
-    ros_map.write_text(ros_map.read_text().replace("hall.pgm", "hall.png"))
+    ok, encoded = cv2.imencode(".bmp", np.zeros((10, 10), np.uint8))
+    bmp = bytearray(encoded.tobytes())
+    struct.pack_into("<ii", bmp, 18, 200_000, 200_000)  # BITMAPINFOHEADER width, height
+    (tmp_path / "hall.bmp").write_bytes(bytes(bmp))
+    ros_map.write_text(ros_map.read_text().replace("hall.pgm", "hall.bmp"))
     err = _refused(["room", "show", str(ros_map), "--out", str(tmp_path / "map.png")], capsys)
     assert "cannot read its image" in err
