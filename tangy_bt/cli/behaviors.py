@@ -6,9 +6,9 @@ import argparse
 import json
 from pathlib import Path
 
-from tangy_bt.cli.outputs import output_file
 from tangy_bt.behaviors.library import BehaviorLibrary
 from tangy_bt.cli import numbers
+from tangy_bt.cli.outputs import output_file
 from tangy_bt.motion import bounds
 from tangy_bt.facility import FACILITY_HELP
 from tangy_bt.errors import TangyError

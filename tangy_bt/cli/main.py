@@ -16,7 +16,6 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
-from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt import __version__
 from tangy_bt.cli import app as cli_app
 from tangy_bt.cli import behaviors as cli_behaviors
@@ -28,6 +27,7 @@ from tangy_bt.cli import teaching as cli_teaching
 from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.cli import numbers
 from tangy_bt.cli.arguments import add_facility
+from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt.errors import PluginFault, TangyError
 from tangy_bt.registry import PluginRegistry, load_plugins
 

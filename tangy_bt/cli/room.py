@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from tangy_bt.cli.outputs import output_file
 from tangy_bt.cli import numbers
+from tangy_bt.cli.outputs import output_file
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 

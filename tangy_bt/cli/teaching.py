@@ -10,12 +10,12 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt.activity import Activity
 from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.cli import numbers
 from tangy_bt.cli.arguments import add_facility
 from tangy_bt.cli.game_options import add_option_argument
+from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
 from tangy_bt.registry import PluginRegistry
