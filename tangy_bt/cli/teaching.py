@@ -4,14 +4,19 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
+from collections import Counter
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from tangy_bt.activity import Activity
 from tangy_bt.behaviors.library import facility_activity
-from tangy_bt.cli.arguments import add_facility, seed
+from tangy_bt.cli import numbers
+from tangy_bt.cli.arguments import add_facility
 from tangy_bt.cli.robot import add_robot_argument, console_controls, ros_session_settings
 from tangy_bt.cli.game_options import add_option_argument
+from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
 from tangy_bt.registry import PluginRegistry
@@ -21,20 +26,49 @@ if TYPE_CHECKING:
     from tangy_bt.learning.store import DemonstrationStore
 
 
+#: Simulated games one command plays: about one a second on a care home's laptop, so the most
+#: is about half an hour's run (Ctrl-C stops it, keeping what was done).
+MAX_GAMES = 2000
+GAMES = numbers.whole_number(1, MAX_GAMES)
+EXIT_INTERRUPTED = 130
+#: How often a long run says how far it is.
+PROGRESS_SECONDS = 5.0
+
+
+class GameProgress:
+    """"game 120 of 500" on stderr every few seconds, so a long run is seen to be alive; knows
+    how many games finished when Ctrl-C stops it."""
+
+    def __init__(self, total: int, *, every: float = PROGRESS_SECONDS,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.total, self.every, self.clock = total, every, clock
+        self.done = 0
+        self._last = clock()
+
+    def __call__(self, done: int) -> None:
+        self.done = done
+        now = self.clock()
+        if now - self._last >= self.every:
+            print(f"game {done} of {self.total}", file=sys.stderr, flush=True)
+            self._last = now
+
+
 def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     teach = sub.add_parser("teach", help="demonstrate an activity to the robot (at a prompt, or --auto)")
     teach.add_argument("activity")
     teach.add_argument("--store", type=Path, required=True, help="the facility's demonstrations store (.db)")
     teach.add_argument("--teacher-id", default=None, help="who is teaching (recorded with every pair)")
-    teach.add_argument("--players", type=int, default=None, help="players in the room")
-    teach.add_argument("--seed", type=seed, default=0)
+    teach.add_argument("--players", type=numbers.players, default=None, help="players in the room")
+    teach.add_argument("--seed", type=numbers.seed, default=0)
     add_option_argument(teach)
-    teach.add_argument("--speed", type=float, default=1.0, help="move faster while teaching (1 to 3)")
+    teach.add_argument("--speed", type=numbers.finite_float(1.0, 3.0), default=1.0,
+                       help="move faster while teaching (1 to 3)")
     teach.add_argument("--skip-motion", action="store_true", help="do not play arm gestures while teaching")
     teach.add_argument("--auto", action="store_true", help="let a scripted teacher demonstrate whole games")
     teach.add_argument("--teacher", type=Path,
                        help="with --auto: a teacher model file (JSON), or 'scripted' for the activity's own")
-    teach.add_argument("--games", type=int, default=5, help="with --auto: how many games (default 5)")
+    teach.add_argument("--games", type=GAMES, default=5,
+                       help=f"with --auto: how many games (default 5, at most {MAX_GAMES})")
     teach.add_argument("--environment", default="sim",
                        help="where the robot is: sim (the simulated room, default) or ros (with --robot FILE)")
     add_robot_argument(teach)
@@ -47,18 +81,18 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     importing.add_argument("--store", type=Path, required=True)
     export = demos_sub.add_parser("export", help="write the pairs to a .csv or .jsonl file")
     export.add_argument("activity")
-    export.add_argument("--out", type=Path, required=True, help="the .csv or .jsonl file to write")
+    export.add_argument("--out", type=output_file, required=True, help="the .csv or .jsonl file to write")
     export.add_argument("--store", type=Path, required=True)
     export.add_argument("--teacher", action="append", metavar="NAME", help="only this teacher's pairs")
     starter = demos_sub.add_parser(
         "starter", help="an activity's starter demonstrations: its scripted teacher's seeded games, as counts")
     starter.add_argument("activity")
-    starter.add_argument("--out", type=Path, required=True, help="the .csv file to write")
+    starter.add_argument("--out", type=output_file, required=True, help="the .csv file to write")
     starter.add_argument("--teacher", type=Path, default=Path("scripted"),
                          help="a teacher model file (default: the activity's own scripted teacher)")
-    starter.add_argument("--games", type=int, default=200, help="how many games (default 200)")
-    starter.add_argument("--players", type=int, default=6)
-    starter.add_argument("--seed", type=seed, default=0)
+    starter.add_argument("--games", type=GAMES, default=200, help=f"how many games (default 200, at most {MAX_GAMES})")
+    starter.add_argument("--players", type=numbers.players, default=6)
+    starter.add_argument("--seed", type=numbers.seed, default=0)
     add_option_argument(starter)
     listing = demos_sub.add_parser("list", help="the pairs taught, grouped by world state")
     disagree = demos_sub.add_parser("disagreements", help="world states where teachers chose differently")
@@ -68,15 +102,16 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
         action.add_argument("activity")
         action.add_argument("--store", type=Path, required=True)
     listing.add_argument("--teacher", action="append", metavar="NAME")
-    undo.add_argument("id", type=int)
-    relabel.add_argument("id", type=int)
+    undo.add_argument("id", type=numbers.positive_int)
+    relabel.add_argument("id", type=numbers.positive_int)
     relabel.add_argument("behavior")
 
     coverage = sub.add_parser("coverage", help="the reachable situations taught 0 or 1 times: what to teach next")
     coverage.add_argument("activity")
     coverage.add_argument("--demos", type=Path, help="a store (.db), .csv or .jsonl (default: the built-in ones)")
-    coverage.add_argument("--games", type=int, default=40, help="simulated games to find reachable states")
-    coverage.add_argument("--seed", type=seed, default=0)
+    coverage.add_argument("--games", type=GAMES, default=40,
+                          help=f"simulated games to find reachable states (default 40, at most {MAX_GAMES})")
+    coverage.add_argument("--seed", type=numbers.seed, default=0)
     add_option_argument(coverage)
     for parser in (teach, importing, export, starter, listing, disagree, undo, relabel, coverage):
         add_facility(parser)
@@ -126,10 +161,19 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             if args.teacher is None:
                 raise TangyError("--auto needs --teacher FILE, a teacher model")
             model = TeacherModel.load(_teacher_model_path(activity, args.teacher), activity.schema)
-            stored = demonstrate_games(
-                activity, registry, store, model, games=args.games, seed=args.seed, players=args.players or 6,
-                teacher=args.teacher_id, options=options,
-                on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr))
+            finished: list[int] = []
+
+            def on_game(index: int, pairs: int) -> None:
+                finished.append(pairs)
+                print(f"game {index}/{args.games}: {pairs} demonstrations", file=sys.stderr)
+            try:
+                stored = demonstrate_games(
+                    activity, registry, store, model, games=args.games, seed=args.seed,
+                    players=args.players or 6, teacher=args.teacher_id, options=options, on_game=on_game)
+            except KeyboardInterrupt:
+                print(f"tangy: stopped after {len(finished)} of {args.games} games; their {sum(finished)} pairs "
+                      f"are kept in {args.store}", file=sys.stderr)
+                return EXIT_INTERRUPTED
             games = "1 game" if args.games == 1 else f"{args.games} games"
             print(f"{model.name} demonstrated {games}: {stored} pairs stored in {args.store}")
             return 0
@@ -160,7 +204,9 @@ def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
         if action == "import":
             print(f"imported {store.import_file(schema, args.file)} pairs into {args.store}")
         elif action == "export":
-            print(f"exported {store.export_file(schema, args.out, teachers=args.teacher)} pairs to {args.out}")
+            with writing(args.out):
+                exported = store.export_file(schema, args.out, teachers=args.teacher)
+            print(f"exported {exported} pairs to {args.out}")
         elif action == "undo":
             pair = store.delete(activity.name, args.id)
             print(f"removed #{pair.id} ({pair.behavior} by {pair.teacher})")
@@ -193,14 +239,14 @@ def _starter(activity: Activity, args: argparse.Namespace, registry: PluginRegis
 
     if args.out.suffix != ".csv":
         raise TangyError(f"starter demonstrations are written as .csv, not {args.out.name}")
-    if args.games < 1:
-        raise TangyError("--games must be at least 1")
     model = TeacherModel.load(_teacher_model_path(activity, args.teacher), activity.schema)
     demos = starter_demonstrations(
         activity, registry, model, games=args.games, seed=args.seed, players=args.players,
         options=activity.resolve_options(args.activity_options),
         on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr))
-    pairs = write_counts(args.out, schema=activity.schema, counts=demos.canonical(), teacher=f"{model.name} (project)")
+    with writing(args.out):
+        pairs = write_counts(args.out, schema=activity.schema, counts=demos.canonical(),
+                             teacher=f"{model.name} (project)")
     print(f"{model.name} demonstrated {args.games} games: {pairs} pairs in {len(demos.by_state())} world states "
           f"written to {args.out}")
     return 0
@@ -212,10 +258,18 @@ def cmd_coverage(args: argparse.Namespace, registry: PluginRegistry) -> int:
     activity = facility_activity(registry, args.activity, args.facility)
     options = activity.resolve_options(args.activity_options)
     demos = demonstrations_arg(activity, args.demos)
-    reachable = reachable_states(activity, registry, demos, games=args.games, seed=args.seed, options=options)
+    reachable: Counter[tuple[str, ...]] = Counter()
+    progress = GameProgress(args.games)
+    try:
+        reachable_states(activity, registry, demos, games=args.games, seed=args.seed, options=options,
+                         seen=reachable, on_game=progress)
+        played, status = args.games, 0
+    except KeyboardInterrupt:
+        played, status = progress.done, EXIT_INTERRUPTED
+        print(f"tangy: stopped after {played} of {args.games} games; what they found is below", file=sys.stderr)
     missing = gaps(demos, reachable)
-    print(f"{len(reachable)} world states came up in {args.games} simulated games; "
+    print(f"{len(reachable)} world states came up in {played} simulated games; "
           f"{len(missing)} of them were demonstrated fewer than twice. Teach these next, most likely first:")
     for gap in missing:
         print(f"  {gap.share:6.1%} of decisions, taught {gap.support}x: {_situation(gap.state)}")
-    return 0
+    return status
