@@ -5,19 +5,13 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from tangy_bt.cli import numbers
 from tangy_bt.facility import FACILITY_HELP, default_facility
 from tangy_bt.registry import PluginRegistry
 
 
-def port(text: str) -> int:
-    """A TCP port the app can listen on (0, "any free one", would print a wrong address)."""
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"the port is a whole number from 1 to 65535, not {text!r}") from None
-    if not 1 <= value <= 65535:
-        raise argparse.ArgumentTypeError(f"the port is a whole number from 1 to 65535, not {value}")
-    return value
+#: A TCP port the app can listen on (0, "any free one", would print a wrong address).
+port = numbers.whole_number(1, 65535)
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

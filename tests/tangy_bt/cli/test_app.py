@@ -9,11 +9,11 @@ import pytest
 
 
 @pytest.mark.parametrize("port, says", [
-    ("70000", "the port is a whole number from 1 to 65535, not 70000"),
-    ("-1", "the port is a whole number from 1 to 65535, not -1"),
-    ("0", "the port is a whole number from 1 to 65535, not 0"),
-    ("abc", "the port is a whole number from 1 to 65535, not 'abc'"),
-    ("80.5", "the port is a whole number from 1 to 65535, not '80.5'"),
+    ("70000", "argument --port: must be a whole number from 1 to 65535, not '70000'"),
+    ("-1", "argument --port: must be a whole number from 1 to 65535, not '-1'"),
+    ("0", "argument --port: must be a whole number from 1 to 65535, not '0'"),
+    ("abc", "argument --port: must be a whole number from 1 to 65535, not 'abc'"),
+    ("80.5", "argument --port: must be a whole number from 1 to 65535, not '80.5'"),
 ])
 def test_a_port_that_cannot_be_listened_on_is_one_line_exit_2(tmp_path, port, says):
     assert_one_line(tangy_app(f"--port={port}", "--facility", str(tmp_path)), says)

@@ -13,10 +13,6 @@ from tangy_bt.cli.main import build_parser, main
 from tangy_bt.cli.numbers import NumberType
 from tangy_bt.registry import load_plugins
 
-#: Owned by another change (issue 19's app hardening): ``tangy app --port`` gets its type there.
-OWNED_ELSEWHERE = {("app", "--port")}
-
-
 def _commands(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()) -> Iterator[tuple[tuple[str, ...], argparse.ArgumentParser]]:
     yield path, parser
     for action in parser._actions:
@@ -30,8 +26,7 @@ def _numeric_actions() -> list[tuple[tuple[str, ...], argparse.ArgumentParser, a
     for path, parser in _commands(build_parser(load_plugins())):
         for action in parser._actions:
             numeric = isinstance(action.type, NumberType) or action.type in (int, float)
-            if numeric and not action.choices and (*path, action.dest if not action.option_strings
-                                                   else action.option_strings[0]) not in OWNED_ELSEWHERE:
+            if numeric and not action.choices:
                 found.append((path, parser, action))
     return found
 
