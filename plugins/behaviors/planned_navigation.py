@@ -109,7 +109,7 @@ class PlannedNavigation:
         room = self.robot.env
         pose = (*room.robot_position, room.robot_heading)
         people = [p.position for p in room.players()] + room.walkers_at(self.robot.clock.now())
-        self.scan = cast(self.planner.grid, pose, people, RESIDENT_RADIUS, self.rng)
+        self.scan = room.last_scan = cast(self.planner.grid, pose, people, RESIDENT_RADIUS, self.rng)
         return pose
 
     def _target_seat(self, command: Command) -> list[tuple[float, float]]:

@@ -22,6 +22,7 @@ from tangy_bt.cli import behaviors as cli_behaviors
 from tangy_bt.cli import game_options
 from tangy_bt.cli import new_activity as cli_new
 from tangy_bt.cli import room as cli_room
+from tangy_bt.cli import sessions as cli_sessions
 from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
 from tangy_bt.behaviors.library import facility_activity
@@ -148,6 +149,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     cli_app.add_parser(sub)
     cli_study.add_parsers(sub, OneLineParser)
     cli_room.add_parsers(sub, OneLineParser)
+    cli_sessions.add_parsers(sub, OneLineParser)
     if registry is not None:
         for provided in registry.of_kind("command"):
             spec = provided.value
@@ -181,15 +183,20 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
                                residents=_residents(args.residents, facility), room=room)
     if args.trace is not None and room is None:
         raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
+    recorder = cli_sessions.record_run(facility, activity.name, settings, args.policy, policy, sinks)
     try:
         with Session(activity, policy, registry, settings, sinks) as session:
             if args.trace is not None:
                 session.env.trace = _trace_writer(args.trace)
+            if recorder is not None:
+                recorder.attach(session.env, session.game.players)
             succeeded = session.run()
             message = session.events.of_type("end")[-1]["message"]
     finally:
         if jsonl is not None:
             jsonl.close()
+        if recorder is not None:
+            recorder.close()
     if succeeded:
         if args.quiet:  # otherwise the transcript's last line already said it
             print(f"Game over: {message.rstrip('.')}.")
@@ -360,6 +367,7 @@ COMMANDS = {
     "teach": cli_teaching.cmd_teach, "demos": cli_teaching.cmd_demos, "coverage": cli_teaching.cmd_coverage,
     "new": cli_new.cmd_new, "app": cli_app.cmd_app, "study": cli_study.cmd_study, "room": cli_room.cmd_room,
     "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
+    "sessions": cli_sessions.cmd_sessions,
 }
 
 

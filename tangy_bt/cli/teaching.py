@@ -11,6 +11,7 @@ from tangy_bt.activity import Activity
 from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.cli.arguments import add_facility, seed
 from tangy_bt.cli.game_options import add_option_argument
+from tangy_bt.cli.sessions import record_teach
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
 from tangy_bt.registry import PluginRegistry
@@ -117,6 +118,7 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
     activity = facility_activity(registry, args.activity, args.facility)
     options = activity.resolve_options(args.activity_options)
+    facility = args.facility or default_facility()
     with _store(args.store) as store:
         if args.auto:
             if args.teacher is None:
@@ -125,16 +127,24 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             stored = demonstrate_games(
                 activity, registry, store, model, games=args.games, seed=args.seed, players=args.players or 6,
                 teacher=args.teacher_id, options=options,
-                on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr))
+                on_game=lambda i, n: print(f"game {i}/{args.games}: {n} demonstrations", file=sys.stderr),
+                keep=lambda i, settings: record_teach(facility, activity.name, settings, args.teacher_id or model.name,
+                                                      teacher_model=str(args.teacher), game=i + 1))
             games = "1 game" if args.games == 1 else f"{args.games} games"
             print(f"{model.name} demonstrated {games}: {stored} pairs stored in {args.store}")
             return 0
         settings = TeachingSettings(players=args.players or 4, seed=args.seed, options=options,
-                                    speed_factor=args.speed, skip_motion=args.skip_motion,
-                                    facility=args.facility or default_facility())
-        with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher",
-                             settings=settings) as session:
-            TeachPrompt(session).cmdloop()
+                                    speed_factor=args.speed, skip_motion=args.skip_motion, facility=facility)
+        kept = record_teach(facility, activity.name, settings, args.teacher_id)
+        try:
+            with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher", settings=settings,
+                                 sinks=[kept] if kept else None) as session:
+                if kept is not None:
+                    kept.attach(session.parts.env, session.parts.game.players)
+                TeachPrompt(session).cmdloop()
+        finally:
+            if kept is not None:
+                kept.close()
     return 0
 
 

@@ -92,6 +92,8 @@ class SimRoom:
         self.estimated_pose: tuple[float, float, float] | None = None
         #: Called with each base sample (``tangy run --trace``): t, true pose, estimated pose.
         self.trace: Callable[[float, tuple[float, float, float], tuple[float, float, float] | None], None] | None = None
+        #: The laser's latest scan (a :class:`~tangy_bt.navigation.laser.Scan`), for the session record.
+        self.last_scan: Any = None
         self.help_since: dict[str, float] = {}
         self.tablet = ""
         self.console = Console()

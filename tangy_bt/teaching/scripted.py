@@ -23,14 +23,24 @@ from tangy_bt.teaching.teacher_model import TeacherModel
 def demonstrate_games(activity: Activity, registry: PluginRegistry, store: DemonstrationStore,
                       model: TeacherModel, *, games: int, seed: int = 0, players: int = 6,
                       teacher: str | None = None, options: Mapping[str, Any] | None = None,
-                      on_game: Callable[[int, int], None] | None = None) -> int:
-    """Play ``games`` games from ``model``; returns how many pairs were stored."""
+                      on_game: Callable[[int, int], None] | None = None,
+                      keep: Callable[[int, SessionSettings], Any] | None = None) -> int:
+    """Play ``games`` games from ``model``; returns how many pairs were stored. ``keep`` gives
+    each game's session recorder (:mod:`tangy_bt.sessions`), or None not to keep it."""
     stored = 0
     for index in range(games):
         recorder = StoreRecorder(store, activity, teacher=teacher or model.name, session=f"auto-{seed}-{index}")
         settings = SessionSettings(players=players, seed=seed * 100_003 + index, options=dict(options or {}))
-        with Session(activity, None, registry, settings, sinks=[recorder], decide=model) as session:
-            session.run()
+        kept = keep(index, settings) if keep is not None else None
+        with Session(activity, None, registry, settings, sinks=[recorder, *([kept] if kept else [])],
+                     decide=model) as session:
+            if kept is not None:
+                kept.attach(session.env, session.game.players)
+            try:
+                session.run()
+            finally:
+                if kept is not None:
+                    kept.close()
             count = len(session.events.of_type("behavior"))
         stored += count
         if on_game is not None:

@@ -1,0 +1,174 @@
+"""One session's record: a JSON Lines file, written as the session goes.
+
+The file is the record of truth, so it is append-only and every line is flushed as it is
+written: a game killed half-way still leaves its header and every event up to that moment,
+and nothing already written is ever rewritten. Lines are told apart by one key:
+
+- the first line has ``"record": "header"``: who ran what, how, with which policy, when;
+- ``"record": "scene"``: the people, the room's tables and its map, once the session is built;
+- ``"record": "pose"``: a base sample while it drives (true pose, estimate, the laser);
+- ``"record": "outcome"``: the last line of a session that ended (a killed one has none);
+- every other line is an event exactly as the :class:`~tangy_bt.events.EventLog` emitted it.
+
+The layout is documented in docs/architecture.md ("The session record").
+"""
+
+from __future__ import annotations
+
+import base64
+import getpass
+import hashlib
+import json
+import os
+import uuid
+import zlib
+from collections.abc import Mapping, Sequence
+from dataclasses import asdict, dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import IO, Any
+
+from tangy_bt.events import Event
+
+FORMAT = "tangy-session"
+FORMAT_VERSION = 1
+HEADER, SCENE, POSE, OUTCOME = "header", "scene", "pose", "outcome"
+SUFFIX = ".jsonl"
+
+
+@dataclass
+class SessionHeader:
+    """What a session is, as far as is known when it starts."""
+
+    kind: str  # "game" or "teaching"
+    activity: str
+    #: The teacher or supervising caregiver when known, else the account that ran it.
+    who: str
+    seed: int
+    options: Mapping[str, Any] = field(default_factory=dict)
+    #: ``{"file": path or None, "sha256": ...}``: which policy played (None: a teaching session).
+    policy: Mapping[str, Any] | None = None
+    #: Everything else that shapes the session: players, room, drivers, vision, realtime ...
+    settings: Mapping[str, Any] = field(default_factory=dict)
+    started: datetime = field(default_factory=lambda: datetime.now(UTC))
+    short_id: str = field(default_factory=lambda: uuid.uuid4().hex[:6])
+
+    @property
+    def id(self) -> str:
+        """Sortable by time, readable, unique: ``2026-12-15T031500Z-bingo-1a2b3c``."""
+        return f"{self.started.strftime('%Y-%m-%dT%H%M%SZ')}-{self.activity}-{self.short_id}"
+
+    def to_record(self) -> dict[str, Any]:
+        fields = asdict(self)
+        fields["started"] = self.started.isoformat(timespec="seconds")
+        return {"record": HEADER, "format": FORMAT, "version": FORMAT_VERSION, "id": self.id, **fields}
+
+
+def who_ran(named: str | None) -> str:
+    """The person named (teacher, supervising caregiver), else the operating system's user."""
+    if named:
+        return named
+    try:
+        return getpass.getuser()
+    except (KeyError, OSError):  # no user name in this process's environment (a container)
+        return "unknown"
+
+
+def policy_identity(file: Path | None, policy: Any) -> dict[str, Any]:
+    """Which policy played: a file by its path and content hash; the built-in one by the hash
+    of the demonstrations it was trained on (the same demonstrations give the same forest)."""
+    if file is not None:
+        return {"file": str(file.resolve()), "sha256": hashlib.sha256(file.read_bytes()).hexdigest()}
+    demonstrations = getattr(policy, "demonstrations_", None)
+    return {"file": None, "training_hash": demonstrations.digest() if demonstrations is not None else None}
+
+
+def _line(record: Mapping[str, Any]) -> str:
+    return json.dumps(record, default=str) + "\n"
+
+
+def _triple(pose: Sequence[float] | None) -> list[float] | None:
+    return None if pose is None else [round(float(v), 4) for v in pose]
+
+
+def encode_cells(cells: Any) -> str:
+    """An occupancy grid's int8 cells, deflated and base64'd: a room's map in a few KB of JSON."""
+    return base64.b64encode(zlib.compress(cells.astype("int8").tobytes())).decode("ascii")
+
+
+def decode_cells(text: str) -> bytes:
+    return zlib.decompress(base64.b64decode(text))
+
+
+class SessionRecorder:
+    """An event sink that writes one session's record (see the module docstring).
+
+    Built by :func:`tangy_bt.sessions.recording.start_recording`, which also decides what to do
+    when the facility folder cannot be written. :meth:`attach` adds what only the built session
+    knows (its people, room and map) and samples the base while it drives.
+    """
+
+    def __init__(self, path: Path, header: SessionHeader) -> None:
+        self.path = path
+        self.header = header
+        self._file: IO[str] = open(path, "x", encoding="utf-8")  # never overwrite another session
+        self._last_end: Event | None = None
+        self._write(header.to_record())
+
+    def _write(self, record: Mapping[str, Any]) -> None:
+        if self._file.closed:
+            return  # an event after the end (a console click as the game closes): the record is sealed
+        self._file.write(_line(record))
+        self._file.flush()
+
+    def __call__(self, event: Event) -> None:
+        if event["type"] == "end":
+            self._last_end = event
+        self._write(event)
+
+    def attach(self, env: Any, players: Sequence[Any]) -> None:
+        """Record the scene and, in a room the robot drives in, sample its pose and laser."""
+        scene: dict[str, Any] = {"record": SCENE, "players": [
+            {"id": p.id, "name": p.name, "seat": p.seat, "position": list(p.position)} for p in players]}
+        plan = getattr(env, "plan", None)
+        if plan is not None:
+            from tangy_bt.navigation.grid import from_room
+
+            grid = from_room(plan)
+            scene["room"] = {"name": plan.name, "origin": list(plan.origin), "size": list(plan.size),
+                             "front": list(plan.front),
+                             "tables": [{"centre": list(t.centre), "size": list(t.size)} for t in plan.tables]}
+            scene["map"] = {"resolution": grid.resolution, "origin": list(grid.origin),
+                            "rows": grid.shape[0], "cols": grid.shape[1], "cells": encode_cells(grid.cells)}
+        self._write(scene)
+        if hasattr(env, "trace"):
+            self._sample_base(env)
+
+    def _sample_base(self, env: Any) -> None:
+        """Chain onto the room's base sampler (``tangy run --trace`` may already use it)."""
+        before = env.trace
+
+        def sample(t: float, truth: Sequence[float], estimate: Sequence[float] | None) -> None:
+            record: dict[str, Any] = {"record": POSE, "t": round(t, 3), "truth": _triple(truth),
+                                      "estimate": _triple(estimate)}
+            scan = getattr(env, "last_scan", None)
+            if scan is not None:
+                record["scan"] = {"from": round(float(scan.angles[0]), 5), "to": round(float(scan.angles[-1]), 5),
+                                  "ranges": [round(float(r), 2) for r in scan.ranges]}
+            self._write(record)
+            if before is not None:
+                before(t, truth, estimate)
+
+        env.trace = sample
+
+    def close(self) -> None:
+        """Seal the record with its outcome; safe to call twice."""
+        if self._file.closed:
+            return
+        end = self._last_end or {}
+        self._write({"record": OUTCOME, "outcome": end.get("outcome", "closed"),
+                     "message": end.get("message", ""), "game_seconds": end.get("t"),
+                     "ended": datetime.now(UTC).isoformat(timespec="seconds")})
+        self._file.flush()
+        os.fsync(self._file.fileno())  # the finished record survives a power cut too
+        self._file.close()
