@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 from tangy_bt.cli.arguments import add_facility
 from tangy_bt.errors import TangyError
-from tangy_bt.events import Sink
+from tangy_bt.events import EventFormatter, Sink
 from tangy_bt.facility import default_facility
 from tangy_bt.registry import PluginRegistry
 
@@ -96,8 +96,17 @@ def _list(summaries: list[SessionSummary], as_json: bool) -> None:
               f"{_duration(s.game_seconds):>6}  {s.result}")
 
 
-def _show(record: SessionRecord, registry: PluginRegistry, facility: Path) -> None:
+def _formatter(registry: PluginRegistry, activity: str, facility: Path) -> EventFormatter | None:
+    """The activity's own transcript lines; if its plugin is gone, its events are still shown, generically."""
     from tangy_bt.behaviors.library import facility_activity
+
+    try:
+        return facility_activity(registry, activity, facility).format_event
+    except TangyError:
+        return None
+
+
+def _show(record: SessionRecord, registry: PluginRegistry, facility: Path) -> None:
     from tangy_bt.events import TranscriptSink
 
     header = record.header
@@ -105,11 +114,7 @@ def _show(record: SessionRecord, registry: PluginRegistry, facility: Path) -> No
     played = f", policy {policy.get('file') or 'built-in'}" if header.get("kind") == "game" else ""
     print(f"{header['id']}: {header.get('activity')} {header.get('kind')} run by {header.get('who')}, "
           f"started {header.get('started')}, seed {header.get('seed')}{played}")
-    try:
-        formatter = facility_activity(registry, header["activity"], facility).format_event
-    except TangyError:  # the activity's plugin is gone: its events are still shown, generically
-        formatter = None
-    transcript = TranscriptSink(sys.stdout, formatter=formatter)
+    transcript = TranscriptSink(sys.stdout, formatter=_formatter(registry, header["activity"], facility))
     for event in record.events:
         transcript(event)
     if record.outcome is None:
@@ -131,7 +136,7 @@ def cmd_sessions(args: argparse.Namespace, registry: PluginRegistry) -> int:
         from tangy_bt.sessions.mcap_export import export
 
         record = archive.read(args.id)
-        counts = export(record, args.mcap)
+        counts = export(record, args.mcap, _formatter(registry, record.header["activity"], facility))
         print(f"{record.header['id']}: {sum(counts.values())} messages on {len(counts)} channels written to "
               f"{args.mcap}")
     elif action == "delete":
