@@ -23,9 +23,11 @@ from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, JsonLinesSink, TranscriptSink
+from tangy_bt.facility import default_facility
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.session import Session, SessionSettings, load_policy
+from tangy_bt.sessions.recording import record_game
 from tangy_bt.nodes.stochastic_selector import GO, SKIP
 from tangy_bt.runtime.supervision import Supervisor
 
@@ -122,6 +124,9 @@ class LiveGame:
         self._lines = _Lines()
         self._transcript = TranscriptSink(self._lines, formatter=self.activity.format_event)
         self._jsonl = JsonLinesSink(request.events) if request.events is not None else None
+        self._record = record_game(facility or default_facility(), self.activity.name, self.settings,
+                                   policy_file=request.policy, policy=self.policy, who=request.supervised_by,
+                                   warn=self._lines.write)
         self.decision: Decision | None = None
         self.status = "starting"
         self.outcome = ""
@@ -146,6 +151,8 @@ class LiveGame:
             self._transcript(event)
             if self._jsonl is not None:
                 self._jsonl(event)
+            if self._record is not None:
+                self._record(event)
         if event["type"] == "behavior":
             state = dict(event["state"])
             taught = (self._teachers or {}).get(self.activity.schema.key(state), {})
@@ -180,6 +187,8 @@ class LiveGame:
                 if review is not None:
                     self.supervisor = Supervisor(session.clock, self._picked, on_verdict=self._verdict)
                 self.session = session
+                if self._record is not None:
+                    self._record.attach(session.env, session.game.players)
                 self.status = "running"
                 self._ready.set()
                 session.run()
@@ -190,6 +199,8 @@ class LiveGame:
             self._ready.set()
             if self._jsonl is not None:
                 self._jsonl.close()
+            if self._record is not None:
+                self._record.close()
 
     # what the pages show ------------------------------------------------------------------
     @property

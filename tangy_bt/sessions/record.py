@@ -20,6 +20,7 @@ import getpass
 import hashlib
 import json
 import os
+import threading
 import uuid
 import zlib
 from collections.abc import Mapping, Sequence
@@ -112,14 +113,17 @@ class SessionRecorder:
         self.path = path
         self.header = header
         self._file: IO[str] = open(path, "x", encoding="utf-8")  # never overwrite another session
+        self._lock = threading.Lock()  # the app's console writes from another thread than the tree's
         self._last_end: Event | None = None
         self._write(header.to_record())
 
     def _write(self, record: Mapping[str, Any]) -> None:
-        if self._file.closed:
-            return  # an event after the end (a console click as the game closes): the record is sealed
-        self._file.write(_line(record))
-        self._file.flush()
+        line = _line(record)
+        with self._lock:
+            if self._file.closed:
+                return  # an event after the end (a console click as the game closes): the record is sealed
+            self._file.write(line)
+            self._file.flush()
 
     def __call__(self, event: Event) -> None:
         if event["type"] == "end":
@@ -163,12 +167,12 @@ class SessionRecorder:
 
     def close(self) -> None:
         """Seal the record with its outcome; safe to call twice."""
-        if self._file.closed:
-            return
         end = self._last_end or {}
         self._write({"record": OUTCOME, "outcome": end.get("outcome", "closed"),
                      "message": end.get("message", ""), "game_seconds": end.get("t"),
                      "ended": datetime.now(UTC).isoformat(timespec="seconds")})
-        self._file.flush()
-        os.fsync(self._file.fileno())  # the finished record survives a power cut too
-        self._file.close()
+        with self._lock:
+            if self._file.closed:
+                return
+            os.fsync(self._file.fileno())  # the finished record survives a power cut too
+            self._file.close()
