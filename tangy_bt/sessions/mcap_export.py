@@ -39,7 +39,7 @@ from typing import Any
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, EventFormatter, TranscriptSink
 from tangy_bt.sessions.archive import SessionRecord
-from tangy_bt.sessions.record import decode_cells
+from tangy_bt.sessions.record import decode_cells, decode_ranges
 
 MAP_FRAME, BASE_FRAME = "map", "base_link"
 RESIDENT_HEIGHT, RESIDENT_DIAMETER, TABLE_HEIGHT = 1.2, 0.45, 0.75
@@ -95,7 +95,8 @@ def _base_messages(m: Any, poses: list[dict[str, Any]]) -> Iterator[Message]:
         scan = sample.get("scan")
         if scan is not None:
             yield t, "/laser", m.LaserScan(timestamp=stamp, frame_id=BASE_FRAME, pose=_pose(m, 0.0, 0.0),
-                                           start_angle=scan["from"], end_angle=scan["to"], ranges=scan["ranges"])
+                                           start_angle=scan["from"], end_angle=scan["to"],
+                                           ranges=decode_ranges(scan["ranges_cm"]))
 
 
 def _grid(m: Any, grid: dict[str, Any]) -> Any:

@@ -29,6 +29,8 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import IO, Any
 
+import numpy as np
+
 from tangy_bt.events import Event
 
 FORMAT = "tangy-session"
@@ -84,8 +86,11 @@ def policy_identity(file: Path | None, policy: Any) -> dict[str, Any]:
     return {"file": None, "training_hash": demonstrations.digest() if demonstrations is not None else None}
 
 
+_ENCODER = json.JSONEncoder(default=str)  # built once: a record line is written up to ten times a second
+
+
 def _line(record: Mapping[str, Any]) -> str:
-    return json.dumps(record, default=str) + "\n"
+    return _ENCODER.encode(record) + "\n"
 
 
 def _triple(pose: Sequence[float] | None) -> list[float] | None:
@@ -99,6 +104,18 @@ def encode_cells(cells: Any) -> str:
 
 def decode_cells(text: str) -> bytes:
     return zlib.decompress(base64.b64decode(text))
+
+
+def encode_ranges(ranges: Any) -> str:
+    """A laser scan's ranges as base64 of little-endian uint16 centimetres: the scan is written
+    ten times a second while the base drives, and a list of floats in JSON would cost the game
+    about a tenth of its time (bench/sessions.py)."""
+    return base64.b64encode(np.round(np.asarray(ranges) * 100).astype("<u2").tobytes()).decode("ascii")
+
+
+def decode_ranges(text: str) -> list[float]:
+    """The ranges in metres."""
+    return (np.frombuffer(base64.b64decode(text), dtype="<u2") / 100.0).tolist()
 
 
 class SessionRecorder:
@@ -158,7 +175,7 @@ class SessionRecorder:
             scan = getattr(env, "last_scan", None)
             if scan is not None:
                 record["scan"] = {"from": round(float(scan.angles[0]), 5), "to": round(float(scan.angles[-1]), 5),
-                                  "ranges": [round(float(r), 2) for r in scan.ranges]}
+                                  "ranges_cm": encode_ranges(scan.ranges)}
             self._write(record)
             if before is not None:
                 before(t, truth, estimate)

@@ -9,7 +9,7 @@ import pytest
 
 from tangy_bt.cli.main import main
 from tangy_bt.sessions.archive import SessionArchive, read_record
-from tangy_bt.sessions.record import SessionHeader, SessionRecorder
+from tangy_bt.sessions.record import SessionHeader, SessionRecorder, decode_ranges
 
 
 @pytest.fixture
@@ -84,7 +84,7 @@ def test_a_game_in_a_room_records_the_base_its_laser_and_the_map(facility, capsy
     record = read_record(kept.path)
     assert record.header["settings"]["room"] == "Default activity room"
     assert len(record.scene["room"]["tables"]) == 2 and record.scene["map"]["rows"] > 0
-    assert len(record.poses) > 100 and all(len(p["scan"]["ranges"]) == 121 for p in record.poses)
+    assert len(record.poses) > 100 and all(len(decode_ranges(p["scan"]["ranges_cm"])) == 121 for p in record.poses)
     assert [p["t"] for p in record.poses] == sorted(p["t"] for p in record.poses)
 
 

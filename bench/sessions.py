@@ -1,0 +1,68 @@
+"""What keeping a session costs: wall time of simulated Bingo games with and without the
+session recorder (tangy_bt.sessions), in the plain room and in the default room with
+navigation (where the base's pose and laser are recorded ten times a second). The target is
+at most 5 % (issue 23).
+
+Run: python bench/sessions.py [--games N]
+Each seed is played with and without recording, alternately, so the machine's noise hits both
+alike; prints the medians and their ratio, and the record's size.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+from tangy_bt.navigation.room import default_room
+from tangy_bt.registry import load_plugins
+from tangy_bt.runtime.session import Session, SessionSettings, default_policy
+from tangy_bt.sessions.recording import record_game
+
+
+def play(activity, policy, registry, settings: SessionSettings, facility: Path | None) -> tuple[float, float]:
+    """Wall and CPU seconds of one game (CPU time is what 6 other agents on 2 cores disturb least)."""
+    start, cpu = time.perf_counter(), time.process_time()
+    recorder = None
+    if facility is not None:
+        recorder = record_game(facility, activity.name, settings, policy_file=None, policy=policy, who="bench",
+                               warn=print)
+    with Session(activity, policy, registry, settings, [recorder] if recorder else []) as session:
+        if recorder is not None:
+            recorder.attach(session.env, session.game.players)
+        assert session.run(), f"seed {settings.seed} did not finish"
+    if recorder is not None:
+        recorder.close()
+    return time.perf_counter() - start, time.process_time() - cpu
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--games", type=int, default=10)
+    args = parser.parse_args()
+    registry = load_plugins()
+    bingo = registry.activity("bingo")
+    policy = default_policy(bingo)
+    play(bingo, policy, registry, SessionSettings(seed=99), None)  # warm: imports, planned gestures
+    for name, room in (("plain room", None), ("default room, navigation", default_room())):
+        drivers = {"navigation": "planned"} if room is not None else {}
+        without, with_recording = [], []
+        with tempfile.TemporaryDirectory() as folder:
+            facility = Path(folder)
+            for seed in range(args.games):
+                settings = SessionSettings(seed=seed, room=room, drivers=drivers)
+                without.append(play(bingo, policy, registry, settings, None))
+                with_recording.append(play(bingo, policy, registry, settings, facility))
+            sizes = [p.stat().st_size for p in (facility / "sessions").glob("*.jsonl")]
+        print(f"{name}: {args.games} games, record median {statistics.median(sizes) / 1024:.0f} KB")
+        for index, clock in ((0, "wall"), (1, "CPU")):
+            plain = statistics.median(t[index] for t in without)
+            kept = statistics.median(t[index] for t in with_recording)
+            print(f"  {clock:4}: median {plain * 1000:.0f} ms without recording, {kept * 1000:.0f} ms with; "
+                  f"ratio {kept / plain:.3f}")
+
+
+if __name__ == "__main__":
+    main()
