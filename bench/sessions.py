@@ -31,7 +31,7 @@ def play(activity, policy, registry, settings: SessionSettings, facility: Path |
                                warn=print)
     with Session(activity, policy, registry, settings, [recorder] if recorder else []) as session:
         if recorder is not None:
-            recorder.attach(session.env, session.game.players)
+            recorder.attach(session.parts)
         assert session.run(), f"seed {settings.seed} did not finish"
     if recorder is not None:
         recorder.close()

@@ -188,7 +188,7 @@ class LiveGame:
                     self.supervisor = Supervisor(session.clock, self._picked, on_verdict=self._verdict)
                 self.session = session
                 if self._record is not None:
-                    self._record.attach(session.env, session.game.players)
+                    self._record.attach(session.parts)
                 self.status = "running"
                 self._ready.set()
                 session.run()

@@ -189,7 +189,7 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
             if args.trace is not None:
                 session.env.trace = _trace_writer(args.trace)
             if recorder is not None:
-                recorder.attach(session.env, session.game.players)
+                recorder.attach(session.parts)
             succeeded = session.run()
             message = session.events.of_type("end")[-1]["message"]
     finally:

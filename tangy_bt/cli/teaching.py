@@ -140,7 +140,7 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher", settings=settings,
                                  sinks=[kept] if kept else None) as session:
                 if kept is not None:
-                    kept.attach(session.parts.env, session.parts.game.players)
+                    kept.attach(session.parts)
                 TeachPrompt(session).cmdloop()
         finally:
             if kept is not None:

@@ -17,7 +17,7 @@ from typing import Any
 
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event
-from tangy_bt.sessions.record import FORMAT, HEADER, OUTCOME, POSE, SCENE, SUFFIX
+from tangy_bt.sessions.record import FORMAT, HEADER, OUTCOME, POSE, SCENE, SUFFIX, TREE, TREE_SHAPE
 
 SESSIONS_FOLDER = "sessions"
 _TAIL_BYTES = 64 * 1024
@@ -67,6 +67,10 @@ class SessionRecord:
     scene: dict[str, Any] | None = None
     events: list[Event] = field(default_factory=list)
     poses: list[dict[str, Any]] = field(default_factory=list)
+    #: The tree's shape, and ``{"t", "status", "selectors"}`` each time it changed
+    #: (:mod:`tangy_bt.sessions.tree_snapshot`).
+    tree_shape: dict[str, Any] | None = None
+    trees: list[dict[str, Any]] = field(default_factory=list)
     outcome: dict[str, Any] | None = None
 
 
@@ -114,6 +118,10 @@ def read_record(path: Path) -> SessionRecord:
                 record.scene = line
             elif kind == POSE:
                 record.poses.append(line)
+            elif kind == TREE:
+                record.trees.append(line)
+            elif kind == TREE_SHAPE:
+                record.tree_shape = line["tree"]
             elif kind == OUTCOME:
                 record.outcome = line
             elif kind is None:

@@ -7,6 +7,8 @@ and nothing already written is ever rewritten. Lines are told apart by one key:
 - the first line has ``"record": "header"``: who ran what, how, with which policy, when;
 - ``"record": "scene"``: the people, the room's tables and its map, once the session is built;
 - ``"record": "pose"``: a base sample while it drives (true pose, estimate, the laser);
+- ``"record": "tree_shape"`` once, then ``"record": "tree"`` each time the behavior tree's
+  statuses changed (:mod:`.tree_snapshot`);
 - ``"record": "outcome"``: the last line of a session that ended (a killed one has none);
 - every other line is an event exactly as the :class:`~tangy_bt.events.EventLog` emitted it.
 
@@ -36,6 +38,7 @@ from tangy_bt.events import Event
 FORMAT = "tangy-session"
 FORMAT_VERSION = 1
 HEADER, SCENE, POSE, OUTCOME = "header", "scene", "pose", "outcome"
+TREE_SHAPE, TREE = "tree_shape", "tree"
 SUFFIX = ".jsonl"
 
 
@@ -147,10 +150,13 @@ class SessionRecorder:
             self._last_end = event
         self._write(event)
 
-    def attach(self, env: Any, players: Sequence[Any]) -> None:
-        """Record the scene and, in a room the robot drives in, sample its pose and laser."""
+    def attach(self, parts: Any) -> None:
+        """Record what only the built session knows (``parts``: its
+        :class:`~tangy_bt.runtime.parts.GameParts`): its people, room and map; then, in a room
+        the robot drives in, the base's pose and laser; and the tree each time it changes."""
+        env = parts.env
         scene: dict[str, Any] = {"record": SCENE, "players": [
-            {"id": p.id, "name": p.name, "seat": p.seat, "position": list(p.position)} for p in players]}
+            {"id": p.id, "name": p.name, "seat": p.seat, "position": list(p.position)} for p in parts.game.players]}
         plan = getattr(env, "plan", None)
         if plan is not None:
             from tangy_bt.navigation.grid import from_room
@@ -164,6 +170,12 @@ class SessionRecorder:
         self._write(scene)
         if hasattr(env, "trace"):
             self._sample_base(env)
+        from tangy_bt.sessions.tree_snapshot import TreeSnapshots
+
+        clock = parts.clock
+        parts.tree.add_post_tick_handler(TreeSnapshots(
+            lambda shape: self._write({"record": TREE_SHAPE, "tree": shape}),
+            lambda change: self._write({"record": TREE, "t": round(clock.now(), 3), **change})))
 
     def _sample_base(self, env: Any) -> None:
         """Chain onto the room's base sampler (``tangy run --trace`` may already use it)."""

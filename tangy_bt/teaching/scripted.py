@@ -35,7 +35,7 @@ def demonstrate_games(activity: Activity, registry: PluginRegistry, store: Demon
         with Session(activity, None, registry, settings, sinks=[recorder, *([kept] if kept else [])],
                      decide=model) as session:
             if kept is not None:
-                kept.attach(session.env, session.game.players)
+                kept.attach(session.parts)
             try:
                 session.run()
             finally:

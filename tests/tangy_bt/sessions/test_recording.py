@@ -31,6 +31,8 @@ def test_a_game_is_kept_with_its_header_every_event_and_its_outcome(facility, tm
     record = read_record(kept.path)
     assert record.events == [json.loads(line) for line in events.read_text().splitlines()]
     assert [p["name"] for p in record.scene["players"]] == ["Margaret", "Harold", "Dorothy", "Walter", "Betty", "Frank"]
+    assert record.tree_shape["name"] == "Tangy facilitates bingo" and len(record.trees) > 20
+    assert [t["t"] for t in record.trees] == sorted(t["t"] for t in record.trees)
 
 
 def test_a_policy_file_is_named_by_its_path_and_hash(facility, tmp_path, capsys):
