@@ -107,6 +107,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     run.add_argument("--vision", action="store_true",
                      help="perceive with the real detectors (drivers named 'vision') on rendered camera frames")
     run.add_argument("--quiet", action="store_true", help="print only the outcome, not the transcript")
+    cli_sessions.add_foxglove_argument(run)
 
     sub.add_parser("plugins", help="list loaded activities, behavior executors and sensors, and where they came from")
 
@@ -183,7 +184,7 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
                                residents=_residents(args.residents, facility), room=room)
     if args.trace is not None and room is None:
         raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
-    recorder = cli_sessions.record_run(facility, activity.name, settings, args.policy, policy, sinks)
+    recorder = cli_sessions.record_run(args, activity, settings, policy, sinks)
     try:
         with Session(activity, policy, registry, settings, sinks) as session:
             if args.trace is not None:

@@ -19,6 +19,7 @@ from tangy_bt.facility import default_facility
 from tangy_bt.registry import PluginRegistry
 
 if TYPE_CHECKING:
+    from tangy_bt.activity import Activity
     from tangy_bt.sessions.archive import SessionRecord, SessionSummary
     from tangy_bt.sessions.record import SessionRecorder
 
@@ -57,13 +58,32 @@ def _warn(line: str) -> None:
     print(f"tangy: {line}", file=sys.stderr)
 
 
-def record_run(facility: Path, activity: str, settings: Any, policy_file: Path | None, policy: Any,
+def add_foxglove_argument(run: argparse.ArgumentParser) -> None:
+    from tangy_bt.sessions.foxglove_live import DEFAULT_PORT, HOST
+
+    run.add_argument("--foxglove", type=int, nargs="?", const=DEFAULT_PORT, metavar="PORT",
+                     help=f"serve the game live to Foxglove or Lichtblick on ws://{HOST}:PORT (default "
+                          f"{DEFAULT_PORT}; needs the 'logs' extra; with --realtime to watch at the game's pace)")
+
+
+def record_run(args: argparse.Namespace, activity: Activity, settings: Any, policy: Any,
                sinks: list[Sink]) -> SessionRecorder | None:
-    """Keep ``tangy run``'s game (appended to ``sinks``); None when the facility is read-only."""
+    """Keep ``tangy run``'s game (appended to ``sinks``), serving it live with ``--foxglove``;
+    None when the facility cannot be written and nobody watches."""
     from tangy_bt.sessions.recording import record_game
 
-    recorder = record_game(facility, activity, settings, policy_file=policy_file, policy=policy, who=None,
-                           warn=_warn)
+    observers = []
+    if args.foxglove is not None:
+        from tangy_bt.sessions.foxglove_live import LiveServer
+
+        try:
+            server = LiveServer(args.foxglove, activity.format_event)
+        except RuntimeError as exc:  # the SDK's error for a port in use
+            raise TangyError(f"cannot serve Foxglove on port {args.foxglove}: {exc}") from None
+        print(f"tangy: Foxglove: open {server.url} (Open connection > Foxglove WebSocket)", file=sys.stderr)
+        observers.append(server)
+    recorder = record_game(args.facility or default_facility(), activity.name, settings, policy_file=args.policy,
+                           policy=policy, who=None, warn=_warn, observers=observers)
     if recorder is not None:
         sinks.append(recorder)
     return recorder

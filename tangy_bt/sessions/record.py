@@ -25,7 +25,7 @@ import os
 import threading
 import uuid
 import zlib
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
@@ -129,21 +129,31 @@ class SessionRecorder:
     knows (its people, room and map) and samples the base while it drives.
     """
 
-    def __init__(self, path: Path, header: SessionHeader) -> None:
+    def __init__(self, path: Path | None, header: SessionHeader,
+                 observers: Sequence[Callable[[dict[str, Any]], None]] = ()) -> None:
         self.path = path
         self.header = header
-        self._file: IO[str] = open(path, "x", encoding="utf-8")  # never overwrite another session
+        #: Also handed every line as it is written (the live Foxglove server), and closed with the
+        #: record if they have a ``close``; ``path`` None: only they get the lines.
+        self.observers = list(observers)
+        self._file: IO[str] | None = None
+        if path is not None:
+            self._file = open(path, "x", encoding="utf-8")  # never overwrite another session
+        self._closed = False
         self._lock = threading.Lock()  # the app's console writes from another thread than the tree's
         self._last_end: Event | None = None
         self._write(header.to_record())
 
-    def _write(self, record: Mapping[str, Any]) -> None:
-        line = _line(record)
+    def _write(self, record: dict[str, Any]) -> None:
+        line = _line(record) if self._file is not None else ""
         with self._lock:
-            if self._file.closed:
+            if self._closed:
                 return  # an event after the end (a console click as the game closes): the record is sealed
-            self._file.write(line)
-            self._file.flush()
+            if self._file is not None:
+                self._file.write(line)
+                self._file.flush()
+            for observe in self.observers:
+                observe(record)
 
     def __call__(self, event: Event) -> None:
         if event["type"] == "end":
@@ -201,7 +211,12 @@ class SessionRecorder:
                      "message": end.get("message", ""), "game_seconds": end.get("t"),
                      "ended": datetime.now(UTC).isoformat(timespec="seconds")})
         with self._lock:
-            if self._file.closed:
+            if self._closed:
                 return
-            os.fsync(self._file.fileno())  # the finished record survives a power cut too
-            self._file.close()
+            self._closed = True
+            if self._file is not None:
+                os.fsync(self._file.fileno())  # the finished record survives a power cut too
+                self._file.close()
+        for observer in self.observers:  # observers end with the record (the live server stops)
+            if hasattr(observer, "close"):
+                observer.close()

@@ -8,7 +8,7 @@ facility never has to remember to tidy up.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -18,6 +18,7 @@ from tangy_bt.sessions.record import SUFFIX, SessionHeader, SessionRecorder, pol
 from tangy_bt.sessions.retention import facility_retention
 
 Warn = Callable[[str], None]
+Observer = Callable[[dict[str, Any]], None]
 
 
 def game_settings(settings: Any) -> dict[str, Any]:
@@ -32,15 +33,17 @@ def game_settings(settings: Any) -> dict[str, Any]:
     return {**kept, **{name: getattr(settings, name) for name in optional if hasattr(settings, name)}}
 
 
-def start_recording(facility: Path, header: SessionHeader, warn: Warn) -> SessionRecorder | None:
-    """A recorder writing ``FACILITY/sessions/ID.jsonl``, or None (and one line to ``warn``)."""
+def start_recording(facility: Path, header: SessionHeader, warn: Warn,
+                    observers: Sequence[Observer] = ()) -> SessionRecorder | None:
+    """A recorder writing ``FACILITY/sessions/ID.jsonl``; if it cannot be written, one line to
+    ``warn`` and a recorder only for the ``observers`` (None when there are none)."""
     archive = SessionArchive(facility)
     try:
         archive.folder.mkdir(parents=True, exist_ok=True)
-        recorder = SessionRecorder(archive.folder / f"{header.id}{SUFFIX}", header)
+        recorder = SessionRecorder(archive.folder / f"{header.id}{SUFFIX}", header, observers)
     except OSError as exc:
         warn(f"this session is not kept: cannot write to {archive.folder} ({exc.strerror or exc})")
-        return None
+        return SessionRecorder(None, header, observers) if observers else None
     try:
         retention = facility_retention(facility)
         archive.prune(keep_days=retention.keep_days, keep_sessions=retention.keep_sessions, spare=header.id)
@@ -52,12 +55,12 @@ def start_recording(facility: Path, header: SessionHeader, warn: Warn) -> Sessio
 
 
 def record_game(facility: Path, activity: str, settings: Any, *, policy_file: Path | None, policy: Any,
-                who: str | None, warn: Warn) -> SessionRecorder | None:
+                who: str | None, warn: Warn, observers: Sequence[Observer] = ()) -> SessionRecorder | None:
     """Start keeping a facilitated game (``tangy run``, the app's Facilitate page)."""
     header = SessionHeader(kind="game", activity=activity, who=who_ran(who), seed=settings.seed,
                            options=dict(settings.options), policy=policy_identity(policy_file, policy),
                            settings=game_settings(settings))
-    return start_recording(facility, header, warn)
+    return start_recording(facility, header, warn, observers)
 
 
 def record_teaching(facility: Path, activity: str, settings: Any, *, teacher: str | None, warn: Warn,
