@@ -1,7 +1,7 @@
 """What keeping a session costs: wall time of simulated Bingo games with and without the
-session recorder (tangy_bt.sessions), in the plain room and in the default room with
-navigation (where the base's pose and laser are recorded ten times a second). The target is
-at most 5 % (issue 23).
+session recorder (tangy_bt.sessions: events, tree changes, and in the default room with
+navigation the base's pose and laser ten times a second), in the plain room and in that room.
+The target is at most 5 % (issue 23). Also what a tree snapshot costs per tick.
 
 Run: python bench/sessions.py [--games N]
 Each seed is played with and without recording, alternately, so the machine's noise hits both
@@ -20,6 +20,7 @@ from tangy_bt.navigation.room import default_room
 from tangy_bt.registry import load_plugins
 from tangy_bt.runtime.session import Session, SessionSettings, default_policy
 from tangy_bt.sessions.recording import record_game
+from tangy_bt.sessions.tree_snapshot import TreeSnapshots, snapshot
 
 
 def play(activity, policy, registry, settings: SessionSettings, facility: Path | None) -> tuple[float, float]:
@@ -38,6 +39,25 @@ def play(activity, policy, registry, settings: SessionSettings, facility: Path |
     return time.perf_counter() - start, time.process_time() - cpu
 
 
+def tree_costs(activity, policy, registry) -> None:
+    """Per tick: the signature check (every tick) and a full snapshot (only when it changed)."""
+    with Session(activity, policy, registry, SessionSettings(seed=0)) as session:
+        session.run()
+        changes = TreeSnapshots(lambda shape: None, lambda change: None)
+        changes(session.tree)  # the first call builds the node list
+        repeat = 2000
+        start = time.perf_counter()
+        for _ in range(repeat):
+            changes(session.tree)
+        unchanged = (time.perf_counter() - start) / repeat
+        start = time.perf_counter()
+        for _ in range(repeat):
+            snapshot(session.tree.root)
+        full = (time.perf_counter() - start) / repeat
+    print(f"tree snapshots: {unchanged * 1e6:.1f} us per tick when nothing changed, {full * 1e6:.0f} us for a "
+          f"full snapshot (a panel drawn at 2 Hz: {full * 2 * 100:.2f} % of each second)")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--games", type=int, default=10)
@@ -46,6 +66,7 @@ def main() -> None:
     bingo = registry.activity("bingo")
     policy = default_policy(bingo)
     play(bingo, policy, registry, SessionSettings(seed=99), None)  # warm: imports, planned gestures
+    tree_costs(bingo, policy, registry)
     for name, room in (("plain room", None), ("default room, navigation", default_room())):
         drivers = {"navigation": "planned"} if room is not None else {}
         without, with_recording = [], []
