@@ -2,7 +2,9 @@
 
 The file is the record of truth, so it is append-only and every line is flushed as it is
 written: a game killed half-way still leaves its header and every event up to that moment,
-and nothing already written is ever rewritten. Lines are told apart by one key:
+and nothing already written is ever rewritten (tree lines, written on most ticks, ride along
+with the next flushed line: a killed game may lose its tree's last changes, never an event).
+Lines are told apart by one key:
 
 - the first line has ``"record": "header"``: who ran what, how, with which policy, when;
 - ``"record": "scene"``: the people, the room's tables and its map, once the session is built;
@@ -144,14 +146,15 @@ class SessionRecorder:
         self._last_end: Event | None = None
         self._write(header.to_record())
 
-    def _write(self, record: dict[str, Any]) -> None:
+    def _write(self, record: dict[str, Any], flush: bool = True) -> None:
         line = _line(record) if self._file is not None else ""
         with self._lock:
             if self._closed:
                 return  # an event after the end (a console click as the game closes): the record is sealed
             if self._file is not None:
                 self._file.write(line)
-                self._file.flush()
+                if flush:
+                    self._file.flush()
             for observe in self.observers:
                 observe(record)
 
@@ -185,7 +188,7 @@ class SessionRecorder:
         clock = parts.clock
         parts.tree.add_post_tick_handler(TreeSnapshots(
             lambda shape: self._write({"record": TREE_SHAPE, "tree": shape}),
-            lambda change: self._write({"record": TREE, "t": round(clock.now(), 3), **change})))
+            lambda change: self._write({"record": TREE, "t": round(clock.now(), 3), **change}, flush=False)))
 
     def _sample_base(self, env: Any) -> None:
         """Chain onto the room's base sampler (``tangy run --trace`` may already use it)."""

@@ -19,6 +19,7 @@ tick and does nothing more when the tree is as it was (bench/sessions.py measure
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Mapping
+from operator import attrgetter
 from typing import Any
 
 import py_trees
@@ -30,6 +31,7 @@ Snapshot = dict[str, Any]
 Node = py_trees.behaviour.Behaviour
 LETTERS = {"INVALID": "I", "RUNNING": "R", "SUCCESS": "S", "FAILURE": "F"}
 STATUSES = {letter: name for name, letter in LETTERS.items()}
+_STATUS, _CURRENT = attrgetter("status"), attrgetter("current_child")
 
 
 def _preorder(node: Node) -> Iterator[Node]:
@@ -38,12 +40,21 @@ def _preorder(node: Node) -> Iterator[Node]:
         yield from _preorder(child)
 
 
-def _distribution(node: StochasticSelector) -> dict[str, float] | None:
-    try:
-        decision = node.blackboard.get(DECISION)
-    except KeyError:  # nothing drawn yet
-        return None
-    return dict(decision["probabilities"])
+def _decision_key(node: StochasticSelector) -> str:
+    """Where the selector's client keeps its last draw on the (process-global) blackboard."""
+    client = node.blackboard
+    absolute = py_trees.blackboard.Blackboard.absolute_name(client.namespace, DECISION)
+    return client.remappings.get(absolute, absolute)
+
+
+def _decision(node: StochasticSelector, key: str | None = None) -> dict[str, Any] | None:
+    """The last draw, read from the blackboard's storage: a client's ``get`` costs more than a
+    tick's worth of everything else here."""
+    return py_trees.blackboard.Blackboard.storage.get(key or _decision_key(node))
+
+
+def _distribution(decision: dict[str, Any] | None) -> dict[str, float] | None:
+    return dict(decision["probabilities"]) if decision is not None else None
 
 
 def _current(node: StochasticSelector) -> str | None:
@@ -55,7 +66,7 @@ def snapshot(node: Node) -> Snapshot:
     found: Snapshot = {"name": node.name, "type": type(node).__name__, "status": node.status.name,
                        "children": [snapshot(child) for child in node.children]}
     if isinstance(node, StochasticSelector):
-        found["distribution"] = _distribution(node)
+        found["distribution"] = _distribution(_decision(node))
         found["current"] = _current(node)
     return found
 
@@ -99,22 +110,29 @@ class TreeSnapshots:
         self.write_shape = write_shape
         self.write_change = write_change
         self._nodes: list[Node] | None = None
+        self._selectors: list[tuple[int, StochasticSelector, str]] = []
+        self._decisions: dict[int, dict[str, Any] | None] = {}
         self._last: tuple[Any, ...] | None = None
         self._distributions: dict[int, dict[str, float] | None] = {}
 
     def __call__(self, tree: py_trees.trees.BehaviourTree) -> None:
         if self._nodes is None:
             self._nodes = list(_preorder(tree.root))
+            self._selectors = [(i, n, _decision_key(n)) for i, n in enumerate(self._nodes)
+                               if isinstance(n, StochasticSelector)]
             self.write_shape(shape(tree.root))
-        signature = tuple((node.status, getattr(node, "current_child", None)) for node in self._nodes)
+        # map and attrgetter stay in C: this runs every tick, and the tree rarely changes
+        signature = (*map(_STATUS, self._nodes), *(_CURRENT(node) for _, node, _ in self._selectors))
         if signature == self._last:
             return
         self._last = signature
         selectors: dict[str, dict[str, Any]] = {}
-        for index, node in enumerate(self._nodes):
-            if isinstance(node, StochasticSelector):
-                selectors[str(index)] = entry = {"current": _current(node)}
-                distribution = _distribution(node)
+        for index, node, key in self._selectors:
+            selectors[str(index)] = entry = {"current": _current(node)}
+            decision = _decision(node, key)
+            if decision is not self._decisions.get(index):  # a new draw: a new dict on the blackboard
+                self._decisions[index] = decision
+                distribution = _distribution(decision)
                 if distribution != self._distributions.get(index):
                     self._distributions[index] = entry["distribution"] = distribution
         self.write_change({"status": "".join(LETTERS[node.status.name] for node in self._nodes),
