@@ -59,11 +59,11 @@ def _warn(line: str) -> None:
 
 
 def add_foxglove_argument(run: argparse.ArgumentParser) -> None:
-    from tangy_bt.sessions.foxglove_live import DEFAULT_PORT, HOST
+    from tangy_bt.sessions import LIVE_HOST, LIVE_PORT
 
-    run.add_argument("--foxglove", type=int, nargs="?", const=DEFAULT_PORT, metavar="PORT",
-                     help=f"serve the game live to Foxglove or Lichtblick on ws://{HOST}:PORT (default "
-                          f"{DEFAULT_PORT}; needs the 'logs' extra; with --realtime to watch at the game's pace)")
+    run.add_argument("--foxglove", type=int, nargs="?", const=LIVE_PORT, metavar="PORT",
+                     help=f"serve the game live to Foxglove or Lichtblick on ws://{LIVE_HOST}:PORT (default "
+                          f"{LIVE_PORT}; needs the 'logs' extra; with --realtime to watch at the game's pace)")
 
 
 def record_run(args: argparse.Namespace, activity: Activity, settings: Any, policy: Any,

@@ -5,3 +5,7 @@
 kept, :mod:`recording` is where the CLI and the app start a record, and :mod:`mcap_export`
 turns a record into an MCAP file that Foxglove and Lichtblick open.
 """
+
+#: Where ``tangy run --foxglove`` serves (:mod:`.foxglove_live`); here so the CLI's parser can
+#: name them without importing the server.
+LIVE_HOST, LIVE_PORT = "127.0.0.1", 8765

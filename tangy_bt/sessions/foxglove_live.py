@@ -9,10 +9,10 @@ from __future__ import annotations
 from typing import Any
 
 from tangy_bt.events import EventFormatter
+from tangy_bt.sessions import LIVE_HOST, LIVE_PORT
 from tangy_bt.sessions.foxglove_messages import Channels, Converter, foxglove_sdk
 
-HOST = "127.0.0.1"
-DEFAULT_PORT = 8765
+HOST, DEFAULT_PORT = LIVE_HOST, LIVE_PORT
 
 
 class LiveServer:
