@@ -13,7 +13,7 @@ Topics (every timestamp is the game's clock, the events' ``t``, in nanoseconds f
 ``/robot/pose``        ``PoseInFrame``         where the base really is (``map`` frame)
 ``/robot/estimate``    ``PoseInFrame``         where the particle filter believes it is
 ``/tf``                ``FrameTransform``      ``map`` → ``base_link`` (the true pose)
-``/laser``             ``LaserScan``           the base laser, in ``base_link``
+``/laser``             ``LaserScan``           the base laser, in ``base_link`` (5 Hz)
 ``/map``               ``Grid``                the room's occupancy grid, once, at 0
 ``/scene``             ``SceneUpdate``         the residents and tables, once, at 0
 ``/transcript``        ``Log``                 each transcript line, as ``tangy sessions show``

@@ -3,7 +3,8 @@
 The file is the record of truth, so it is append-only and every line is flushed as it is
 written: a game killed half-way still leaves its header and every event up to that moment,
 and nothing already written is ever rewritten (tree lines, written on most ticks, ride along
-with the next flushed line: a killed game may lose its tree's last changes, never an event).
+with the next flushed line, and pose lines are flushed once a second: a killed game may lose
+its tree's last changes and its last second of driving, never an event).
 Lines are told apart by one key:
 
 - the first line has ``"record": "header"``: who ran what, how, with which policy, when;
@@ -23,6 +24,7 @@ import base64
 import getpass
 import hashlib
 import json
+import math
 import os
 import threading
 import uuid
@@ -42,6 +44,8 @@ FORMAT_VERSION = 1
 HEADER, SCENE, POSE, OUTCOME = "header", "scene", "pose", "outcome"
 TREE_SHAPE, TREE = "tree_shape", "tree"
 SUFFIX = ".jsonl"
+#: Keep the laser scan of every second base sample (5 Hz while the base drives at 10 Hz).
+SCAN_EVERY = 2
 
 
 @dataclass
@@ -191,17 +195,26 @@ class SessionRecorder:
             lambda change: self._write({"record": TREE, "t": round(clock.now(), 3), **change}, flush=False)))
 
     def _sample_base(self, env: Any) -> None:
-        """Chain onto the room's base sampler (``tangy run --trace`` may already use it)."""
+        """Chain onto the room's base sampler (``tangy run --trace`` may already use it). Every
+        sample's pose is kept, every ``SCAN_EVERY``-th its laser scan, and pose lines are
+        flushed once a second of game time: a game's cost of keeping its session stays within
+        5 % (bench/sessions.py), and a killed game loses at most its last second of driving."""
         before = env.trace
+        count, flushed = 0, -math.inf
 
         def sample(t: float, truth: Sequence[float], estimate: Sequence[float] | None) -> None:
+            nonlocal count, flushed
             record: dict[str, Any] = {"record": POSE, "t": round(t, 3), "truth": _triple(truth),
                                       "estimate": _triple(estimate)}
             scan = getattr(env, "last_scan", None)
-            if scan is not None:
+            if scan is not None and count % SCAN_EVERY == 0:
                 record["scan"] = {"from": round(float(scan.angles[0]), 5), "to": round(float(scan.angles[-1]), 5),
                                   "ranges_cm": encode_ranges(scan.ranges)}
-            self._write(record)
+            count += 1
+            flush = t - flushed >= 1.0
+            if flush:
+                flushed = t
+            self._write(record, flush=flush)
             if before is not None:
                 before(t, truth, estimate)
 

@@ -57,7 +57,8 @@ def test_message_counts_match_the_record(exported, registry):
     assert counts == {"/events": len(record.events),
                       "/decisions": sum(e["type"] == "behavior" for e in record.events),
                       "/transcript": sum(bool(transcript.format(e)) for e in record.events),
-                      "/robot/pose": samples, "/robot/estimate": samples, "/tf": samples, "/laser": samples,
+                      "/robot/pose": samples, "/robot/estimate": samples, "/tf": samples,
+                      "/laser": sum("scan" in p for p in record.poses),
                       "/map": 1, "/scene": 1}
 
 

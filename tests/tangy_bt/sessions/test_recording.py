@@ -86,7 +86,8 @@ def test_a_game_in_a_room_records_the_base_its_laser_and_the_map(facility, capsy
     record = read_record(kept.path)
     assert record.header["settings"]["room"] == "Default activity room"
     assert len(record.scene["room"]["tables"]) == 2 and record.scene["map"]["rows"] > 0
-    assert len(record.poses) > 100 and all(len(decode_ranges(p["scan"]["ranges_cm"])) == 121 for p in record.poses)
+    assert len(record.poses) > 100 and [len(decode_ranges(p["scan"]["ranges_cm"])) for p in record.poses[::2]] == [121] * len(record.poses[::2])
+    assert not any("scan" in p for p in record.poses[1::2])  # the laser at half the pose rate
     assert [p["t"] for p in record.poses] == sorted(p["t"] for p in record.poses)
 
 
