@@ -23,20 +23,42 @@ from tangy_bt.sessions.recording import record_game
 from tangy_bt.sessions.tree_snapshot import TreeSnapshots, snapshot
 
 
-def play(activity, policy, registry, settings: SessionSettings, facility: Path | None) -> tuple[float, float]:
-    """Wall and CPU seconds of one game (CPU time is what 6 other agents on 2 cores disturb least)."""
+class Stopwatch:
+    """Sums the time spent inside the callables it wraps: the recorder's own share of a game,
+    measured directly (a ratio of two games' times drowns in a shared machine's noise)."""
+
+    def __init__(self) -> None:
+        self.seconds = 0.0
+
+    def wrap(self, inner):  # noqa: ANN001, ANN201 - any callable
+        def timed(*args):  # noqa: ANN002, ANN202
+            start = time.perf_counter()
+            try:
+                return inner(*args)
+            finally:
+                self.seconds += time.perf_counter() - start
+        return timed
+
+
+def play(activity, policy, registry, settings: SessionSettings, facility: Path | None) -> tuple[float, float, float]:
+    """Wall and CPU seconds of one game (CPU time is what 6 other agents on 2 cores disturb
+    least), and the wall seconds spent inside the recorder."""
     start, cpu = time.perf_counter(), time.process_time()
-    recorder = None
+    recorder, inside = None, Stopwatch()
     if facility is not None:
         recorder = record_game(facility, activity.name, settings, policy_file=None, policy=policy, who="bench",
                                warn=print)
-    with Session(activity, policy, registry, settings, [recorder] if recorder else []) as session:
+    with Session(activity, policy, registry, settings, [inside.wrap(recorder)] if recorder else []) as session:
         if recorder is not None:
             recorder.attach(session.parts)
+            handlers = session.tree.post_tick_handlers
+            handlers[-1] = inside.wrap(handlers[-1])  # the tree snapshots
+            if getattr(session.env, "trace", None) is not None:
+                session.env.trace = inside.wrap(session.env.trace)  # the base's pose and laser
         assert session.run(), f"seed {settings.seed} did not finish"
     if recorder is not None:
-        recorder.close()
-    return time.perf_counter() - start, time.process_time() - cpu
+        inside.wrap(recorder.close)()
+    return time.perf_counter() - start, time.process_time() - cpu, inside.seconds
 
 
 def tree_costs(activity, policy, registry) -> None:
@@ -83,6 +105,8 @@ def main() -> None:
             kept = statistics.median(t[index] for t in with_recording)
             print(f"  {clock:4}: median {plain * 1000:.0f} ms without recording, {kept * 1000:.0f} ms with; "
                   f"ratio {kept / plain:.3f}")
+        share = statistics.median(inside / wall for wall, _, inside in with_recording)
+        print(f"  inside the recorder (direct): median {share:.1%} of a recorded game's wall time")
 
 
 if __name__ == "__main__":
