@@ -23,6 +23,7 @@ from tangy_bt.cli import game_options
 from tangy_bt.cli import new_activity as cli_new
 from tangy_bt.cli import robot as cli_robot
 from tangy_bt.cli import room as cli_room
+from tangy_bt.cli import sessions as cli_sessions
 from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
 from tangy_bt.behaviors.library import facility_activity
@@ -104,6 +105,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     run.add_argument("--vision", action="store_true",
                      help="perceive with the real detectors (drivers named 'vision') on rendered camera frames")
     run.add_argument("--quiet", action="store_true", help="print only the outcome, not the transcript")
+    cli_sessions.add_foxglove_argument(run)
 
     sub.add_parser("plugins", help="list loaded activities, behavior executors and sensors, and where they came from")
 
@@ -148,6 +150,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     cli_study.add_parsers(sub, OneLineParser)
     cli_room.add_parsers(sub, OneLineParser)
     cli_robot.add_parsers(sub, OneLineParser)
+    cli_sessions.add_parsers(sub, OneLineParser)
     if registry is not None:
         for provided in registry.of_kind("command"):
             spec = provided.value
@@ -183,18 +186,23 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
                                residents=_residents(args.residents, facility), room=room, **on_robot)
     if args.trace is not None and room is None:
         raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
+    recorder = cli_sessions.record_run(args, activity, settings, policy, sinks)
     try:
         with Session(activity, policy, registry, settings, sinks) as session:
             if args.trace is not None:
                 session.env.trace = _trace_writer(args.trace)
             if args.environment != "sim":
                 cli_robot.console_controls(session.env)
+            if recorder is not None:
+                recorder.attach(session.parts)
             succeeded = session.run()
             message = session.events.of_type("end")[-1]["message"]
     finally:
         if jsonl is not None:
             with writing(args.events):
                 jsonl.close()
+        if recorder is not None:
+            recorder.close()
     if succeeded:
         if args.quiet:  # otherwise the transcript's last line already said it
             print(f"Game over: {message.rstrip('.')}.")
@@ -375,6 +383,7 @@ COMMANDS = {
     "new": cli_new.cmd_new, "app": cli_app.cmd_app, "study": cli_study.cmd_study, "room": cli_room.cmd_room,
     "robot": cli_robot.cmd_robot,
     "behavior": cli_behaviors.cmd_behavior, "gesture": cli_behaviors.cmd_gesture,
+    "sessions": cli_sessions.cmd_sessions,
 }
 
 

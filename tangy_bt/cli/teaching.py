@@ -17,6 +17,7 @@ from tangy_bt.cli.arguments import add_facility
 from tangy_bt.cli.robot import add_robot_argument, console_controls, ros_session_settings
 from tangy_bt.cli.game_options import add_option_argument
 from tangy_bt.cli.outputs import output_file, writing
+from tangy_bt.cli.sessions import record_teach
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
 from tangy_bt.registry import PluginRegistry
@@ -156,6 +157,7 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
     activity = facility_activity(registry, args.activity, args.facility)
     options = activity.resolve_options(args.activity_options)
+    facility = args.facility or default_facility()
     with _store(args.store) as store:
         if args.auto:
             if args.teacher is None:
@@ -169,7 +171,10 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             try:
                 stored = demonstrate_games(
                     activity, registry, store, model, games=args.games, seed=args.seed,
-                    players=args.players or 6, teacher=args.teacher_id, options=options, on_game=on_game)
+                    players=args.players or 6, teacher=args.teacher_id, options=options, on_game=on_game,
+                    keep=lambda i, settings: record_teach(facility, activity.name, settings,
+                                                          args.teacher_id or model.name,
+                                                          teacher_model=str(args.teacher), game=i + 1))
             except KeyboardInterrupt:
                 print(f"tangy: stopped after {len(finished)} of {args.games} games; their {sum(finished)} pairs "
                       f"are kept in {args.store}", file=sys.stderr)
@@ -182,12 +187,18 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             raise TangyError("--speed is for the simulated room: a real robot keeps to its own limits")
         settings = TeachingSettings(players=args.players or 4, seed=args.seed, options=options,
                                     speed_factor=args.speed, skip_motion=args.skip_motion,
-                                    facility=args.facility or default_facility(), environment=args.environment,
-                                    **on_robot)
-        with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher",
-                             settings=settings) as session:
-            console_controls(session.parts.env)
-            TeachPrompt(session).cmdloop()
+                                    facility=facility, environment=args.environment, **on_robot)
+        kept = record_teach(facility, activity.name, settings, args.teacher_id)
+        try:
+            with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher", settings=settings,
+                                 sinks=[kept] if kept else None) as session:
+                if kept is not None:
+                    kept.attach(session.parts)
+                console_controls(session.parts.env)
+                TeachPrompt(session).cmdloop()
+        finally:
+            if kept is not None:
+                kept.close()
     return 0
 
 
