@@ -1,8 +1,16 @@
 """What happened in a session, for people (a transcript) and for analysis (JSON Lines).
 
 Every executed behavior and every game event goes through one :class:`EventLog`; sinks decide
-the form. A JSON Lines file gets one object per line and is flushed per event, so a session cut
-short still leaves everything up to that moment on disk.
+the form. A JSON Lines file gets one object per line, flushed per event, into a temporary file
+beside the target that replaces it when the game ends (:mod:`tangy_bt.atomic_files`): a game
+that fails to write (a full disk) leaves the previous file as it was and no temporary file, a
+game stopped with Ctrl-C still keeps every event up to that moment, and only a process killed
+outright leaves its partial record as ``.NAME.*.tmp`` beside the target, never in its place.
+Someone following the file live (``tail -f``) follows that temporary file.
+
+An existing file is replaced only if it is one of the project's own JSON Lines records (its
+first line an object with a ``t`` field, as every event and trace sample has) or empty: a
+demonstrations store, a policy file, a folder or a device named by mistake is refused.
 """
 
 from __future__ import annotations
@@ -11,6 +19,8 @@ import json
 from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
+
+from tangy_bt.atomic_files import AtomicFile, WriteError, check_target, write_error
 
 Event = dict[str, Any]
 Sink = Callable[[Event], None]
@@ -34,18 +44,75 @@ class EventLog:
         return [e for e in self.events if e["type"] == type]
 
 
-class JsonLinesSink:
-    """Writes each event as one JSON object per line."""
+#: How much of an existing file is read to recognise one of our records.
+_FIRST_LINE = 64 * 1024
 
-    def __init__(self, path: Path) -> None:
-        self._file: IO[str] = open(path, "w", encoding="utf-8")
+
+def is_replaceable_record(path: Path) -> bool:
+    """Whether ``path`` is absent, empty, or a JSON Lines record this project wrote."""
+    try:
+        with open(path, "rb") as existing:
+            first = existing.readline(_FIRST_LINE)
+    except FileNotFoundError:
+        return True
+    except OSError:
+        return False
+    if not first:
+        return True
+    try:
+        record = json.loads(first.decode("utf-8"))
+    except (UnicodeDecodeError, ValueError, RecursionError):
+        return False
+    return isinstance(record, dict) and "t" in record
+
+
+def check_record_target(path: Path, what: str) -> Path:
+    """The file a JSON Lines record may replace, or one line saying why not."""
+    target = check_target(Path(path))
+    if not is_replaceable_record(target):
+        raise WriteError(f"will not write {what} to {path}: it exists and is not a tangy JSON Lines file "
+                         f"(a demonstrations store or a policy, say); give a new file name")
+    return target
+
+
+class JsonLinesSink:
+    """Writes each event as one JSON object per line; the file appears whole when closed.
+
+    Also a context manager: closing keeps every event written so far (a game stopped with
+    Ctrl-C or cut short by an error still leaves its record); a record with no event leaves the
+    previous file as it was. A failed write discards the record and raises one line."""
+
+    def __init__(self, path: Path, what: str = "events") -> None:
+        self._out: AtomicFile | None = AtomicFile(check_record_target(path, what), "w")
+        self.path = self._out.target
+        self._written = 0
 
     def __call__(self, event: Event) -> None:
-        self._file.write(json.dumps(event, sort_keys=False) + "\n")
-        self._file.flush()
+        if self._out is None:
+            return  # closed, or a failed write already said so
+        try:
+            self._out.file.write(json.dumps(event, sort_keys=False) + "\n")
+            self._out.file.flush()
+        except OSError as exc:
+            self._out.discard()
+            self._out = None
+            raise write_error(self.path, exc) from None
+        self._written += 1
 
     def close(self) -> None:
-        self._file.close()
+        out, self._out = self._out, None
+        if out is None:
+            return
+        if self._written:
+            out.commit()
+        else:
+            out.discard()
+
+    def __enter__(self) -> JsonLinesSink:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
 
 def _clock(t: float) -> str:

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import os
+import shutil
+import subprocess
+
 import py_trees
 import pytest
 
@@ -36,3 +40,57 @@ def table3_policy(bingo):
 def own_facility(tmp_path_factory, monkeypatch):
     """No test reads or writes the developer's own facility folder."""
     monkeypatch.setenv("TANGY_FACILITY", str(tmp_path_factory.mktemp("facility")))
+
+
+def _mount_tmpfs(folder, options: str) -> bool:
+    folder.mkdir(parents=True, exist_ok=True)
+    return subprocess.run(["mount", "-t", "tmpfs", "-o", options, "tmpfs", str(folder)],
+                          capture_output=True).returncode == 0
+
+
+def _unmount(folder) -> None:
+    subprocess.run(["umount", "-l", str(folder)], capture_output=True)
+
+
+@pytest.fixture
+def small_disk(tmp_path):
+    """A real 256 KiB file system, to fill up: a full disk as it happens (needs mount rights)."""
+    folder = tmp_path / "small-disk"
+    if not _mount_tmpfs(folder, "size=256k"):
+        pytest.skip("cannot mount a small tmpfs here (not root)")
+    yield folder
+    _unmount(folder)
+
+
+@pytest.fixture
+def make_read_only(tmp_path):
+    """Turns a folder read-only, as a read-only mount or a folder without write permission is:
+    a real read-only tmpfs copy when root (who ignores permission bits), else ``chmod 555``."""
+    mounted = []
+
+    def folders(top):
+        return [top, *[p for p in top.rglob("*") if p.is_dir()]]
+
+    def make(folder):
+        folder.mkdir(parents=True, exist_ok=True)
+        if os.geteuid() != 0:
+            for inside in folders(folder):
+                inside.chmod(0o555)
+            mounted.append(("chmod", folder))
+            return folder
+        keep = tmp_path / f"{folder.name}-contents"
+        shutil.copytree(folder, keep)
+        if not _mount_tmpfs(folder, "size=64m"):
+            pytest.skip("cannot make a read-only folder here")
+        shutil.copytree(keep, folder, dirs_exist_ok=True)
+        subprocess.run(["mount", "-o", "remount,ro", str(folder)], check=True)
+        mounted.append(("mount", folder))
+        return folder
+
+    yield make
+    for kind, folder in mounted:
+        if kind == "mount":
+            _unmount(folder)
+        else:
+            for inside in folders(folder):
+                inside.chmod(0o755)

@@ -13,6 +13,7 @@ import json
 import os
 import sys
 from collections.abc import Sequence
+from contextlib import ExitStack
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
@@ -24,12 +25,14 @@ from tangy_bt.cli import new_activity as cli_new
 from tangy_bt.cli import room as cli_room
 from tangy_bt.cli import study as cli_study
 from tangy_bt.cli import teaching as cli_teaching
+from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.cli.arguments import add_facility, seed
 from tangy_bt.errors import PluginFault, TangyError
 from tangy_bt.registry import PluginRegistry, load_plugins
 
 if TYPE_CHECKING:
+    from tangy_bt.events import JsonLinesSink
     from tangy_bt.roster import RosterEntry
 
 EXIT_USAGE = 2
@@ -164,13 +167,6 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     options = activity.resolve_options(args.activity_options)  # refused before anything is trained
     policy = load_policy(activity, args.policy)
     sinks: list[Sink] = [] if args.quiet else [TranscriptSink(sys.stdout, formatter=activity.format_event)]
-    jsonl = None
-    if args.events is not None:
-        try:
-            jsonl = JsonLinesSink(args.events)
-        except OSError as exc:
-            raise TangyError(f"cannot write events to {args.events}: {exc.strerror}") from None
-        sinks.append(jsonl)
     room = _room(args.room)
     drivers = {**(registry.vision_drivers(activity) if args.vision else {}),
                **({"navigation": "planned"} if room is not None else {}), **dict(args.driver)}
@@ -181,15 +177,15 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
                                residents=_residents(args.residents, facility), room=room)
     if args.trace is not None and room is None:
         raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
-    try:
+    with ExitStack() as records:  # each record is put in place when the game ends, however it ends
+        if args.events is not None:
+            sinks.append(records.enter_context(JsonLinesSink(args.events)))
+        trace = records.enter_context(JsonLinesSink(args.trace, "the trace")) if args.trace is not None else None
         with Session(activity, policy, registry, settings, sinks) as session:
-            if args.trace is not None:
-                session.env.trace = _trace_writer(args.trace)
+            if trace is not None:
+                session.env.trace = _trace_writer(trace)
             succeeded = session.run()
             message = session.events.of_type("end")[-1]["message"]
-    finally:
-        if jsonl is not None:
-            jsonl.close()
     if succeeded:
         if args.quiet:  # otherwise the transcript's last line already said it
             print(f"Game over: {message.rstrip('.')}.")
@@ -198,19 +194,12 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
     return EXIT_GAME_FAILED
 
 
-def _trace_writer(path: Path) -> Any:
+def _trace_writer(out: JsonLinesSink) -> Any:
     """One JSON line per base sample: t, the true pose and the particle filter's (radians)."""
-    try:
-        out = open(path, "w", encoding="utf-8")  # noqa: SIM115 - closed when the process ends the game
-    except OSError as exc:
-        raise TangyError(f"cannot write the trace to {path}: {exc.strerror}") from None
-
     def write(t: float, truth: tuple[float, float, float], estimate: tuple[float, float, float] | None) -> None:
         est = estimate or truth
-        out.write(json.dumps({"t": round(t, 6), "x": round(truth[0], 6), "y": round(truth[1], 6),
-                              "theta": round(truth[2], 6), "est_x": round(est[0], 6), "est_y": round(est[1], 6),
-                              "est_theta": round(est[2], 6)}) + "\n")
-        out.flush()
+        out({"t": round(t, 6), "x": round(truth[0], 6), "y": round(truth[1], 6), "theta": round(truth[2], 6),
+             "est_x": round(est[0], 6), "est_y": round(est[1], 6), "est_theta": round(est[2], 6)})
     return write
 
 
@@ -285,7 +274,7 @@ def cmd_tree(args: argparse.Namespace, registry: PluginRegistry) -> int:
         activity, policy=lambda state: {b: uniform for b in activity.schema.behaviors}, rng=np.random.default_rng(0))
     print(py_trees.display.unicode_tree(root))
     if args.dot is not None:
-        write_text(args.dot, py_trees.display.dot_tree(root).to_string())
+        write_text_atomic(args.dot, py_trees.display.dot_tree(root).to_string())
         print(f"DOT written to {args.dot}")
     return 0
 
@@ -306,7 +295,7 @@ def cmd_policy(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if args.tree is not None:
         print(inspection.tree_text(policy, args.tree))
         if args.dot is not None:
-            write_text(args.dot, inspection.tree_dot(policy, args.tree))
+            write_text_atomic(args.dot, inspection.tree_dot(policy, args.tree))
             print(f"DOT written to {args.dot}")
         return 0
     names = policy.schema.feature_names
@@ -318,11 +307,6 @@ def cmd_policy(args: argparse.Namespace, registry: PluginRegistry) -> int:
     return 0
 
 
-def write_text(path: Path, text: str) -> None:
-    try:
-        path.write_text(text, encoding="utf-8")
-    except OSError as exc:
-        raise TangyError(f"cannot write {path}: {exc.strerror}") from None
 
 
 def _progress_bar():  # noqa: ANN202 - a Progress callback, or None when nobody watches
@@ -346,10 +330,7 @@ def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
     policy = ActivityPolicy(activity.schema, random_state=args.seed).fit(demos, progress=_progress_bar())
     if sys.stderr.isatty():
         print(file=sys.stderr)
-    try:
-        policy_file.save(policy, args.out)
-    except OSError as exc:
-        raise TangyError(f"cannot write {args.out}: {exc.strerror}") from None
+    policy_file.save(policy, args.out)
     print(f"Learned a {activity.title} policy from {len(demos)} demonstrations "
           f"({len(demos.by_state())} world states); written to {args.out}")
     return 0

@@ -20,6 +20,7 @@ import numpy
 import sklearn
 
 from tangy_bt import __version__
+from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.errors import PolicyError, SchemaError
 from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.learning.policy import ActivityPolicy, WidenedPolicy
@@ -58,7 +59,7 @@ def save(policy: ActivityPolicy, path: Path) -> None:
         "demonstrations": demos.to_records(),
         "versions": {"tangy_bt": __version__, "scikit-learn": sklearn.__version__, "numpy": numpy.__version__},
     }
-    Path(path).write_text(json.dumps(document, indent=1), encoding="utf-8")
+    write_text_atomic(path, json.dumps(document, indent=1))  # a full disk or a kill keeps the old policy
 
 
 def _field(document: dict[str, Any], name: str, kind: type, path: Path) -> Any:

@@ -231,3 +231,83 @@ def test_a_game_in_the_room_writes_the_base_trace(tmp_path):
     assert min(steps) == pytest.approx(0.1, abs=1e-6)  # 10 Hz while the base moves
     unplaced = tangy("run", "bingo", "--trace", str(trace))
     assert unplaced.returncode == 2 and "give --room FILE or --room default" in unplaced.stderr
+
+
+def test_a_full_disk_during_train_keeps_the_previous_policy_whole(small_disk):
+    out = small_disk / "bingo.policy.json"
+    out.write_bytes(b'{"format": "tangy_bt.learning.policy"} the previous policy')
+    with open(small_disk / "ballast", "wb", buffering=0) as fill:  # fill the disk to the last byte
+        with pytest.raises(OSError, match="No space left"):
+            while True:
+                fill.write(b"\0" * 4096)
+    result = tangy("train", "bingo", "--out", str(out))
+    assert result.returncode == 2
+    assert result.stderr.strip() == f"tangy: error: cannot write {out}: the disk is full; the previous file, if any, is unchanged"
+    assert out.read_bytes() == b'{"format": "tangy_bt.learning.policy"} the previous policy'
+    assert sorted(p.name for p in small_disk.iterdir()) == ["ballast", "bingo.policy.json"]
+
+
+def _sqlite_store(path):
+    import sqlite3
+
+    with sqlite3.connect(path) as db:
+        db.execute("CREATE TABLE demonstrations (state TEXT, behavior TEXT)")
+    db.close()
+    return path.read_bytes()
+
+
+@pytest.mark.parametrize("flag", ["--events", "--trace"])
+def test_run_refuses_to_write_events_or_a_trace_over_a_store_or_a_policy(tmp_path, flag):
+    store = tmp_path / "demonstrations.db"
+    policy = tmp_path / "bingo.policy.json"
+    kept = {store: _sqlite_store(store), policy: b'{\n "format": "tangy_bt.learning.policy"\n}'}
+    policy.write_bytes(kept[policy])
+    for target in (store, policy):
+        result = tangy("run", "bingo", "--room", "default", "--quiet", flag, str(target))
+        assert result.returncode == 2
+        assert result.stderr.strip().splitlines() == [
+            f"tangy: error: will not write {'events' if flag == '--events' else 'the trace'} to {target}: it exists "
+            "and is not a tangy JSON Lines file (a demonstrations store or a policy, say); give a new file name"]
+        assert target.read_bytes() == kept[target]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bingo.policy.json", "demonstrations.db"]
+
+
+@pytest.mark.parametrize("target, says", [("/dev/full", "it is not a regular file (a device or a pipe)"),
+                                          (None, "it is a folder; give a file name")])
+def test_run_refuses_a_device_or_a_folder_for_events(tmp_path, target, says):
+    target = target or str(tmp_path)
+    result = tangy("run", "bingo", "--quiet", "--events", target)
+    assert result.returncode == 2
+    assert result.stderr.strip().splitlines() == [f"tangy: error: cannot write {target}: {says}"]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_run_replaces_an_earlier_events_file_of_its_own(tmp_path):
+    events = tmp_path / "game.jsonl"
+    assert tangy("run", "bingo", "--quiet", "--seed", "1", "--events", str(events)).returncode == 0
+    first = events.read_text()
+    assert tangy("run", "bingo", "--quiet", "--seed", "2", "--events", str(events)).returncode == 0
+    assert events.read_text() != first and json.loads(events.read_text().splitlines()[0])["t"] == 0
+    assert [p.name for p in tmp_path.iterdir()] == ["game.jsonl"]
+
+
+def test_a_killed_game_leaves_the_earlier_events_file_and_its_partial_record_beside_it(tmp_path):
+    import signal
+    import time
+
+    events = tmp_path / "game.jsonl"
+    assert tangy("run", "bingo", "--quiet", "--seed", "1", "--events", str(events)).returncode == 0
+    earlier = events.read_bytes()
+    game = subprocess.Popen([sys.executable, "-m", "tangy_bt.cli", "run", "bingo", "--quiet", "--realtime",
+                             "--events", str(events)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 60
+        partial = []
+        while not partial and time.monotonic() < deadline:
+            partial = [p for p in tmp_path.glob(".game.jsonl.*.tmp") if p.stat().st_size]
+            time.sleep(0.1)
+    finally:
+        game.send_signal(signal.SIGKILL)
+        game.wait(timeout=30)
+    assert events.read_bytes() == earlier
+    assert partial and json.loads(partial[0].read_text().splitlines()[0])["type"] == "behavior"
