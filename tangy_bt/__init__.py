@@ -21,6 +21,8 @@ PLUGIN_API = (
     "tangy_bt.registry",  # PluginRegistry, for commands a plugin adds
     "tangy_bt.roster",  # read_roster: the players file
     "tangy_bt.facility",  # default_facility: where a facility's files live
+    "tangy_bt.atomic_files",  # write_text_atomic, atomic_writer: files appear whole or not at all
+    "tangy_bt.csv_cells",  # writer, unguard: CSV cells no spreadsheet runs as a formula
     "tangy_bt.runtime.clock",  # Clock
     "tangy_bt.learning.demonstrations",  # Demonstrations, read_file: starter demonstrations
     "tangy_bt.sim.participants",  # SimulatedGroup

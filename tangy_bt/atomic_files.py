@@ -164,6 +164,20 @@ def atomic_writer(path: Path | str, mode: str = "w", *, encoding: str | None = "
     out.commit()
 
 
+@contextmanager
+def atomic_path(path: Path | str) -> Iterator[Path]:
+    """A temporary file's name, for a program that writes by name (espeak-ng's ``-w``); what it
+    wrote replaces ``path`` when the block ends without an exception. The name is unique, so
+    two processes making the same file never write into each other's."""
+    out = AtomicFile(path, "wb")
+    try:
+        yield out.temporary
+    except BaseException:
+        out.discard()
+        raise
+    out.commit()  # the program wrote the same inode the handle holds: its fsync covers it
+
+
 def write_text_atomic(path: Path | str, text: str, *, encoding: str = "utf-8") -> None:
     """Replace ``path`` with ``text`` in one step."""
     with atomic_writer(path, "w", encoding=encoding, newline="") as out:
@@ -174,3 +188,18 @@ def write_bytes_atomic(path: Path | str, data: bytes) -> None:
     """Replace ``path`` with ``data`` in one step."""
     with atomic_writer(path, "wb") as out:
         out.write(data)
+
+
+def write_image_atomic(path: Path | str, image: Any, params: tuple[int, ...] = ()) -> None:
+    """``cv2.imwrite``, atomically: the image is encoded in memory (the format from the file's
+    suffix), then written in one step."""
+    import cv2  # only the writers of pictures pay for OpenCV
+
+    path = Path(path)
+    try:
+        encoded, data = cv2.imencode(path.suffix or ".png", image, list(params))
+    except cv2.error:
+        encoded = False
+    if not encoded:
+        raise WriteError(f"cannot write {path}: give a .png (or another picture) file name")
+    write_bytes_atomic(path, data.tobytes())

@@ -7,12 +7,12 @@ rules and errors live in one place.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from tangy_bt import csv_cells
+from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.errors import TangyError
 
 MAX_PLAYERS = 250
@@ -41,7 +41,7 @@ def read_roster(path: Path, *, limit: int = MAX_PLAYERS) -> list[RosterEntry]:
         name, _, seat = line.rpartition(",")
         if not name.strip() or not seat.strip().isdigit():
             raise TangyError(f"{path}, line {number}: expected 'name,seat', got {line[:60]!r}")
-        players.append(RosterEntry(name.strip(), int(seat)))
+        players.append(RosterEntry(csv_cells.unguard(name.strip()), int(seat)))
     try:
         return check_roster(players, limit=limit)
     except TangyError as exc:
@@ -81,16 +81,5 @@ def write_roster(path: Path, entries: Sequence[RosterEntry]) -> list[RosterEntry
     """Check, then replace the file in one step (a temporary file and a rename): a crash
     halfway leaves the old list, never half a list."""
     checked = check_roster(entries)
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=".residents-", suffix=".csv")
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8", newline="") as out:
-            out.write("name,seat\n" + "".join(f"{e.name},{e.seat}\n" for e in checked))
-            out.flush()
-            os.fsync(out.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    write_text_atomic(path, "name,seat\n" + "".join(f"{csv_cells.guard(e.name)},{e.seat}\n" for e in checked))
     return checked

@@ -16,6 +16,8 @@ import tempfile
 import wave
 from pathlib import Path
 
+from tangy_bt.atomic_files import atomic_path
+
 ESPEAK_WORDS_PER_MINUTE = 140
 SPEECH_DIR_ENV = "TANGY_SPEECH_DIR"
 
@@ -46,8 +48,7 @@ class Espeak:
         digest = hashlib.sha256(f"{ESPEAK_WORDS_PER_MINUTE}:{text}".encode()).hexdigest()[:20]
         path = audio_folder() / f"{digest}.wav"
         if not path.exists():
-            partial = path.with_suffix(".part.wav")
-            subprocess.run([self.program, "-s", str(ESPEAK_WORDS_PER_MINUTE), "-w", str(partial), text],
-                           check=True, capture_output=True, timeout=30)
-            partial.replace(path)
+            with atomic_path(path) as partial:  # games in other processes may be saying the same words
+                subprocess.run([self.program, "-s", str(ESPEAK_WORDS_PER_MINUTE), "-w", str(partial), text],
+                               check=True, capture_output=True, timeout=30)
         return path, wav_seconds(path)

@@ -19,6 +19,7 @@ from nicegui import ui
 from tangy_bt.app.pages import header, notify_error
 from tangy_bt.app.state import AppState
 from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, check_upload, keep_upload, received
+from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import AppPageSpec
 from tangy_bt.roster import RosterEntry
@@ -66,7 +67,8 @@ class PageContext:
         if not pictures:
             raise TangyError("there is nothing to print yet")
         pages = [Image.open(p).convert("RGB") for p in pictures]
-        pages[0].save(out, save_all=True, append_images=pages[1:], resolution=dpi)
+        with atomic_writer(out, "wb") as handle:
+            pages[0].save(handle, format="PDF", save_all=True, append_images=pages[1:], resolution=dpi)
         return out
 
     @staticmethod

@@ -15,6 +15,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from tangy_bt.atomic_files import write_bytes_atomic
 from tangy_bt.errors import TangyError
 
 #: The largest recording or photo the app takes (a minute of 120 Hz BVH is about 5 MB).
@@ -93,8 +94,7 @@ def keep_upload(facility: Path, name: str, data: bytes, suffixes: tuple[str, ...
     """Check the file, then write it as ``FACILITY/uploads/<random>-<safe name>``."""
     suffix = check_upload(name, data, suffixes, max_bytes)
     folder = (facility / UPLOADS).resolve()
-    folder.mkdir(parents=True, exist_ok=True)
     stem = re.sub(r"[^A-Za-z0-9_-]+", "_", Path(Path(name).name).stem)[:40] or "upload"
     path = folder / f"{uuid.uuid4().hex[:8]}-{stem}{suffix}"  # the name is the app's: no path from the browser
-    path.write_bytes(data)
+    write_bytes_atomic(path, data)
     return path

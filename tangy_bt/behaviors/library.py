@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from tangy_bt.activity import Activity
+from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.behavior import BehaviorSpec, Gesture
 from tangy_bt.behaviors.created import plugin_activity, with_created
 from tangy_bt.errors import TangyError
@@ -165,11 +166,7 @@ class BehaviorLibrary:
 
     # changing --------------------------------------------------------------------------
     def _write(self, name: str, changes: dict[str, Any]) -> None:
-        path = self.folder / f"{name}.json"
-        path.parent.mkdir(parents=True, exist_ok=True)
-        temporary = path.with_suffix(".json.tmp")
-        temporary.write_text(json.dumps(changes, indent=2), encoding="utf-8")
-        temporary.replace(path)  # a crash mid-write never leaves half a file
+        write_text_atomic(self.folder / f"{name}.json", json.dumps(changes, indent=2))
 
     def save(self, name: str, *, speech: str | None = None, gesture: Gesture | None = None,
              clear_gesture: bool = False, by: str | None = None) -> BehaviorSpec:

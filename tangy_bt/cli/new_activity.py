@@ -11,10 +11,10 @@ from __future__ import annotations
 import argparse
 import keyword
 import re
-import shutil
 from importlib import resources
 from pathlib import Path
 
+from tangy_bt.atomic_files import write_bytes_atomic, write_text_atomic
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -58,9 +58,9 @@ def write_activity(name: str, out: Path, title: str | None = None) -> list[Path]
                 for key, value in fields.items():
                     text = text.replace(key, value)
                 target = target.with_suffix("")
-                target.write_text(text, encoding="utf-8")
+                write_text_atomic(target, text)
             else:
-                shutil.copyfile(path, target)
+                write_bytes_atomic(target, path.read_bytes())
             written.append(target)
     return written
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -33,7 +34,7 @@ def cmd_room(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if args.room_command == "template":
         if args.out.exists():
             raise TangyError(f"{args.out} exists; give another --out (nothing was overwritten)")
-        args.out.write_text(rooms.default_room_text(), encoding="utf-8")
+        write_text_atomic(args.out, rooms.default_room_text())
         print(f"Wrote {args.out}: edit it, then 'tangy room show {args.out} --out room.png'")
         return 0
     if args.room_command == "make":

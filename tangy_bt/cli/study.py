@@ -131,10 +131,11 @@ def _teachers(args: argparse.Namespace, registry: PluginRegistry) -> list[Any]:
 
 
 def _write_objective_csv(found: list[Any], out: Path) -> None:
-    import csv
+    from tangy_bt import csv_cells
+    from tangy_bt.atomic_files import atomic_writer
 
-    with open(out, "w", newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle)
+    with atomic_writer(out, newline="") as handle:
+        writer = csv_cells.writer(handle)
         writer.writerow(["participant", "pairs", "behaviors_customised", "objective_workload", "teaching_minutes"])
         for t in found:
             writer.writerow([t.teacher, t.pairs, t.behaviors_customised, t.objective_workload, t.teaching_minutes])

@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from tangy_bt import csv_cells
+from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.errors import SchemaError, TangyError
 from tangy_bt.world import Schema
 
@@ -65,7 +67,7 @@ def _records(path: Path) -> Iterator[tuple[int, dict[str, Any]]]:
         for number, line in numbered:
             if not line.strip():
                 continue
-            values = next(csv.reader([line]))
+            values = [csv_cells.unguard(value) for value in next(csv.reader([line]))]
             if len(values) != len(names):
                 raise TangyError(f"{path}, line {number}: {len(values)} values for {len(names)} columns")
             yield number, dict(zip(names, values))
@@ -115,8 +117,8 @@ def write_counts(path: Path, schema: Schema, counts: Iterable[tuple[dict[str, st
     """Write pairs as CSV with a ``count`` column (one line per distinct pair, as Table 3 is):
     the compact form an activity ships its starter demonstrations in. Returns the pairs."""
     total = 0
-    with open(path, "w", newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle)
+    with atomic_writer(path, newline="") as handle:
+        writer = csv_cells.writer(handle)
         writer.writerow([*schema.feature_names, "behavior", "teacher", "count"])
         for state, behavior, n in counts:
             writer.writerow([*(state[f] for f in schema.feature_names), behavior, teacher, n])
@@ -129,8 +131,8 @@ def write(path: Path, schema: Schema, rows: Iterable[Row]) -> int:
     path = Path(path)
     names = columns(schema)
     written = 0
-    with open(path, "w", newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle) if path.suffix == ".csv" else None
+    with atomic_writer(path, newline="") as handle:
+        writer = csv_cells.writer(handle) if path.suffix == ".csv" else None
         if writer is not None:
             writer.writerow(names)
         for row in rows:

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from tangy_bt.errors import TangyError
+from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.motion.body import Body, pybullet
 from tangy_bt.motion.time_parameterisation import JointTrajectory
 
@@ -38,7 +38,6 @@ def frames(body: Body, trajectory: JointTrajectory, fps: float = FRAMES_PER_SECO
 
 def write_gif(images: list[np.ndarray], path: Path, fps: float = FRAMES_PER_SECOND) -> None:
     pictures = [Image.fromarray(image) for image in images]
-    try:
-        pictures[0].save(path, save_all=True, append_images=pictures[1:], duration=int(1000 / fps), loop=0)
-    except OSError as exc:
-        raise TangyError(f"cannot write {path}: {exc}") from None
+    with atomic_writer(path, "wb") as out:
+        pictures[0].save(out, format="GIF", save_all=True, append_images=pictures[1:], duration=int(1000 / fps),
+                         loop=0)

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
+from tangy_bt import csv_cells
+from tangy_bt.atomic_files import atomic_writer, write_text_atomic
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.bvh import BvhClip, read_bvh
 
@@ -89,7 +91,7 @@ def read_json(path: Path) -> SkeletonClip:
 
 def write_json(clip: SkeletonClip, path: Path) -> None:
     joints = {k: [None if np.isnan(p).any() else [float(x) for x in p] for p in v] for k, v in clip.positions.items()}
-    Path(path).write_text(json.dumps({"fps": clip.fps, "joints": joints}), encoding="utf-8")
+    write_text_atomic(path, json.dumps({"fps": clip.fps, "joints": joints}))
 
 
 def read_csv(path: Path) -> SkeletonClip:
@@ -115,8 +117,8 @@ def read_csv(path: Path) -> SkeletonClip:
 
 
 def write_csv(clip: SkeletonClip, path: Path) -> None:
-    with open(path, "w", newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle)
+    with atomic_writer(path, newline="") as handle:
+        writer = csv_cells.writer(handle)
         writer.writerow(["t", *(f"{j}_{axis}" for j in JOINTS for axis in "xyz")])
         for i in range(clip.frames):
             cells = ["" if np.isnan(v) else f"{v:.6f}" for j in JOINTS for v in clip.positions[j][i]]

@@ -9,7 +9,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from tangy_bt.errors import TangyError
+from tangy_bt.atomic_files import write_image_atomic
 from tangy_bt.navigation.grid import FREE, OCCUPIED, OccupancyGrid
 from tangy_bt.navigation.planner import GlobalPlanner, Path as PlannedPath, approach_pose
 from tangy_bt.navigation.room import RESIDENT_RADIUS, Room
@@ -47,9 +47,7 @@ def draw(grid: OccupancyGrid, room: Room | None, out: Path, paths: list[PlannedP
         cv2.putText(image, "front", px(fx + 0.35, fy - 0.1), cv2.FONT_HERSHEY_SIMPLEX, 0.7, (160, 40, 40), 2,
                     cv2.LINE_AA)
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    if not cv2.imwrite(str(out), image):
-        raise TangyError(f"cannot write {out} (give a .png file)")
+    write_image_atomic(out, image)
     return out
 
 

@@ -16,6 +16,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from tangy_bt.atomic_files import write_image_atomic, write_text_atomic
 from tangy_bt.errors import TangyError
 from tangy_bt.navigation.room import RESIDENT_RADIUS, Room
 
@@ -107,17 +108,15 @@ def write_ros(grid: OccupancyGrid, stem: Path) -> tuple[Path, Path]:
     import yaml
 
     stem = Path(stem)
-    stem.parent.mkdir(parents=True, exist_ok=True)
     image = np.full(grid.shape, 205, dtype=np.uint8)
     image[grid.cells == FREE] = 254
     image[grid.cells == OCCUPIED] = 0
     pgm, meta = stem.with_suffix(".pgm"), stem.with_suffix(".yaml")
-    if not cv2.imwrite(str(pgm), np.flipud(image)):
-        raise TangyError(f"cannot write {pgm}")
-    meta.write_text(yaml.safe_dump({
+    write_image_atomic(pgm, np.flipud(image))
+    write_text_atomic(meta, yaml.safe_dump({
         "image": pgm.name, "mode": "trinary", "resolution": grid.resolution,
         "origin": [float(v) for v in grid.origin], "negate": 0,
-        "occupied_thresh": OCCUPIED_THRESH, "free_thresh": FREE_THRESH}, sort_keys=False), encoding="utf-8")
+        "occupied_thresh": OCCUPIED_THRESH, "free_thresh": FREE_THRESH}, sort_keys=False))
     return pgm, meta
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.errors import TangyError
 from tangy_bt.study import likert, sus, tlx
 
@@ -72,7 +73,7 @@ def _finish(plt, figure, axes, out: Path, ylabel: str, title: str) -> Path:  # n
 
 def _save(plt, figure, out: Path) -> Path:  # noqa: ANN001 - matplotlib's module and figure
     figure.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(out)
+    with atomic_writer(out, "wb") as handle:
+        figure.savefig(handle, format=out.suffix.lstrip(".") or "png")
     plt.close(figure)
     return out

@@ -4,12 +4,12 @@ columns the scoring commands read, so ``tangy study sus FACILITY/study/sus.csv``
 
 from __future__ import annotations
 
-import csv
 import itertools
-import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+from tangy_bt import csv_cells
+from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.study import likert, sus, tlx
 from tangy_bt.study.tables import PARTICIPANT, StudyError, read_table
 
@@ -84,18 +84,18 @@ def save_response(path: Path, columns: Sequence[str], row: Mapping[str, object])
     who = str(row[PARTICIPANT]).strip()
     if not who:
         raise StudyError("type the participant's id first: answers are saved under it")
-    path.parent.mkdir(parents=True, exist_ok=True)
+    earlier = ""
     if path.exists():
         saved = read_table(path)
         if saved.columns != tuple(columns):
             raise StudyError(f"{path} was saved with other questions; move it aside to start a new sheet")
         if any(t.cells.get(PARTICIPANT, "").strip() == who for t in saved.rows):
             raise StudyError(f"participant {who} has already answered this questionnaire ({path.name})")
-    new = not path.exists()
-    with open(path, "a", newline="", encoding="utf-8") as handle:
-        writer = csv.DictWriter(handle, fieldnames=list(columns))
-        if new:
-            writer.writeheader()
-        writer.writerow({c: row.get(c, "") for c in columns})
-        handle.flush()
-        os.fsync(handle.fileno())
+        earlier = path.read_text(encoding="utf-8-sig")
+    with atomic_writer(path, newline="") as handle:  # the sheet with one more row, or as it was
+        writer = csv_cells.writer(handle)
+        if earlier:
+            handle.write(earlier if earlier.endswith("\n") else earlier + "\r\n")
+        else:
+            writer.writerow(columns)
+        writer.writerow([row.get(c, "") for c in columns])

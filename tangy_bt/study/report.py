@@ -3,10 +3,13 @@ a researcher pastes into a paper."""
 
 from __future__ import annotations
 
+import html
+import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.study import charts, likert, measures, sus, tlx
 from tangy_bt.study.correlate import Correlation
 
@@ -22,9 +25,20 @@ class StudyData:
     sd: str = "population"
 
 
+#: Characters that would make a participant's id or a statement into Markdown markup (a link,
+#: emphasis, a new table cell); HTML is escaped separately, so a name is never a tag.
+_MARKUP = re.compile(r"([\\`*_\[\]|])")
+
+
+def markdown_text(value: object) -> str:
+    """User-provided text (participant ids, teachers, statements, file names) as it reads, on one
+    line: never HTML, a link or an extra table column in the rendered report."""
+    return _MARKUP.sub(r"\\\1", html.escape(" ".join(str(value).split())))
+
+
 def _table(header: Sequence[str], rows: Sequence[Sequence[object]]) -> list[str]:
-    return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header),
-            *("| " + " | ".join(str(c) for c in row) + " |" for row in rows), ""]
+    return ["| " + " | ".join(map(markdown_text, header)) + " |", "|" + "---|" * len(header),
+            *("| " + " | ".join(map(markdown_text, row)) + " |" for row in rows), ""]
 
 
 def tlx_section(scores: list[tlx.TlxScore], sd: str) -> list[str]:
@@ -97,7 +111,7 @@ def write(data: StudyData, out: Path, title: str = "Study report") -> Path:
     the Markdown file. Without matplotlib the tables are all there and the charts left out."""
     out.mkdir(parents=True, exist_ok=True)
     drawing = charts_available()
-    lines = [f"# {title}", ""]
+    lines = [f"# {markdown_text(title)}", ""]
     sections = [(data.tlx, lambda: tlx_section(data.tlx, data.sd), charts.tlx_chart, "tlx.png"),
                 (data.sus, lambda: sus_section(data.sus, data.sd), charts.sus_chart, "sus.png"),
                 (data.likert, lambda: likert_section(data.likert), charts.likert_chart, "likert.png")]
@@ -117,5 +131,5 @@ def write(data: StudyData, out: Path, title: str = "Study report") -> Path:
     if data.correlations:
         lines += correlations_section(data.correlations)
     report = out / "report.md"
-    report.write_text("\n".join(lines), encoding="utf-8")
+    write_text_atomic(report, "\n".join(lines))
     return report

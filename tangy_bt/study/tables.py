@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from tangy_bt import csv_cells
 from tangy_bt.errors import TangyError
 
 PARTICIPANT = "participant"
@@ -80,7 +81,7 @@ def read_table(path: Path, required: Sequence[str] = (PARTICIPANT,)) -> Table:
             continue
         if len(cells) > len(columns):
             raise StudyError(f"{path}, line {number}: {len(cells)} cells but the header has {len(columns)} columns")
-        rows.append(Row(number, dict(zip(columns, cells))))
+        rows.append(Row(number, dict(zip(columns, (csv_cells.unguard(cell) for cell in cells)))))
     if not rows:
         raise StudyError(f"{path} has a header but no responses")
     table = Table(path, columns, tuple(rows))

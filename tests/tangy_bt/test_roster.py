@@ -43,3 +43,10 @@ def test_a_file_error_names_the_file_and_line(tmp_path):
     path.write_text("Ada,3\nBo,3\n")
     with pytest.raises(TangyError, match="players.csv: seat 3 is given to both Ada and Bo"):
         read_roster(path)
+
+
+def test_a_name_a_spreadsheet_would_run_is_saved_inert_and_read_back_as_typed(tmp_path):
+    entries = [RosterEntry("=HYPERLINK(\"http://x\")", 1), RosterEntry("@Ada", 2), RosterEntry("'Twas", 3)]
+    write_roster(residents_file(tmp_path), entries)
+    assert residents_file(tmp_path).read_text().splitlines()[1:] == ["'=HYPERLINK(\"http://x\"),1", "'@Ada,2", "'Twas,3"]
+    assert facility_residents(tmp_path) == entries

@@ -19,7 +19,7 @@ from tangy_plugins.activities.bingo.card import BingoCard
 from tangy_plugins.activities.bingo.numbers import FREE, LETTERS
 from tangy_plugins.sensors.fiducials import marker_image
 
-from tangy_bt.errors import TangyError
+from tangy_bt.atomic_files import write_image_atomic, write_text_atomic
 from tangy_bt.roster import RosterEntry
 
 DPI = 200
@@ -86,15 +86,14 @@ def make_cards(players: list[RosterEntry], out: Path, seed: int = 0) -> Path:
     for index, player in enumerate(players):
         card = BingoCard.generate(f"card-{index}", rng)
         image_path = out / f"card-{index}.png"
-        if not cv2.imwrite(str(image_path), render(card, index, player.name), [cv2.IMWRITE_PNG_COMPRESSION, 6]):
-            raise TangyError(f"cannot write {image_path}")
+        write_image_atomic(image_path, render(card, index, player.name), (cv2.IMWRITE_PNG_COMPRESSION, 6))
         cards.append({
             "card_id": index, "player": player.name, "seat": player.seat, "image": image_path.name,
             "numbers": [list(row) for row in card.grid],
             "cells": [[list(cell_box(r, c)) for c in range(5)] for r in range(5)],
         })
     registry = out / "registry.json"
-    registry.write_text(json.dumps({"format": "tangy_bt.bingo_cards", "version": 1, "dpi": DPI,
-                                    "size": [WIDTH, HEIGHT], "dictionary": DICTIONARY, "cards": cards},
-                                   indent=1), encoding="utf-8")
+    write_text_atomic(registry, json.dumps({"format": "tangy_bt.bingo_cards", "version": 1, "dpi": DPI,
+                                            "size": [WIDTH, HEIGHT], "dictionary": DICTIONARY, "cards": cards},
+                                           indent=1))
     return registry

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from tangy_bt.atomic_files import write_image_atomic, write_text_atomic
 from tangy_bt.errors import TangyError
 from tangy_bt.roster import RosterEntry
 
@@ -85,13 +86,12 @@ def make_paddles(players: list[RosterEntry], out: Path) -> Path:
         for letter in LETTERS:
             stem = "".join(ch for ch in player.name if ch.isalnum())[:20] or "player"
             image_path = out / f"seat{player.seat}-{stem}-{letter}.png"
-            if not cv2.imwrite(str(image_path), render(index, letter, player.name), [cv2.IMWRITE_PNG_COMPRESSION, 6]):
-                raise TangyError(f"cannot write {image_path}")
+            write_image_atomic(image_path, render(index, letter, player.name), (cv2.IMWRITE_PNG_COMPRESSION, 6))
             paddles.append({"marker": marker_id(index, letter), "player": player.name, "seat": player.seat,
                             "letter": letter, "image": image_path.name})
     registry = out / "registry.json"
-    registry.write_text(json.dumps({"format": "tangy_bt.trivia_paddles", "version": 1, "dictionary": DICTIONARY,
-                                    "dpi": DPI, "paddles": paddles}, indent=1), encoding="utf-8")
+    write_text_atomic(registry, json.dumps({"format": "tangy_bt.trivia_paddles", "version": 1,
+                                            "dictionary": DICTIONARY, "dpi": DPI, "paddles": paddles}, indent=1))
     return registry
 
 

@@ -12,9 +12,7 @@ from __future__ import annotations
 import csv
 import functools
 import io
-import os
 import re
-import tempfile
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from importlib import resources
@@ -22,6 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
+from tangy_bt import csv_cells
+from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.errors import TangyError
 
 LETTERS = ("A", "B", "C", "D")
@@ -107,7 +107,7 @@ def parse(data: bytes, where: str, *, source: str, taken: Iterable[str] = ()) ->
                 continue
             if len(cells) != len(header):
                 raise TangyError(f"{where}, line {line}: {len(cells)} cells, but the header has {len(header)}")
-            row = {name: cell.strip() for name, cell in zip(header, cells)}
+            row = {name: csv_cells.unguard(cell.strip()) for name, cell in zip(header, cells)}
             questions.append(_question(row, header, where, line, source, seen))
             if len(questions) > MAX_QUESTIONS:
                 raise TangyError(f"{where}, line {line}: more than {MAX_QUESTIONS} questions in one file")
@@ -195,14 +195,10 @@ def import_data(data: bytes, where: str, facility: Path) -> list[Question]:
     current = bank(facility)
     added = parse(data, where, source="facility", taken=[q.id for q in current])
     own = [q for q in current if q.source == "facility"] + added
-    target = facility_file(facility)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.NamedTemporaryFile("w", encoding="utf-8", newline="", dir=target.parent, delete=False,
-                                     suffix=".tmp") as out:
-        writer = csv.writer(out)
+    with atomic_writer(facility_file(facility), newline="") as out:
+        writer = csv_cells.writer(out)
         writer.writerow(COLUMNS)
         writer.writerows(q.row() for q in own)
-    os.replace(out.name, target)
     return added
 
 

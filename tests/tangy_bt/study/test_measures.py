@@ -95,3 +95,18 @@ def test_without_matplotlib_the_report_keeps_every_table_and_leaves_out_the_char
     text = report.write(data, tmp_path).read_text()
     assert "| Overall workload | 42.00 |" in text and "## Questionnaire" in text
     assert "![" not in text and not list(tmp_path.glob("*.png"))
+
+
+def test_the_objective_csv_neutralises_a_teacher_named_like_a_formula(tmp_path, bingo):
+    from tangy_bt.learning.store import DemonstrationStore
+    from tangy_bt.study.tables import read_table
+
+    greet = {"robot_behavior": "none", "robot_location": "front", "help": "not_requested", "card": "occluded"}
+    with DemonstrationStore(tmp_path / "demonstrations.db") as store:
+        store.record(bingo.schema, greet, "greet", teacher="=cmd|' /C calc'!A0", session="s1", t=0.0)
+    out = tmp_path / "objective.csv"
+    result = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "study", "objective", "--activity", "bingo",
+                             "--facility", str(tmp_path), "--out", str(out)], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert out.read_text().splitlines()[1].startswith("'=cmd|' /C calc'!A0,1,")
+    assert read_table(out).rows[0].cells["participant"] == "=cmd|' /C calc'!A0"

@@ -119,3 +119,12 @@ def test_the_command_imports_lists_and_refuses_with_one_line_and_exit_2(tmp_path
     assert "line 2, column 8 (correct)" in refused.stderr
     with open(bank.facility_file(facility), newline="", encoding="utf-8") as kept:
         assert len(list(csv.reader(kept))) == 3  # header and the two good questions
+
+
+def test_a_question_a_spreadsheet_would_run_is_stored_inert_and_asked_as_written(tmp_path):
+    text = HEADER + "f-1,maths,-3 plus 5?,2,=1+1,+8,@9,A,-think\n"
+    bank.import_file(write(tmp_path, text), tmp_path / "facility")
+    stored = bank.facility_file(tmp_path / "facility").read_text().splitlines()[1]
+    assert stored == "f-1,maths,'-3 plus 5?,2,'=1+1,'+8,'@9,A,'-think"
+    mine = [q for q in bank.bank(tmp_path / "facility") if q.source == "facility"]
+    assert [(q.text, q.answers, q.hint) for q in mine] == [("-3 plus 5?", ("2", "=1+1", "+8", "@9"), "-think")]
