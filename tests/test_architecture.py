@@ -107,3 +107,29 @@ def test_every_package_is_listed_for_a_non_editable_install():
              for top, home in homes.items() for init in home.rglob("__init__.py")
              if "templates" not in init.parts}
     assert found - listed == set()
+
+
+def _bare_writes(path: Path) -> list[str]:
+    """Calls that write a file in place instead of through tangy_bt.atomic_files."""
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if not isinstance(node, ast.Call):
+            continue
+        name = node.func.attr if isinstance(node.func, ast.Attribute) else getattr(node.func, "id", "")
+        mode = node.args[1] if name in ("open", "fdopen") and len(node.args) > 1 else next(
+            (k.value for k in node.keywords if k.arg == "mode"), None)
+        writes_mode = isinstance(mode, ast.Constant) and isinstance(mode.value, str) and set(mode.value) & set("wax+")
+        on_os = isinstance(node.func, ast.Attribute) and getattr(node.func.value, "id", "") == "os"
+        if (name in ("write_text", "write_bytes", "imwrite", "copyfile", "mkstemp", "NamedTemporaryFile")
+                or (on_os and name in ("replace", "rename")) or (name in ("open", "fdopen") and writes_mode)):
+            found.append(f"{path.relative_to(ROOT)}:{node.lineno} {name}")
+    return found
+
+
+def test_every_file_is_written_through_the_atomic_module():
+    """A bare write loses the previous file to a full disk or a kill; only atomic_files may
+    touch the file system's write calls (os.devnull, opened for writing, is no file)."""
+    sources = [*CORE, *sorted((ROOT / "plugins").rglob("*.py"))]
+    found = [w for p in sources if p.name != "atomic_files.py" and "templates" not in p.parts
+             for w in _bare_writes(p)]
+    assert [w for w in found if not w.startswith("tangy_bt/motion/quiet.py")] == []

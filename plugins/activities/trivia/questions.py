@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tangy_bt import csv_cells
+import tangy_bt.csv_cells as csv_cells
 from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.errors import TangyError
 
