@@ -40,18 +40,28 @@ class WriteError(TangyError):
     """A file could not be written; the previous one, if any, is intact."""
 
 
-def _nearest_folder(path: Path) -> Path:
+def _existing(folder: Path) -> Path:
     """The folder that refused: the first one on the way up that exists."""
-    folder = path.parent
     while not folder.exists() and folder != folder.parent:
         folder = folder.parent
     return folder
 
 
+def refuses_writes(folder: Path) -> OSError | None:
+    """Why a new file cannot be made in ``folder`` (read-only, say), or None. For writers the
+    project does not control, such as SQLite, whose own error ("unable to open database file")
+    does not say why."""
+    try:
+        with tempfile.TemporaryFile(dir=_existing(Path(folder))):
+            return None
+    except OSError as exc:
+        return exc
+
+
 def write_error(path: Path, exc: OSError) -> WriteError:
     """One line a person can act on, for any failure to write ``path``."""
     if exc.errno in _READ_ONLY:
-        return WriteError(f"the folder {_nearest_folder(path)} is read-only: {path} cannot be saved "
+        return WriteError(f"the folder {_existing(path.parent)} is read-only: {path} cannot be saved "
                           f"({exc.strerror})")
     if exc.errno == errno.ENOSPC:
         return WriteError(f"cannot write {path}: the disk is full; the previous file, if any, is unchanged")

@@ -242,7 +242,6 @@ def _train_and_save(activity: Any, demos: Any, progress: Any, path: Path) -> Any
     from tangy_bt.learning.policy import ActivityPolicy
 
     policy = ActivityPolicy(activity.schema).fit(demos, progress=progress)
-    path.parent.mkdir(parents=True, exist_ok=True)
     policy_file.save(policy, path)
     return policy
 

@@ -30,6 +30,20 @@ from tangy_bt.nodes.stochastic_selector import GO, SKIP
 from tangy_bt.runtime.supervision import Supervisor
 
 TRANSCRIPT_LINES = 400
+EVENTS_FOLDER = "events"
+
+
+def events_file(facility: Path, activity: str) -> Path:
+    """A new file for a game's events, ``FACILITY/events/<date>-<time>-<activity>.jsonl``: the
+    app only writes inside the facility's own folders, never onto a path typed in a page (one
+    such path, the store's, was once overwritten by a game's events)."""
+    stem = f"{time.strftime('%Y%m%d-%H%M%S')}-{activity}"
+    folder = Path(facility) / EVENTS_FOLDER
+    path, number = folder / f"{stem}.jsonl", 1
+    while path.exists():  # two games started within a second: each keeps its own
+        number += 1
+        path = folder / f"{stem}-{number}.jsonl"
+    return path
 
 
 @dataclass
@@ -86,6 +100,7 @@ class GameRequest:
     vision: bool = False
     #: Play in an activity room (walls, tables, seats; the base plans around them): a loaded room.
     room: Any = None
+    #: Where the game's events go: :func:`events_file`, inside the facility (None: not kept).
     events: Path | None = None
     #: Supervised: each draw waits a few seconds for the caregiver, whose picks are saved as theirs.
     supervised_by: str | None = None
@@ -121,7 +136,7 @@ class LiveGame:
         self.labels = {b.name: b.label for b in self.activity.behaviors()}
         self._lines = _Lines()
         self._transcript = TranscriptSink(self._lines, formatter=self.activity.format_event)
-        self._jsonl = JsonLinesSink(request.events) if request.events is not None else None
+        self._jsonl, self.events_note = self._events_sink(request.events)
         self.decision: Decision | None = None
         self.status = "starting"
         self.outcome = ""
@@ -132,6 +147,17 @@ class LiveGame:
         self._ready = threading.Event()
         self._sink_lock = threading.Lock()
         self._thread = threading.Thread(target=self._run, name="tangy-game", daemon=True)
+
+    @staticmethod
+    def _events_sink(path: Path | None) -> tuple[JsonLinesSink | None, str]:
+        """The game's record, and what the page says about it. A facility folder that cannot be
+        written (read-only) does not stop a game the residents are waiting for: it is said."""
+        if path is None:
+            return None, "its events are not kept"
+        try:
+            return JsonLinesSink(path), f"its events are kept in {path}"
+        except TangyError as exc:
+            return None, f"its events are not kept: {exc}"
 
     def start(self) -> None:
         self._thread.start()
@@ -186,10 +212,13 @@ class LiveGame:
         except Exception as exc:  # the page shows it; the app keeps serving
             self.outcome = f"{type(exc).__name__}: {exc}"
         finally:
+            if self._jsonl is not None:  # in place before the page says "over"
+                try:
+                    self._jsonl.close()
+                except TangyError as exc:
+                    self.outcome = str(exc)
             self.status = "over"
             self._ready.set()
-            if self._jsonl is not None:
-                self._jsonl.close()
 
     # what the pages show ------------------------------------------------------------------
     @property

@@ -17,7 +17,7 @@ from typing import Any
 
 from nicegui import run, ui
 
-from tangy_bt.app.live import GameRequest, LiveGame, RoomView, room_view
+from tangy_bt.app.live import GameRequest, LiveGame, RoomView, events_file, room_view
 from tangy_bt.app.state import AppState
 from tangy_bt.errors import TangyError
 from tangy_bt.roster import RosterEntry
@@ -174,7 +174,6 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
         with ui.row().classes("items-end gap-4"):
             policy = ui.input("Trained policy file (empty: the built-in demonstrations)").classes("w-96")
             vision = ui.checkbox("Use the cameras (vision)")
-            events = ui.input("Save events to (JSON Lines file, optional)").classes("w-96")
         rooms = _rooms(state)
         room = ui.select(list(rooms), value=next(iter(rooms)), label="Room").classes("w-96")
         with ui.row().classes("items-end gap-4"):
@@ -186,17 +185,17 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
                 request = GameRequest(
                     activity=activity.value, residents=residents(), seed=int(seed.value or 0),
                     options={name: _value(field) for name, field in inputs.items()},
-                    policy=_path(policy.value), vision=bool(vision.value), events=_path(events.value),
-                    room=rooms[room.value](),
+                    policy=_path(policy.value), vision=bool(vision.value), room=rooms[room.value](),
+                    events=events_file(state.settings.facility, activity.value),
                     supervised_by=_supervisor(bool(supervised.value), caregiver.value))
-                await run.io_bound(state.start_game, request)  # trains the forest: not on the event loop
+                game = await run.io_bound(state.start_game, request)  # trains the forest: not on the event loop
             except TangyError as exc:
                 notify_error(exc)
                 return
             except Exception as exc:  # a bug: said in one line, the page goes on (the log has the rest)
                 notify_error(TangyError(f"the game could not start ({type(exc).__name__}: {exc})"))
                 raise
-            ui.notify("The game has started", type="positive")
+            ui.notify(f"The game has started; {game.events_note}", type="positive")
 
         ui.button("Start game", on_click=start).props("color=primary size=lg")
 

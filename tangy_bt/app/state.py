@@ -10,6 +10,7 @@ from typing import Any
 
 from tangy_bt.activity import Activity
 from tangy_bt.app.live import GameRequest, LiveGame
+from tangy_bt.atomic_files import write_error
 from tangy_bt.behaviors.library import BehaviorLibrary, facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
@@ -55,7 +56,10 @@ class AppState:
     @property
     def store(self) -> DemonstrationStore:
         if self._store is None:
-            self.settings.store.parent.mkdir(parents=True, exist_ok=True)
+            try:
+                self.settings.store.parent.mkdir(parents=True, exist_ok=True)
+            except OSError as exc:
+                raise write_error(self.settings.store, exc) from None
             self._store = DemonstrationStore(self.settings.store)
         return self._store
 

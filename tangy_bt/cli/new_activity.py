@@ -52,7 +52,6 @@ def write_activity(name: str, out: Path, title: str | None = None) -> list[Path]
             relative = path.relative_to(source)
             parts = [fields["{{package}}"] if part == "package" else part for part in relative.parts]
             target = out.joinpath(*parts)
-            target.parent.mkdir(parents=True, exist_ok=True)
             if path.suffix == ".tmpl":
                 text = path.read_text(encoding="utf-8")
                 for key, value in fields.items():

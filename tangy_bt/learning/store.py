@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from tangy_bt.atomic_files import refuses_writes, write_error
 from tangy_bt.errors import TangyError
 from tangy_bt.learning import files as demo_files
 from tangy_bt.learning.demonstrations import Demonstrations, read_file
@@ -72,6 +73,9 @@ class DemonstrationStore:
             self._db.executescript(_SCHEMA_SQL)
             found = self._db.fetchone("SELECT value FROM meta WHERE key='store_version'")
         except sqlite3.DatabaseError as exc:
+            refused = refuses_writes(self.path.parent)
+            if refused is not None:
+                raise write_error(self.path, refused) from None
             raise TangyError(f"{self.path} is not a tangy demonstrations store ({exc})") from None
         if found is None:
             self._db.execute("INSERT INTO meta VALUES ('store_version', ?)", (str(STORE_VERSION),))

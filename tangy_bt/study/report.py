@@ -109,7 +109,6 @@ def charts_available() -> bool:
 def write(data: StudyData, out: Path, title: str = "Study report") -> Path:
     """Write ``out/report.md`` and, with matplotlib installed, the charts beside it; returns
     the Markdown file. Without matplotlib the tables are all there and the charts left out."""
-    out.mkdir(parents=True, exist_ok=True)
     drawing = charts_available()
     lines = [f"# {markdown_text(title)}", ""]
     sections = [(data.tlx, lambda: tlx_section(data.tlx, data.sd), charts.tlx_chart, "tlx.png"),

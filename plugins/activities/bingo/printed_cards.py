@@ -80,7 +80,6 @@ def render(card: BingoCard, index: int, player: str) -> np.ndarray:
 
 def make_cards(players: list[RosterEntry], out: Path, seed: int = 0) -> Path:
     """Write card-<n>.png for each player and registry.json; returns the registry's path."""
-    out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
     cards = []
     for index, player in enumerate(players):

@@ -80,7 +80,6 @@ def make_paddles(players: list[RosterEntry], out: Path) -> Path:
 
     if len(players) > MAX_PLAYERS:
         raise TangyError(f"paddles can be made for at most {MAX_PLAYERS} players, not {len(players)}")
-    out.mkdir(parents=True, exist_ok=True)
     paddles = []
     for index, player in enumerate(players):
         for letter in LETTERS:

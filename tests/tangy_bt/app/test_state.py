@@ -92,3 +92,49 @@ def test_a_game_in_a_room_shows_its_tables_and_plans_its_trips(state):
     finally:
         game.end()
         game.wait(10)
+
+
+def _played(state, request):
+    import time
+
+    game = state.start_game(request)
+    try:
+        deadline = time.monotonic() + 20
+        while not [line for line in game.transcript() if "Tangy to" in line] and time.monotonic() < deadline:
+            time.sleep(0.05)
+    finally:
+        game.end()
+        game.wait(10)
+    return game
+
+
+def test_a_game_keeps_its_events_in_a_new_file_of_the_facility(state):
+    import json
+
+    from tangy_bt.app.live import events_file
+
+    facility = state.settings.facility
+    first = events_file(facility, "bingo")
+    game = _played(state, GameRequest("bingo", events=first))
+    assert first.parent == facility / "events" and first.name.endswith("-bingo.jsonl")
+    assert game.events_note == f"its events are kept in {first}"
+    assert json.loads(first.read_text().splitlines()[-1])["type"] == "end"
+    second = events_file(facility, "bingo")
+    assert second != first and not second.exists()  # a game never replaces an earlier game's record
+
+
+def test_a_read_only_facility_says_so_and_the_game_still_plays(registry, tmp_path, make_read_only):
+    from tangy_bt.app.live import events_file
+
+    facility = make_read_only(tmp_path / "facility")
+    state = AppState(registry, AppSettings(store=facility / "demonstrations.db", facility=facility))
+    try:
+        game = _played(state, GameRequest("bingo", events=events_file(facility, "bingo")))
+        assert game.events_note.startswith(f"its events are not kept: the folder {facility} is read-only")
+        assert any("Tangy to" in line for line in game.transcript())
+        with pytest.raises(TangyError, match=f"the folder {facility} is read-only"):
+            state.save_residents(TRIO)
+        with pytest.raises(TangyError, match=f"the folder {facility} is read-only: {facility}/demonstrations.db"):
+            state.store.pairs("bingo")
+    finally:
+        state.close()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import re
 import subprocess
 import sys
@@ -311,3 +312,18 @@ def test_a_killed_game_leaves_the_earlier_events_file_and_its_partial_record_bes
         game.wait(timeout=30)
     assert events.read_bytes() == earlier
     assert partial and json.loads(partial[0].read_text().splitlines()[0])["type"] == "behavior"
+
+
+def test_a_read_only_facility_plays_games_and_says_so_when_asked_to_change(tmp_path, make_read_only):
+    facility = make_read_only(tmp_path / "facility")
+    played = tangy("run", "bingo", "--quiet", "--seed", "1", "--facility", str(facility))
+    assert played.returncode == 0, played.stderr
+    changed = tangy("behavior", "set-speech", "call_number", "Number {number}", "--activity", "bingo",
+                    "--facility", str(facility))
+    assert changed.returncode == 2
+    assert changed.stderr.strip().splitlines() == [
+        f"tangy: error: the folder {facility} is read-only: {facility}/behaviors/bingo/call_number.json cannot be "
+        "saved (Read-only file system)" if os.geteuid() == 0 else
+        f"tangy: error: the folder {facility} is read-only: {facility}/behaviors/bingo/call_number.json cannot be "
+        "saved (Permission denied)"]
+    assert list(facility.iterdir()) == []

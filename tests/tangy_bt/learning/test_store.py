@@ -110,3 +110,9 @@ def _table3_path():
     from importlib import resources
 
     return resources.files("tangy_plugins.activities.bingo") / "data" / "table3.csv"
+
+
+def test_a_store_in_a_read_only_folder_says_the_folder_is_read_only(tmp_path, make_read_only):
+    folder = make_read_only(tmp_path / "facility")
+    with pytest.raises(TangyError, match=f"the folder {folder} is read-only: {folder}/demonstrations.db cannot be saved"):
+        DemonstrationStore(folder / "demonstrations.db")

@@ -128,3 +128,16 @@ def test_a_question_a_spreadsheet_would_run_is_stored_inert_and_asked_as_written
     assert stored == "f-1,maths,'-3 plus 5?,2,'=1+1,'+8,'@9,A,'-think"
     mine = [q for q in bank.bank(tmp_path / "facility") if q.source == "facility"]
     assert [(q.text, q.answers, q.hint) for q in mine] == [("-3 plus 5?", ("2", "=1+1", "+8", "@9"), "-think")]
+
+
+def test_an_import_into_a_read_only_facility_is_one_line_and_changes_nothing(tmp_path, make_read_only):
+    import subprocess
+    import sys
+
+    facility = make_read_only(tmp_path / "facility")
+    result = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "trivia", "questions", "import",
+                             str(write(tmp_path, GOOD)), "--facility", str(facility)], capture_output=True, text=True)
+    assert result.returncode == 2
+    assert result.stderr.startswith(f"tangy: error: the folder {facility} is read-only: "
+                                    f"{facility}/trivia/questions.csv cannot be saved")
+    assert result.stderr.count("\n") == 1 and list(facility.iterdir()) == []
