@@ -53,20 +53,23 @@ def test_every_control_has_a_name_and_is_big_enough_to_touch(page, app, start_te
     expect(page.get_by_role("button", name=re.compile("^Emergency stop"))).to_have_count(1)
 
 
-def start_game(page, app, events) -> None:
+def start_game(page, app) -> None:
     page.goto(app.url)
-    page.get_by_label("Save events to (JSON Lines file, optional)").fill(str(events))
     page.get_by_role("button", name="Start game").click()
     expect(page.get_by_text("Bingo: running")).to_be_visible()
+    expect(page.get_by_text(re.compile(f"its events are kept in {re.escape(str(app.facility / 'events'))}/"
+                                       r"\d{8}-\d{6}-bingo\.jsonl"))).to_be_visible()
 
 
-def events_of(path) -> list[dict]:
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+def events_of(app) -> list[dict]:
+    """The game's record, which the app keeps in the facility (never at a path typed in a page)."""
+    kept = sorted((app.facility / "events").glob("*-bingo.jsonl"))
+    assert len(kept) == 1, kept
+    return [json.loads(line) for line in kept[0].read_text().splitlines() if line.strip()]
 
 
-def test_a_game_is_paused_resumed_and_emergency_stopped_from_the_page_and_the_events_say_so(page, app, tmp_path):
-    events = tmp_path / "game.jsonl"
-    start_game(page, app, events)
+def test_a_game_is_paused_resumed_and_emergency_stopped_from_the_page_and_the_events_say_so(page, app):
+    start_game(page, app)
     page.get_by_role("button", name="Pause").click()
     expect(page.get_by_text("Bingo: paused")).to_be_visible()
     page.get_by_role("button", name="Resume").click()
@@ -76,7 +79,7 @@ def test_a_game_is_paused_resumed_and_emergency_stopped_from_the_page_and_the_ev
     expect(page.get_by_text("Bingo: EMERGENCY STOP")).to_be_visible()
     page.get_by_role("button", name="End game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
-    logged = events_of(events)
+    logged = events_of(app)
     console = [e["action"] for e in logged if e["type"] == "console"]
     assert console == ["pause", "resume", "emergency_stop"]
     stop_at = next(i for i, e in enumerate(logged) if e.get("action") == "emergency_stop")
@@ -84,8 +87,8 @@ def test_a_game_is_paused_resumed_and_emergency_stopped_from_the_page_and_the_ev
     assert logged[-1]["type"] == "end" and logged[-1]["outcome"] == "stopped"
 
 
-def test_a_reload_and_a_second_tab_show_the_same_game_still_running(page, app, browser, tmp_path):
-    start_game(page, app, tmp_path / "game.jsonl")
+def test_a_reload_and_a_second_tab_show_the_same_game_still_running(page, app, browser):
+    start_game(page, app)
     first = page.get_by_label("Transcript").inner_text().splitlines()[0]
     page.reload()
     expect(page.get_by_text("Bingo: running")).to_be_visible()
@@ -97,10 +100,8 @@ def test_a_reload_and_a_second_tab_show_the_same_game_still_running(page, app, b
     other.close()
 
 
-def test_a_supervised_game_waits_for_the_caregiver_and_saves_what_she_picks(page, app, tmp_path):
-    events = tmp_path / "game.jsonl"
+def test_a_supervised_game_waits_for_the_caregiver_and_saves_what_she_picks(page, app):
     page.goto(app.url)
-    page.get_by_label("Save events to (JSON Lines file, optional)").fill(str(events))
     page.get_by_role("checkbox", name="Supervise: show each behavior before it starts").click()
     page.get_by_label("Your name (saved with every behavior you pick)").fill("Bea")
     page.get_by_role("button", name="Start game").click()
@@ -113,7 +114,7 @@ def test_a_supervised_game_waits_for_the_caregiver_and_saves_what_she_picks(page
     expect(page.get_by_text("Saved as your demonstration: Tell a joke")).to_be_visible()
     page.get_by_role("button", name="End game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
-    logged = events_of(events)
+    logged = events_of(app)
     behaviors = [e for e in logged if e["type"] == "behavior"]
     assert behaviors[0]["name"] == "greet" and behaviors[1]["name"] == "tell_joke"
     assert behaviors[1]["source"] == "caregiver"
