@@ -183,11 +183,10 @@ def main() -> None:
                 learned_and_activity_screenshots(browser, url, args.screenshots)
                 study_screenshots(browser, url, args.screenshots)
             tab, other = (browser.new_page(viewport={"width": 1280, "height": 800}) for _ in range(2))
-            log = folder / "game.jsonl"
             tab.goto(url)
-            tab.get_by_label("Save events to (JSON Lines file, optional)").fill(str(log))
             tab.get_by_role("button", name="Start game").click()
             tab.get_by_text("Bingo: running").wait_for()
+            log = next((folder / "facility" / "events").glob("*-bingo.jsonl"))  # the app keeps it there
             other.goto(url)
             tab.evaluate(OBSERVE)
             if args.screenshots:

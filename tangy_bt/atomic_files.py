@@ -156,6 +156,37 @@ class AtomicFile:
         self.temporary.unlink(missing_ok=True)
 
 
+class NewFile:
+    """A file that did not exist, written in place so it can be followed while it grows (a
+    game's events): made exclusively (``O_EXCL``), so nothing anyone else wrote is replaced.
+    Same interface as :class:`AtomicFile`; :meth:`discard` removes what was begun."""
+
+    def __init__(self, path: Path | str) -> None:
+        self.target = Path(path)
+        try:
+            self.target.parent.mkdir(parents=True, exist_ok=True)
+            self.file: IO[Any] = open(self.target, "x", encoding="utf-8", newline="")  # noqa: SIM115 - closed by commit or discard
+        except OSError as exc:
+            raise write_error(self.target, exc) from None
+
+    def commit(self) -> None:
+        try:
+            self.file.flush()
+            os.fsync(self.file.fileno())
+            self.file.close()
+        except OSError as exc:
+            self.discard()
+            raise write_error(self.target, exc) from None
+        _fsync_folder(self.target.parent)
+
+    def discard(self) -> None:
+        try:
+            self.file.close()
+        except OSError:
+            pass
+        self.target.unlink(missing_ok=True)
+
+
 @contextmanager
 def atomic_writer(path: Path | str, mode: str = "w", *, encoding: str | None = "utf-8",
                   newline: str | None = None) -> Iterator[IO[Any]]:

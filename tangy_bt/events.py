@@ -1,12 +1,14 @@
 """What happened in a session, for people (a transcript) and for analysis (JSON Lines).
 
 Every executed behavior and every game event goes through one :class:`EventLog`; sinks decide
-the form. A JSON Lines file gets one object per line, flushed per event, into a temporary file
-beside the target that replaces it when the game ends (:mod:`tangy_bt.atomic_files`): a game
-that fails to write (a full disk) leaves the previous file as it was and no temporary file, a
-game stopped with Ctrl-C still keeps every event up to that moment, and only a process killed
-outright leaves its partial record as ``.NAME.*.tmp`` beside the target, never in its place.
-Someone following the file live (``tail -f``) follows that temporary file.
+the form. A JSON Lines file gets one object per line, flushed per event. A new file is written
+in place, made exclusively (so it can be followed live, and a session killed outright still
+leaves everything up to that moment on disk). An earlier record at the same path is kept whole
+until the new one is complete: the events go to a temporary file beside it that replaces it when
+the game ends (:mod:`tangy_bt.atomic_files`); a kill leaves that partial record as
+``.NAME.*.tmp`` beside the earlier one, never in its place. A game stopped with Ctrl-C keeps
+every event so far; a write that fails (a full disk) says so in one line and leaves the earlier
+file as it was and nothing half-written.
 
 An existing file is replaced only if it is one of the project's own JSON Lines records (its
 first line an object with a ``t`` field, as every event and trace sample has) or empty: a
@@ -20,7 +22,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
 
-from tangy_bt.atomic_files import AtomicFile, WriteError, check_target, write_error
+from tangy_bt.atomic_files import AtomicFile, NewFile, WriteError, check_target, write_error
 
 Event = dict[str, Any]
 Sink = Callable[[Event], None]
@@ -83,7 +85,8 @@ class JsonLinesSink:
     previous file as it was. A failed write discards the record and raises one line."""
 
     def __init__(self, path: Path, what: str = "events") -> None:
-        self._out: AtomicFile | None = AtomicFile(check_record_target(path, what), "w")
+        target = check_record_target(path, what)
+        self._out: AtomicFile | NewFile | None = AtomicFile(target, "w") if target.exists() else NewFile(target)
         self.path = self._out.target
         self._written = 0
 

@@ -292,26 +292,35 @@ def test_run_replaces_an_earlier_events_file_of_its_own(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["game.jsonl"]
 
 
-def test_a_killed_game_leaves_the_earlier_events_file_and_its_partial_record_beside_it(tmp_path):
+def _kill_once_written(events, written) -> None:
+    """Start a wall-clock game writing ``events``, kill it outright once ``written()`` is true."""
     import signal
     import time
 
-    events = tmp_path / "game.jsonl"
-    assert tangy("run", "bingo", "--quiet", "--seed", "1", "--events", str(events)).returncode == 0
-    earlier = events.read_bytes()
     game = subprocess.Popen([sys.executable, "-m", "tangy_bt.cli", "run", "bingo", "--quiet", "--realtime",
                              "--events", str(events)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         deadline = time.monotonic() + 60
-        partial = []
-        while not partial and time.monotonic() < deadline:
-            partial = [p for p in tmp_path.glob(".game.jsonl.*.tmp") if p.stat().st_size]
+        while not written() and time.monotonic() < deadline:
             time.sleep(0.1)
     finally:
         game.send_signal(signal.SIGKILL)
         game.wait(timeout=30)
+
+
+def test_a_killed_game_keeps_its_record_and_never_takes_an_earlier_ones_place(tmp_path):
+    events = tmp_path / "game.jsonl"
+    _kill_once_written(events, lambda: events.exists() and events.stat().st_size > 0)
+    earlier = events.read_bytes()  # a new file is written in place: followed live, kept when killed
+    assert json.loads(earlier.splitlines()[0])["type"] == "behavior"
+    assert [p.name for p in tmp_path.iterdir()] == ["game.jsonl"]
+
+    def partial():
+        return [p for p in tmp_path.glob(".game.jsonl.*.tmp") if p.stat().st_size]
+
+    _kill_once_written(events, lambda: bool(partial()))
     assert events.read_bytes() == earlier
-    assert partial and json.loads(partial[0].read_text().splitlines()[0])["type"] == "behavior"
+    assert json.loads(partial()[0].read_text().splitlines()[0])["type"] == "behavior"
 
 
 def test_a_read_only_facility_plays_games_and_says_so_when_asked_to_change(tmp_path, make_read_only):

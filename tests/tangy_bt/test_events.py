@@ -1,0 +1,54 @@
+"""A game's JSON Lines record: never in another file's place, never half-written over an earlier one."""
+
+from __future__ import annotations
+
+import errno
+import json
+import os
+
+import pytest
+
+from tangy_bt.atomic_files import WriteError
+from tangy_bt.events import JsonLinesSink
+
+
+def test_a_full_disk_mid_game_keeps_the_earlier_record_and_leaves_nothing_behind(tmp_path, monkeypatch):
+    path = tmp_path / "game.jsonl"
+    path.write_text('{"t": 0, "type": "end"}\n')
+    sink = JsonLinesSink(path)
+    sink({"t": 0.0, "type": "behavior", "name": "greet"})
+
+    def full(_fd):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(os, "fsync", full)
+    with pytest.raises(WriteError, match="the disk is full"):
+        sink.close()
+    assert path.read_text() == '{"t": 0, "type": "end"}\n' and [p.name for p in tmp_path.iterdir()] == ["game.jsonl"]
+
+
+def test_a_record_with_no_event_changes_nothing(tmp_path):
+    earlier = tmp_path / "earlier.jsonl"
+    earlier.write_text('{"t": 0, "type": "end"}\n')
+    for path in (earlier, tmp_path / "new.jsonl"):
+        with JsonLinesSink(path):
+            pass
+    assert [p.name for p in tmp_path.iterdir()] == ["earlier.jsonl"]
+
+
+def test_a_new_record_can_be_followed_while_it_grows(tmp_path):
+    path = tmp_path / "game.jsonl"
+    with JsonLinesSink(path) as sink:
+        sink({"t": 0.0, "type": "behavior"})
+        assert json.loads(path.read_text())["type"] == "behavior"
+        sink({"t": 1.0, "type": "end"})
+    assert len(path.read_text().splitlines()) == 2
+
+
+@pytest.mark.parametrize("first", [b"SQLite format 3\x00", b'{\n "format": "tangy_bt.learning.policy"', b"name,seat\n"])
+def test_only_a_tangy_json_lines_file_may_be_replaced(tmp_path, first):
+    path = tmp_path / "file"
+    path.write_bytes(first)
+    with pytest.raises(WriteError, match="is not a tangy JSON Lines file"):
+        JsonLinesSink(path)
+    assert path.read_bytes() == first and [p.name for p in tmp_path.iterdir()] == ["file"]
