@@ -9,7 +9,8 @@ failure the temporary file is removed and the previous file is untouched; only a
 killed outright can leave its ``.NAME.*.tmp`` beside the target, never in its place.
 
 Targets that are not regular files (a folder, a device such as ``/dev/full``, a pipe) are
-refused: renaming over them would replace the device node or fail obscurely. A symbolic link
+refused: renaming over them would replace the device node or fail obscurely. So is a SQLite
+database (the demonstrations store): nothing written here is one, so replacing it is a slip. A symbolic link
 is followed, so the link stays and its target gets the new contents. A failure is one
 :class:`WriteError` line naming the file; a read-only (or not permitted) folder says so.
 
@@ -34,6 +35,7 @@ from tangy_bt.errors import TangyError
 _UMASK = os.umask(0)
 os.umask(_UMASK)
 _READ_ONLY = (errno.EROFS, errno.EACCES, errno.EPERM)
+_SQLITE = b"SQLite format 3\x00"
 
 
 class WriteError(TangyError):
@@ -83,7 +85,19 @@ def check_target(path: Path) -> Path:
         raise WriteError(f"cannot write {path}: it is a folder; give a file name")
     if not stat.S_ISREG(mode):
         raise WriteError(f"cannot write {path}: it is not a regular file (a device or a pipe)")
+    if _is_sqlite(path):
+        raise WriteError(f"will not write over {path}: it is a SQLite database (a demonstrations store, say); "
+                         f"give another file name")
     return path
+
+
+def _is_sqlite(path: Path) -> bool:
+    """No file the project writes this way is a database: replacing one is always a mistake."""
+    try:
+        with open(path, "rb") as existing:
+            return existing.read(len(_SQLITE)) == _SQLITE
+    except OSError:
+        return False
 
 
 def _permissions(target: Path) -> int:

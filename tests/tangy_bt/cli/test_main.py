@@ -263,12 +263,15 @@ def test_run_refuses_to_write_events_or_a_trace_over_a_store_or_a_policy(tmp_pat
     policy = tmp_path / "bingo.policy.json"
     kept = {store: _sqlite_store(store), policy: b'{\n "format": "tangy_bt.learning.policy"\n}'}
     policy.write_bytes(kept[policy])
+    what = "events" if flag == "--events" else "the trace"
+    says = {store: f"will not write over {store}: it is a SQLite database (a demonstrations store, say); give "
+                   "another file name",
+            policy: f"will not write {what} to {policy}: it exists and is not a tangy JSON Lines file (a "
+                    "demonstrations store or a policy, say); give a new file name"}
     for target in (store, policy):
         result = tangy("run", "bingo", "--room", "default", "--quiet", flag, str(target))
         assert result.returncode == 2
-        assert result.stderr.strip().splitlines() == [
-            f"tangy: error: will not write {'events' if flag == '--events' else 'the trace'} to {target}: it exists "
-            "and is not a tangy JSON Lines file (a demonstrations store or a policy, say); give a new file name"]
+        assert result.stderr.strip().splitlines() == [f"tangy: error: {says[target]}"]
         assert target.read_bytes() == kept[target]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bingo.policy.json", "demonstrations.db"]
 
@@ -336,3 +339,12 @@ def test_a_read_only_facility_plays_games_and_says_so_when_asked_to_change(tmp_p
         f"tangy: error: the folder {facility} is read-only: {facility}/behaviors/bingo/call_number.json cannot be "
         "saved (Permission denied)"]
     assert list(facility.iterdir()) == []
+
+
+def test_no_output_flag_replaces_the_demonstrations_store(tmp_path):
+    store = tmp_path / "demonstrations.db"
+    kept = _sqlite_store(store)
+    for args in (["train", "bingo", "--out", str(store)], ["tree", "bingo", "--dot", str(store)]):
+        result = tangy(*args)
+        assert result.returncode == 2 and "it is a SQLite database" in result.stderr, result.stderr
+        assert store.read_bytes() == kept
