@@ -78,7 +78,7 @@ def check_record_target(path: Path, what: str) -> Path:
 
 
 class JsonLinesSink:
-    """Writes each event as one JSON object per line; the file appears whole when closed.
+    """Writes each event as one JSON object per line (see the module's docstring for where).
 
     Also a context manager: closing keeps every event written so far (a game stopped with
     Ctrl-C or cut short by an error still leaves its record); a record with no event leaves the
