@@ -49,6 +49,6 @@ def test_a_new_record_can_be_followed_while_it_grows(tmp_path):
 def test_only_a_tangy_json_lines_file_may_be_replaced(tmp_path, first):
     path = tmp_path / "file"
     path.write_bytes(first)
-    with pytest.raises(WriteError, match="is not a tangy JSON Lines file"):
+    with pytest.raises(WriteError, match="is not a tangy JSON Lines file|it is a SQLite database"):
         JsonLinesSink(path)
     assert path.read_bytes() == first and [p.name for p in tmp_path.iterdir()] == ["file"]
