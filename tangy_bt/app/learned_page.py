@@ -245,7 +245,6 @@ def _train_and_save(schema: Any, demos: Any, path: Path, progress: Any) -> tuple
     from tangy_bt.learning.policy import ActivityPolicy
 
     policy = ActivityPolicy(schema).fit(demos, progress=progress)
-    path.parent.mkdir(parents=True, exist_ok=True)
     policy_file.save(policy, path)
     return _inspected(policy)
 

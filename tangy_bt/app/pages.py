@@ -17,7 +17,7 @@ from typing import Any
 
 from nicegui import ui
 
-from tangy_bt.app.live import GameRequest, LiveGame, RoomView, room_view
+from tangy_bt.app.live import GameRequest, LiveGame, RoomView, events_file, room_view
 from tangy_bt.app.state import AppState
 from tangy_bt.app.workers import notify_error, reports_errors
 from tangy_bt.errors import TangyError
@@ -171,7 +171,6 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
         with ui.row().classes("items-end gap-4"):
             policy = ui.input("Trained policy file (empty: the built-in demonstrations)").classes("w-96")
             vision = ui.checkbox("Use the cameras (vision)")
-            events = ui.input("Save events to (JSON Lines file, optional)").classes("w-96")
         rooms = _rooms(state)
         room = ui.select(list(rooms), value=next(iter(rooms)), label="Room").classes("w-96")
         with ui.row().classes("items-end gap-4"):
@@ -185,16 +184,16 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
                 request = GameRequest(
                     activity=activity.value, residents=residents(), seed=int(seed.value or 0),
                     options={name: _value(field) for name, field in inputs.items()},
-                    policy=_path(policy.value), vision=bool(vision.value), events=_path(events.value),
-                    room=rooms[room.value](),
+                    policy=_path(policy.value), vision=bool(vision.value), room=rooms[room.value](),
+                    events=events_file(state.settings.facility, activity.value),
                     supervised_by=_supervisor(bool(supervised.value), caregiver.value))
                 loaded = None if request.policy is None else await state.workers.in_process(
                     policy_file.load, request.policy, state.activity(request.activity).schema)
-                await state.workers.in_thread(state.start_game, request, loaded)  # or trains the built-in forest
+                game = await state.workers.in_thread(state.start_game, request, loaded)  # or trains the built-in forest
             except TangyError as exc:  # a bug too, in one line (the app's log has the rest)
                 notify_error(exc)
                 return
-            ui.notify("The game has started", type="positive")
+            ui.notify(f"The game has started; {game.events_note}", type="positive")
 
         ui.button("Start game", on_click=start).props("color=primary size=lg")
 

@@ -11,10 +11,10 @@ from __future__ import annotations
 import argparse
 import keyword
 import re
-import shutil
 from importlib import resources
 from pathlib import Path
 
+from tangy_bt.atomic_files import write_bytes_atomic, write_text_atomic
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -52,15 +52,14 @@ def write_activity(name: str, out: Path, title: str | None = None) -> list[Path]
             relative = path.relative_to(source)
             parts = [fields["{{package}}"] if part == "package" else part for part in relative.parts]
             target = out.joinpath(*parts)
-            target.parent.mkdir(parents=True, exist_ok=True)
             if path.suffix == ".tmpl":
                 text = path.read_text(encoding="utf-8")
                 for key, value in fields.items():
                     text = text.replace(key, value)
                 target = target.with_suffix("")
-                target.write_text(text, encoding="utf-8")
+                write_text_atomic(target, text)
             else:
-                shutil.copyfile(path, target)
+                write_bytes_atomic(target, path.read_bytes())
             written.append(target)
     return written
 

@@ -66,5 +66,7 @@ def finite_float(minimum: float, maximum: float, *, above_minimum: bool = False)
 
 seed = NumberType(int, "a whole number (a seed)", 0, SEED_MAX)
 players = whole_number(1, PLAYERS_MAX)
+#: A TCP port to listen on (0, "any free one", would print a wrong address).
+port = whole_number(1, 65535)
 positive_int = whole_number(1)
 non_negative_int = whole_number(0)

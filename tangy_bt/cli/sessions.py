@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from tangy_bt.cli import numbers
 from tangy_bt.cli.arguments import add_facility
 from tangy_bt.errors import TangyError
 from tangy_bt.events import EventFormatter, Sink
@@ -61,7 +62,7 @@ def _warn(line: str) -> None:
 def add_foxglove_argument(run: argparse.ArgumentParser) -> None:
     from tangy_bt.sessions import LIVE_HOST, LIVE_PORT
 
-    run.add_argument("--foxglove", type=int, nargs="?", const=LIVE_PORT, metavar="PORT",
+    run.add_argument("--foxglove", type=numbers.port, nargs="?", const=LIVE_PORT, metavar="PORT",
                      help=f"serve the game live to Foxglove or Lichtblick on ws://{LIVE_HOST}:PORT (default "
                           f"{LIVE_PORT}; needs the 'logs' extra; with --realtime to watch at the game's pace)")
 
