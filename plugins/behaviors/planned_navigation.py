@@ -20,6 +20,7 @@ import numpy as np
 from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
 from tangy_bt.hookspecs import hookimpl
+from tangy_bt.runtime.stopping import StopsByCancelling
 from tangy_bt.safety import CONTROL_RATE_HZ
 
 DT = 1.0 / CONTROL_RATE_HZ
@@ -28,7 +29,7 @@ RETRY_EVERY = 2.0  # s between tries while no way exists
 GIVE_UP_AFTER = 120.0  # s of waiting before the trip is abandoned (the game goes on)
 
 
-class PlannedNavigation:
+class PlannedNavigation(StopsByCancelling):
     def __init__(self, robot: Any) -> None:
         from tangy_bt.navigation.grid import from_room
         from tangy_bt.navigation.planner import GlobalPlanner

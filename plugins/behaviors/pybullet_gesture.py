@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from tangy_bt.behavior import Command, Gesture
 from tangy_bt.hookspecs import hookimpl
+from tangy_bt.runtime.stopping import StopsByCancelling
 from tangy_bt.safety import SafetyLimits
 
 if TYPE_CHECKING:
@@ -33,7 +34,7 @@ def planned(gesture: Gesture, limits: SafetyLimits) -> JointTrajectory:
     return _PLANNED[key]
 
 
-class BodyGesture:
+class BodyGesture(StopsByCancelling):
     def __init__(self, robot: Any) -> None:
         self.robot = robot
         self.trajectory: JointTrajectory | None = None

@@ -7,11 +7,12 @@ from typing import Any
 
 from tangy_bt.behavior import Command
 from tangy_bt.hookspecs import hookimpl
+from tangy_bt.runtime.stopping import StopsByCancelling
 from tangy_bt.safety import CONTROL_RATE_HZ
 from tangy_bt.world import Position
 
 
-class SimNavigation:
+class SimNavigation(StopsByCancelling):
     def __init__(self, robot: Any) -> None:
         self.robot = robot
         self.target: Position | None = None

@@ -6,9 +6,10 @@ from typing import Any
 
 from tangy_bt.behavior import Command
 from tangy_bt.hookspecs import hookimpl
+from tangy_bt.runtime.stopping import StopsByCancelling
 
 
-class SimTablet:
+class SimTablet(StopsByCancelling):
     def __init__(self, robot: Any) -> None:
         self.robot = robot
 

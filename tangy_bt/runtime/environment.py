@@ -5,6 +5,12 @@ interface. An environment knows who is in the room and where the named places ar
 what the robot does; its sensor and executor drivers (plugins) read and move the rest. A
 hardware environment (a ROS bridge, say) registers with ``tangy_register_environments`` and is
 chosen with ``tangy run ... --environment NAME``.
+
+Stopping is part of the contract (:mod:`tangy_bt.runtime.stopping`): ``stop``, ``release``,
+``pause`` and ``resume`` each return a :class:`~tangy_bt.runtime.stopping.Confirmation`. They
+are called from another thread than the tree's (the app's stop endpoint) and must act at once
+without waiting for a tick. An environment written before them still runs, but its stops are
+reported as not confirmed: nobody is told the robot stopped when nothing said so.
 """
 
 from __future__ import annotations
@@ -16,6 +22,7 @@ from typing import TYPE_CHECKING, Protocol
 from tangy_bt.activity import Activity, Game, Player
 from tangy_bt.behavior import Command
 from tangy_bt.roster import RosterEntry
+from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.world import Position
 
 if TYPE_CHECKING:
@@ -65,5 +72,23 @@ class Environment(Protocol):
 
     def close(self) -> None:
         """Release what the room holds (connections, devices)."""
+        ...
+
+    def stop(self) -> Confirmation:
+        """Emergency stop, now, from any thread: set the room's stop switch (the console percept
+        the tree holds on) and, on hardware, engage what halts the robot (motor power, a stop
+        relay). Confirmed only when the room has really stopped."""
+        ...
+
+    def release(self) -> Confirmation:
+        """Undo :meth:`stop`: the robot may move again when the tree decides so."""
+        ...
+
+    def pause(self) -> Confirmation:
+        """Hold the activity (the console's pause switch); the robot holds still meanwhile."""
+        ...
+
+    def resume(self) -> Confirmation:
+        """Undo :meth:`pause`."""
         ...
 

@@ -17,6 +17,7 @@ from tangy_bt.errors import PluginError
 from tangy_bt.registry import BUILTIN_MODALITIES, PluginRegistry
 from tangy_bt.runtime.clock import Clock
 from tangy_bt.runtime.environment import Environment
+from tangy_bt.runtime.stopping import Confirmation, Operation, environment_operation, executor_operation
 from tangy_bt.safety import SafetyLimits
 
 #: A behavior takes at least this long (s): the pause a person leaves between two acts.
@@ -27,6 +28,14 @@ class Executor(Protocol):
     """Carries out one modality of a command (speech, gesture, tablet, navigation, ...).
 
     ``close()``, when an executor has it, is called once when the session ends.
+
+    Stopping is part of the contract (:mod:`tangy_bt.runtime.stopping`): ``stop()`` halts what
+    runs now (a hardware driver with its stop profile), ``pause()`` holds still, ``release()``
+    and ``resume()`` undo them; each returns a :class:`Confirmation`, confirmed only when the
+    modality is really still. They are called between ticks, never during one. An executor that
+    has only ``start``, ``busy`` and ``cancel`` still works: it is stopped and paused by
+    ``cancel()``, confirmed when ``busy()`` is then False
+    (:class:`~tangy_bt.runtime.stopping.StopsByCancelling`, which the simulated drivers use).
     """
 
     def start(self, command: Command) -> None: ...
@@ -34,6 +43,14 @@ class Executor(Protocol):
     def busy(self) -> bool: ...
 
     def cancel(self) -> None: ...
+
+    def stop(self) -> Confirmation: ...
+
+    def release(self) -> Confirmation: ...
+
+    def pause(self) -> Confirmation: ...
+
+    def resume(self) -> Confirmation: ...
 
 
 class Sensor(Protocol):
@@ -118,6 +135,13 @@ class Robot:
             executor.cancel()
         if command is not None:
             self.env.robot_interrupted(command)
+
+    def operate(self, operation: Operation) -> Confirmation:
+        """Stop, release, pause or resume the whole robot: the room first (its switch is what
+        the tree holds on), then every executor; confirmed only when all of them confirmed."""
+        results = [environment_operation(self.env, operation)]
+        results += [executor_operation(name, e, operation) for name, e in list(self.executors.items())]
+        return Confirmation.joined(results)
 
     def camera_views(self) -> dict[str, CameraView]:
         """Each camera's last frame, by percept: what the sensor views of the app show."""

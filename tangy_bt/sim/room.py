@@ -20,6 +20,7 @@ from tangy_bt.hookspecs import hookimpl
 from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.clock import Clock
 from tangy_bt.runtime.environment import EnvironmentRequest
+from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.sim.participants import SimulatedGroup
 from tangy_bt.world import Console, Position
 
@@ -135,6 +136,24 @@ class SimRoom:
 
     def close(self) -> None:
         self.motion_observers.clear()
+
+    # stopping: the simulated room's console switches are its ground truth, so setting one is
+    # the room's whole part of a stop (the executors stop the motion and confirm their own)
+    def stop(self) -> Confirmation:
+        self.console.estop = True
+        return Confirmation.yes()
+
+    def release(self) -> Confirmation:
+        self.console.estop = False
+        return Confirmation.yes()
+
+    def pause(self) -> Confirmation:
+        self.console.paused = True
+        return Confirmation.yes()
+
+    def resume(self) -> Confirmation:
+        self.console.paused = False
+        return Confirmation.yes()
 
     # ground truth for the simulated drivers -------------------------------------------
     def player(self, user_id: str) -> Player:

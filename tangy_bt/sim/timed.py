@@ -5,9 +5,10 @@ from __future__ import annotations
 from typing import Any
 
 from tangy_bt.behavior import Command
+from tangy_bt.runtime.stopping import StopsByCancelling
 
 
-class TimedExecutor:
+class TimedExecutor(StopsByCancelling):
     """Busy for ``duration(command)`` seconds of the robot's clock after ``start``."""
 
     def __init__(self, robot: Any) -> None:
