@@ -70,6 +70,16 @@ CONSOLE_ACTIONS = {"pause": "pause", "resume": "resume", "emergency_stop": "EMER
                    "release_stop": "emergency stop released"}
 
 
+def _console_line(event: Event) -> str:
+    """Who pressed what, why (the app's dead man's switch says), and a stop the robot did not confirm."""
+    line = f"{event.get('by') or 'The facilitator'}: {CONSOLE_ACTIONS.get(event['action'], event['action'])}"
+    if event.get("reason"):
+        line += f" ({event['reason']})"
+    if event.get("confirmed") is False:
+        line += " - NOT CONFIRMED: " + "; ".join(event.get("unconfirmed") or ["no answer"])
+    return line
+
+
 class TranscriptSink:
     """A readable live transcript: what the robot says and does, to whom, and what it sees.
 
@@ -99,7 +109,7 @@ class TranscriptSink:
             if kind == "end":
                 return f"Game over: {event['message']}"
             if kind == "console":
-                return f"The facilitator: {CONSOLE_ACTIONS.get(event['action'], event['action'])}"
+                return _console_line(event)
             if kind == "navigation":
                 if event["status"] == "arrived":
                     return (f"{self.robot} arrives at {event['destination']} ({event['path_length']:.1f} m in "

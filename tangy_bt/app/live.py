@@ -5,6 +5,11 @@ pages only read snapshots this module keeps (the transcript, the last decision a
 room) and set the facilitator's console switches. Because the state lives here and not in a
 page, a closed or reloaded tab changes nothing and every tab shows the same game. One tree at
 a time, because the py_trees blackboard is process-global.
+
+The switches are the session's (:meth:`Session.emergency_stop` and the rest), which act at
+once from any thread and say whether the robot confirmed. The dead man's switch lives here
+too: with ``contact_seconds``, a game whose pages have all been silent that long pauses, says
+why, and goes on only when a caregiver presses Resume.
 """
 
 from __future__ import annotations
@@ -27,9 +32,13 @@ from tangy_bt.registry import PluginRegistry
 from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.session import Session, SessionSettings, load_policy
 from tangy_bt.nodes.stochastic_selector import GO, SKIP
+from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.runtime.supervision import Supervisor
+from tangy_bt.world import Console
 
 TRANSCRIPT_LINES = 400
+#: How often the dead man's switch looks at the last contact.
+WATCH_EVERY_SECONDS = 0.2
 
 
 @dataclass
@@ -107,7 +116,8 @@ class LiveGame:
 
     def __init__(self, registry: PluginRegistry, request: GameRequest, facility: Path | None,
                  drivers: Mapping[str, str], save_pick: Callable[[Activity, dict[str, str], str, str], None]
-                 | None = None, teachers: Mapping[tuple[str, ...], Mapping[str, int]] | None = None) -> None:
+                 | None = None, teachers: Mapping[tuple[str, ...], Mapping[str, int]] | None = None,
+                 contact_seconds: float | None = None) -> None:
         self.registry = registry
         self.request = request
         self.activity: Activity = facility_activity(registry, request.activity, facility)
@@ -132,12 +142,37 @@ class LiveGame:
         self._ready = threading.Event()
         self._sink_lock = threading.Lock()
         self._thread = threading.Thread(target=self._run, name="tangy-game", daemon=True)
+        #: The dead man's switch: pause when no page has been in contact for this long (None: off).
+        self.contact_seconds = contact_seconds
+        self._last_contact = time.monotonic()
+        #: Why the game is paused when the app paused it (the page and the transcript say so).
+        self.pause_reason: str | None = None
 
     def start(self) -> None:
         self._thread.start()
         self._ready.wait(timeout=30)
         if self.session is None:
             raise TangyError(f"the game did not start: {self.outcome or 'unknown reason'}")
+        if self.contact_seconds is not None:
+            self._last_contact = time.monotonic()
+            threading.Thread(target=self._watch_contact, name="tangy-contact", daemon=True).start()
+
+    def contact(self) -> None:
+        """A supervising page is there (its heartbeat, through the stop endpoint's own thread)."""
+        self._last_contact = time.monotonic()
+
+    def _watch_contact(self) -> None:
+        """Pause the game once every page has been silent for ``contact_seconds``; only a
+        caregiver's Resume lets it go on."""
+        assert self.contact_seconds is not None
+        while self.running:
+            silent = time.monotonic() - self._last_contact
+            session = self.session
+            if silent >= self.contact_seconds and self.pause_reason is None and session is not None:
+                reason = f"no page has been in contact for {self.contact_seconds:g} s"
+                self.pause_reason = reason
+                session.pause(reason=reason, by="The app")
+            time.sleep(WATCH_EVERY_SECONDS)
 
     def _sink(self, event: Event) -> None:
         """Events come from the tree's thread and from the facilitator's console: one at a time."""
@@ -199,8 +234,16 @@ class LiveGame:
     def transcript(self) -> list[str]:
         return list(self._lines.lines)
 
-    def console(self) -> Any:
-        return getattr(self.session.env, "console", None) if self.session is not None else None
+    def console(self) -> Console | None:
+        """The facilitator's switches as they are now."""
+        return self.session.switches if self.session is not None else None
+
+    def stop_result(self) -> Confirmation | None:
+        """Whether the emergency stop now on was confirmed (None: not stopped)."""
+        session = self.session
+        if session is None or not session.switches.estop:
+            return None
+        return session.result("estop")
 
     def camera_views(self) -> dict[str, CameraView]:
         return self.session.robot.camera_views() if self.session is not None else {}
@@ -210,24 +253,21 @@ class LiveGame:
         return room_view(session.env, session.game.players) if session is not None else None
 
     # what the facilitator does -----------------------------------------------------------
-    def _console(self, action: str, **switches: bool) -> None:
-        """Flip the facilitator's console switches now (the next tick senses them: an emergency
-        stop must not wait for a queue) and log a ``console`` event."""
-        session, console = self.session, self.console()
-        if session is None or console is None:
-            return
-        for name, value in switches.items():
-            setattr(console, name, value)
-        session.events.emit(session.clock.now(), "console", action=action)
+    def set_paused(self, paused: bool) -> Confirmation | None:
+        session = self.session
+        if session is None:
+            return None
+        if paused:
+            return session.pause()
+        self.pause_reason = None
+        self._last_contact = time.monotonic()  # whoever resumes is in contact now
+        return session.resume()
 
-    def set_paused(self, paused: bool) -> None:
-        self._console("pause" if paused else "resume", paused=paused)
+    def emergency_stop(self) -> Confirmation | None:
+        return self.session.emergency_stop() if self.session is not None else None
 
-    def emergency_stop(self) -> None:
-        self._console("emergency_stop", estop=True)
-
-    def release_stop(self) -> None:
-        self._console("release_stop", estop=False)
+    def release_stop(self) -> Confirmation | None:
+        return self.session.release_stop() if self.session is not None else None
 
     def end(self) -> None:
         if self.session is not None:

@@ -18,9 +18,10 @@ from typing import Any
 from nicegui import run, ui
 
 from tangy_bt.app.live import GameRequest, LiveGame, RoomView, room_view
-from tangy_bt.app.state import AppState
+from tangy_bt.app.state import AppState, stop_message
 from tangy_bt.errors import TangyError
 from tangy_bt.roster import RosterEntry
+from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.sim.room import MAX_SEATS
 
 REFRESH_SECONDS = 0.2
@@ -36,6 +37,53 @@ body { font-size: 18px; }
 .tangy-panel { flex: 1 1 22rem; min-width: 20rem; }
 .tangy-field { width: 100%; max-width: 24rem; }
 .nicegui-log, .nicegui-log * { white-space: pre-wrap !important; word-break: break-word; }
+.tangy-unconfirmed { color: #b00020 !important; font-weight: 800; }
+#tangy-stop-answer { position: fixed; top: 0; left: 50%; transform: translateX(-50%); z-index: 7000;
+                     padding: 6px 16px; font-size: 1.1rem; font-weight: 700; background: #fff; color: #1b5e20;
+                     border: 2px solid currentColor; border-radius: 0 0 6px 6px; }
+#tangy-stop-answer:empty { display: none; }
+#tangy-stop-answer.unconfirmed { color: #b00020; }
+"""
+
+#: The emergency stop's key (the button says it).
+STOP_KEY = "Escape"
+#: How often each page tells the stop endpoint it is there (the dead man's switch listens).
+HEARTBEAT_MS = 1000
+
+#: The emergency stop's own path (``tangy_bt.app.stop_server``): the button and the key call it
+#: directly, besides the websocket, and each page sends its heartbeat there. The answer is shown
+#: at the top: green when Tangy confirmed the stop, red while it has not (the robot retries).
+STOP_SCRIPT = """
+(() => {
+  const base = `${location.protocol}//${location.hostname}:__PORT__`;
+  const call = (path) => fetch(base + path, {method: 'POST', credentials: 'include', keepalive: true,
+                                             cache: 'no-store'});
+  const banner = () => {
+    let el = document.getElementById('tangy-stop-answer');
+    if (!el) { el = document.createElement('div'); el.id = 'tangy-stop-answer'; el.setAttribute('role', 'status');
+               el.setAttribute('aria-live', 'assertive'); document.body.appendChild(el); }
+    return el;
+  };
+  const show = (answer) => {
+    const el = banner();
+    el.textContent = answer && answer.stopped ? answer.message : '';
+    el.classList.toggle('unconfirmed', !!(answer && answer.stopped && !answer.confirmed));
+  };
+  let tries = 0;
+  window.tangyStop = () => {
+    window.tangyStoppedAt = Date.now();
+    call('/stop').then(r => r.json()).then(a => { tries = 0; show(a); }).catch(() => {
+      navigator.sendBeacon(base + '/stop');
+      show({stopped: true, confirmed: false, message: 'Emergency stop sent, no answer yet: not confirmed, retrying'});
+      if (++tries < 20) setTimeout(window.tangyStop, 500);
+    });
+  };
+  document.addEventListener('click', e => { if (e.target.closest('.tangy-estop')) window.tangyStop(); }, true);
+  document.addEventListener('keydown', e => { if (e.key === '__KEY__' && !e.repeat) window.tangyStop(); }, true);
+  const beat = () => call('/contact').then(r => r.json()).then(a => show(a.stop)).catch(() => {});
+  beat();
+  setInterval(beat, __BEAT__);
+})();
 """
 
 
@@ -54,13 +102,18 @@ def notify_error(exc: Exception) -> None:
 
 def header(state: AppState, current: str) -> None:
     """Title, the pages (the plugins' too), and the emergency stop: on every page, large, also on
-    the Escape key."""
+    its key; sent both over the websocket and to the stop's own endpoint."""
     ui.add_css(STYLE)
     ui.add_head_html(f"<script>{LABEL_UPLOADERS}</script>")
+    script = (STOP_SCRIPT.replace("__PORT__", str(state.settings.stop_port)).replace("__KEY__", STOP_KEY)
+              .replace("__BEAT__", str(HEARTBEAT_MS)))
+    ui.add_body_html(f"<script>{script}</script>")
     ui.colors(primary="#1f4e8c")  # white text on it: 8:1 (NiceGUI's default blue is 3:1, below WCAG AA)
 
     def stop() -> None:
-        ui.notify(state.emergency_stop(), type="warning", close_button="OK")
+        result = state.emergency_stop()
+        ui.notify(stop_message(result), type="warning" if result is None or result.confirmed else "negative",
+                  close_button="OK")
 
     pages = [("Facilitate", "/"), ("Teach", "/teach"), ("Behaviors", "/behaviors"), ("Learned", "/learned"),
              *((p.title, p.path) for p in state.app_pages()), ("Study", "/study")]
@@ -73,7 +126,7 @@ def header(state: AppState, current: str) -> None:
                     link.props('aria-current="page"').classes("underline")
         ui.button("Emergency stop (Esc)", on_click=stop).classes("tangy-estop").props(
             "unelevated color=red-10 text-color=white")
-    ui.keyboard(on_key=lambda e: stop() if e.key.escape and e.action.keydown else None, ignore=[])
+    ui.keyboard(on_key=lambda e: stop() if e.key == STOP_KEY and e.action.keydown else None, ignore=[])
 
 
 # facilitate -------------------------------------------------------------------------------------
@@ -304,9 +357,15 @@ def _live_view(state: AppState, live: ui.column, setup: ui.column) -> None:
         paused = bool(console and console.paused)
         stopped = bool(console and console.estop)
         pause.text = "Resume" if paused else "Pause"
-        now = (f"over. {game.outcome}" if not running else "EMERGENCY STOP" if stopped else "paused" if paused
-               else "running")
+        confirmed = game.stop_result()
+        unconfirmed = running and stopped and not (confirmed and confirmed.confirmed)
+        now = (f"over. {game.outcome}" if not running
+               else _stop_status(confirmed) if stopped
+               else f"paused: {game.pause_reason}" if paused and game.pause_reason
+               else "paused" if paused else "running")
         status.text = f"{game.activity.title}: {now}"
+        status.classes(add="tangy-unconfirmed" if unconfirmed else None,
+                       remove=None if unconfirmed else "tangy-unconfirmed")
         for button in (pause, end, release):
             button.enabled = running
         release.visible = stopped
@@ -332,6 +391,13 @@ def _live_view(state: AppState, live: ui.column, setup: ui.column) -> None:
         cameras()
 
     ui.timer(REFRESH_SECONDS, refresh)
+
+
+def _stop_status(result: Confirmation | None) -> str:
+    if result is not None and result.confirmed:
+        return "EMERGENCY STOP: Tangy has stopped"
+    why = "; ".join(result.unconfirmed) if result is not None else "no answer yet"
+    return f"EMERGENCY STOP: not confirmed — retrying ({why})"
 
 
 def camera_panel(state: AppState) -> Callable[[], None]:

@@ -27,6 +27,17 @@ def new_passphrase() -> str:
     return secrets.token_urlsafe(12)
 
 
+def check_key(query_string: bytes, cookie_header: bytes, passphrase: str) -> bool:
+    """Whether a request carries the passphrase, as ``?key=...`` or as the app's cookie. Shared by
+    the guard and the emergency stop's own endpoint, which is not behind the guard."""
+    query = parse_qs(query_string.decode("latin-1"))
+    if any(hmac.compare_digest(k, passphrase) for k in query.get("key", [])):
+        return True
+    cookie = SimpleCookie(cookie_header.decode("latin-1"))
+    token = cookie[COOKIE].value if COOKIE in cookie else ""
+    return hmac.compare_digest(token, passphrase)
+
+
 class PassphraseGuard:
     def __init__(self, app: ASGIApp, passphrase: str) -> None:
         self.app = app
@@ -34,13 +45,11 @@ class PassphraseGuard:
 
     def _given(self, scope: Scope) -> tuple[bool, bool]:
         """(allowed, from the query string)."""
-        query = parse_qs(scope.get("query_string", b"").decode("latin-1"))
-        if any(hmac.compare_digest(k, self.passphrase) for k in query.get("key", [])):
+        query = scope.get("query_string", b"")
+        if check_key(query, b"", self.passphrase):
             return True, True
         headers = dict(scope.get("headers") or [])
-        cookie = SimpleCookie(headers.get(b"cookie", b"").decode("latin-1"))
-        token = cookie[COOKIE].value if COOKIE in cookie else ""
-        return hmac.compare_digest(token, self.passphrase), False
+        return check_key(b"", headers.get(b"cookie", b""), self.passphrase), False
 
     async def __call__(self, scope: Scope, receive: Callable[[], Awaitable[Any]],
                        send: Callable[[Any], Awaitable[None]]) -> None:

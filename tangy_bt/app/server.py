@@ -16,6 +16,7 @@ from tangy_bt.app.plugin_pages import plugin_page
 from tangy_bt.app.study_page import study_page
 from tangy_bt.app.security import LOCAL_HOSTS, PassphraseGuard
 from tangy_bt.app.state import AppSettings, AppState
+from tangy_bt.app.stop_server import StopServer
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -71,7 +72,12 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
         return Response(jpeg, media_type="image/jpeg", headers={"Cache-Control": "no-store"})
     if settings.passphrase:
         app.add_middleware(PassphraseGuard, passphrase=settings.passphrase)
+    stop = StopServer(state, host=settings.host, port=settings.stop_port, app_port=settings.port,
+                      passphrase=settings.passphrase).start()
+    settings.stop_port = stop.port  # the pages call it there
+    app.on_shutdown(stop.close)
     app.on_shutdown(state.close)
-    print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it)", flush=True)
+    print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it); the emergency stop also listens on port "
+          f"{stop.port}", flush=True)
     ui.run(host=settings.host, port=settings.port, title="Tangy", reload=False, show=show,
            show_welcome_message=False, favicon="🤖", uvicorn_logging_level="warning")

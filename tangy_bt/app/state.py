@@ -15,6 +15,7 @@ from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
 from tangy_bt.learning.store import DemonstrationStore
 from tangy_bt.registry import AppPageSpec, PluginRegistry
+from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.roster import RosterEntry, facility_residents, residents_file, write_roster
 from tangy_bt.sim.room import default_residents
 from tangy_bt.teaching.session import TeachingSession, TeachingSettings
@@ -28,6 +29,11 @@ class AppSettings:
     port: int = 8080
     passphrase: str | None = None
     drivers: dict[str, str] = field(default_factory=dict)
+    #: The emergency stop's own port (its endpoint is served by a thread of its own); 0: any free
+    #: port, which the app then writes here (the pages call it there).
+    stop_port: int = 0
+    #: The dead man's switch: a game pauses when no page has been in contact this long (None: off).
+    contact_seconds: float | None = None
 
 
 class AppState:
@@ -80,7 +86,7 @@ class AppState:
             schema = self.activity(request.activity).schema
             teachers = self.store.teachers_by_state(schema) if request.policy is not None else None
             game = LiveGame(self.registry, request, self.settings.facility, drivers, save_pick=self.save_pick,
-                            teachers=teachers)
+                            teachers=teachers, contact_seconds=self.settings.contact_seconds)
             game.start()
             self.game = game
             return game
@@ -146,13 +152,16 @@ class AppState:
         return cached[1]
 
     # the emergency stop ------------------------------------------------------------------------
-    def emergency_stop(self) -> str:
-        """Stop the robot now; returns what the page tells the caregiver."""
-        if self.game is not None and self.game.running:
-            self.game.emergency_stop()
-            return "Emergency stop: Tangy has stopped. Press Release to go on, or End game."
-        return ("Nothing is moving: no game is running (while teaching, Tangy moves only while a button's "
-                "behavior runs).")
+    def emergency_stop(self) -> Confirmation | None:
+        """Stop the robot now, from any thread; None when no game is running (nothing moves)."""
+        game = self.game
+        return game.emergency_stop() if game is not None and game.running else None
+
+    def contact(self) -> None:
+        """A page of the app is open and in contact: the dead man's switch is fed."""
+        game = self.game
+        if game is not None:
+            game.contact()
 
     def close(self) -> None:
         if self.game is not None and self.game.running:
@@ -161,3 +170,13 @@ class AppState:
         self.end_teaching()
         if self._store is not None:
             self._store.close()
+
+
+def stop_message(result: Confirmation | None) -> str:
+    """What the page tells the caregiver after an emergency stop."""
+    if result is None:
+        return ("Nothing is moving: no game is running (while teaching, Tangy moves only while a button's "
+                "behavior runs).")
+    if result.confirmed:
+        return "Emergency stop: Tangy has stopped. Press Release to go on, or End game."
+    return f"Emergency stop not confirmed — retrying ({'; '.join(result.unconfirmed)})"

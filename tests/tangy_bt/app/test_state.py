@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tangy_bt.app.live import GameRequest
-from tangy_bt.app.state import AppSettings, AppState
+from tangy_bt.app.state import AppSettings, AppState, stop_message
 from tangy_bt.errors import TangyError
 from tangy_bt.roster import RosterEntry
 
@@ -32,7 +32,7 @@ def test_teaching_needs_a_name_and_a_game_cannot_start_while_teaching(state):
     assert [name for _, name in state.teaching.players] == ["Ada", "Bert", "Cleo"]
     with pytest.raises(TangyError, match="a teaching session is open"):
         state.start_game(GameRequest("bingo"))
-    assert "Nothing is moving" in state.emergency_stop()
+    assert state.emergency_stop() is None and "Nothing is moving" in stop_message(None)
     state.end_teaching()
     assert state.teaching is None
 
