@@ -165,10 +165,11 @@ class Session:
                 result = self.robot.operate(operation)
             finally:
                 self._tick_lock.release()
-        else:  # the switch holds the tree already; the retry after the tick stops the drivers
+            self.results[name] = (operation, result, time.monotonic())
+        else:  # the switch holds the tree already; right after this tick the drivers are asked
             result = Confirmation.no(f"the robot's thread is busy: its drivers were not asked within "
                                      f"{TICK_WAIT_SECONDS:g} s")
-        self.results[name] = (operation, result, time.monotonic())
+            self.results[name] = (operation, result, 0.0)
         return result
 
     def result(self, name: str) -> Confirmation | None:

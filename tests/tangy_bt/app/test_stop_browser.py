@@ -1,0 +1,70 @@
+"""The emergency stop in a real browser, with the page's websocket cut: the button and the key
+still stop Tangy through the stop's own endpoint, and the page shows that Tangy confirmed it."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+from playwright.sync_api import expect
+
+PASSPHRASE = "blue-teapot-42"
+
+
+def events_of(path) -> list[dict]:
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
+@pytest.fixture
+def cut_websocket():
+    """``cut(page)`` forwards the page's websocket until ``cut.now()``; after it, nothing the page
+    sends reaches the server (what a websocket lost under load does to a click)."""
+    state = {"cut": False}
+
+    def route(ws) -> None:
+        server = ws.connect_to_server()
+        ws.on_message(lambda message: None if state["cut"] else server.send(message))
+
+    def cut(page) -> None:
+        page.route_web_socket(re.compile("_nicegui_ws"), route)
+
+    cut.now = lambda: state.update(cut=True)
+    return cut
+
+
+def start_game(page, url: str, events) -> None:
+    page.goto(url)
+    page.get_by_label("Save events to (JSON Lines file, optional)").fill(str(events))
+    page.get_by_role("button", name="Start game").click()
+    expect(page.get_by_text("Bingo: running")).to_be_visible()
+
+
+def assert_stopped_by_the_endpoint(page, events) -> None:
+    answer = page.get_by_role("status").filter(has_text="Emergency stop")
+    expect(answer).to_have_text("Emergency stop: Tangy has stopped. Press Release to go on, or End game.")
+    logged = events_of(events)
+    assert [e for e in logged if e["type"] == "console"][-1] | {"t": 0, "wall": 0} == {
+        "t": 0, "wall": 0, "type": "console", "action": "emergency_stop", "confirmed": True}
+
+
+def test_the_button_stops_the_game_through_its_own_endpoint_when_the_websocket_is_lost(page, app, tmp_path,
+                                                                                       cut_websocket):
+    events = tmp_path / "game.jsonl"
+    cut_websocket(page)
+    start_game(page, app.url, events)
+    page.wait_for_timeout(1500)  # the robot is doing something
+    cut_websocket.now()
+    page.get_by_role("button", name=re.compile("^Emergency stop")).click()
+    assert_stopped_by_the_endpoint(page, events)
+
+
+def test_in_passphrase_mode_the_key_stops_the_game_through_the_endpoint_with_the_page_cookie(
+        page, app_factory, tmp_path, cut_websocket):
+    guarded = app_factory("--passphrase", PASSPHRASE)
+    events = tmp_path / "game.jsonl"
+    cut_websocket(page)
+    start_game(page, f"{guarded.url}/?key={PASSPHRASE}", events)
+    cut_websocket.now()
+    page.keyboard.press("Escape")
+    assert_stopped_by_the_endpoint(page, events)
