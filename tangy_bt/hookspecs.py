@@ -39,9 +39,12 @@ def tangy_register_executors(register: Callable[..., None]) -> None:
 
     Call ``register(modality=..., name=..., factory=...)`` where ``modality`` is one of
     ``speech``, ``gesture``, ``tablet``, ``navigation``, and ``factory(robot)`` returns an
-    object with ``start(command)``, ``busy() -> bool`` and ``cancel()`` (see
-    :class:`tangy_bt.runtime.robot.Executor`). ``robot`` carries the clock, the safety limits and the
-    environment (the simulated room, or a hardware connection).
+    object with ``start(command)``, ``busy() -> bool`` and ``cancel()``, and for stopping
+    ``stop()``, ``release()``, ``pause()``, ``resume()``, each returning a
+    :class:`tangy_bt.runtime.stopping.Confirmation` (see :class:`tangy_bt.runtime.robot.Executor`;
+    an executor without them is stopped by ``cancel()``, confirmed when ``busy()`` is then
+    False). ``robot`` carries the clock, the safety limits and the environment (the simulated
+    room, or a hardware connection).
     """
 
 
@@ -76,7 +79,10 @@ def tangy_register_environments(register: Callable[..., None]) -> None:
 
     Call ``register(name=..., factory=...)`` where ``factory(request)`` takes a
     :class:`tangy_bt.runtime.environment.EnvironmentRequest` and returns an
-    :class:`tangy_bt.runtime.environment.Environment` (e.g. a bridge to a real robot).
+    :class:`tangy_bt.runtime.environment.Environment` (e.g. a bridge to a real robot), with
+    ``stop()``, ``release()``, ``pause()`` and ``resume()`` that act at once from any thread and
+    return a :class:`tangy_bt.runtime.stopping.Confirmation`; without them every stop is reported
+    as not confirmed.
     """
 
 
