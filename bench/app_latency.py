@@ -1,18 +1,32 @@
 """The caregivers' app, measured through a real browser (Chromium, Playwright) with a game
-running at its tick rate and two tabs open:
+running at its tick rate:
 
-- emergency stop: the click on the page → the tree has preempted the running behavior (its
-  ``interrupted`` event in the events file; goal: median at most 150 ms);
-- world state → page: the robot starts a behavior (its ``behavior`` event) → the line is on the
-  page (a MutationObserver in the tab timestamps it; goal: median at most 250 ms).
+- emergency stop: the click on the page → the stop applied (its ``console`` event) and the tree
+  has preempted the running behavior (its ``interrupted`` event in the events file); every stop
+  must be applied; goal: median at most 150 ms, worst at most 500 ms, in every case:
 
-Both sides read the same wall clock (app events carry ``wall``; the page's ``Date.now()``).
-Run: python bench/app_latency.py [--stops 10] [--seconds 60] [--screenshots docs/screenshots]
+  ``idle``      two tabs open, nothing else;
+  ``clients``   400 loopback HTTP clients fetching ``/`` for 40 s while a CPU-bound job runs;
+  ``tabs``      20 open tabs of the Facilitate page;
+  ``learned``   another tab opens the Learned page on a large (legal) policy file before each stop;
+  ``gesture``   another tab is learning a gesture from a recording at each stop;
+  ``training``  another tab is training a policy at each stop.
+
+- world state → page (``idle`` only): the robot starts a behavior (its ``behavior`` event) → the
+  line is on the page (a MutationObserver in the tab timestamps it; goal: median at most 250 ms).
+
+The load generator, the CPU-bound job, the browser and the app all share this machine's cores
+(2 here): the figures include that contention, as a caregiver's laptop would. Both sides read
+the same wall clock (app events carry ``wall``; the page's ``Date.now()`` stamps the click).
+Everything is bounded in count and time, on 127.0.0.1 only.
+
+Run: python bench/app_latency.py [--cases idle,tabs] [--stops 10] [--seconds 60] [--screenshots DIR]
 """
 
 from __future__ import annotations
 
 import argparse
+import http.client
 import json
 import os
 import socket
@@ -20,6 +34,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -166,14 +181,191 @@ def game_screenshots(browser, url: str, out: Path) -> None:
         page.close()
 
 
+CASES = ("idle", "clients", "tabs", "learned", "gesture", "training")
+CLIENTS = 400
+TABS = 20
+CPU_JOB = "import time\nend = time.time() + {seconds}\nwhile time.time() < end:\n    sum(i * i for i in range(1000))"
+
+
+def prepare_facility(folder: Path, policy_trees: int) -> None:
+    """What the loaded cases need before the app starts: demonstrations in the store to train on,
+    and a large, legal policy file where the Learned page looks for it."""
+    from tangy_bt.learning import policy_file
+    from tangy_bt.learning.policy import train
+    from tangy_bt.learning.store import DemonstrationStore
+    from tangy_bt.registry import load_plugins
+
+    bingo = load_plugins().activity("bingo")
+    demos = bingo.default_demonstrations()
+    store = DemonstrationStore(folder / "s.db")
+    for state, behavior, count in demos.canonical():
+        for _ in range(count):
+            store.record(bingo.schema, dict(state), behavior, teacher="Bench", session="bench", t=0.0)
+    store.close()
+    (folder / "facility" / "policies").mkdir(parents=True, exist_ok=True)
+    policy_file.save(train(demos, seed=0, n_estimators=policy_trees), folder / "facility" / "policies" / "bingo.json")
+
+
+class Clients:
+    """``count`` loopback HTTP clients fetching ``/`` over and over, until ``stop()`` or ``seconds``."""
+
+    def __init__(self, url: str, count: int, seconds: float) -> None:
+        self.host, self.port = url.removeprefix("http://").split(":")
+        self.deadline = time.monotonic() + seconds
+        self.done = threading.Event()
+        self.requests = self.failures = 0
+        self.threads = [threading.Thread(target=self._client, daemon=True) for _ in range(count)]
+        for thread in self.threads:
+            thread.start()
+
+    def _client(self) -> None:
+        while not self.done.is_set() and time.monotonic() < self.deadline:
+            try:
+                connection = http.client.HTTPConnection(self.host, int(self.port), timeout=10)
+                connection.request("GET", "/")
+                connection.getresponse().read()
+                connection.close()
+                self.requests += 1
+            except OSError:
+                self.failures += 1
+                time.sleep(0.05)
+
+    def stop(self) -> None:
+        self.done.set()
+        for thread in self.threads:
+            thread.join(12)
+
+
+def wait_for_event(log: Path, since: int, kind: str, action: str | None = None, seconds: float = 30.0) -> dict | None:
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        for event in events(log)[since:]:
+            if event["type"] == kind and (action is None or event.get("action") == action):
+                return event
+        time.sleep(0.01)
+    return None
+
+
+class Load:
+    """One case's load: set up once, ``before_stop()`` just before each stop, ``close()`` at the end."""
+
+    def __init__(self, case: str, browser, url: str, seconds: float) -> None:
+        self.case, self.browser, self.url = case, browser, url
+        self.pages: list = []
+        self.clients: Clients | None = None
+        self.cpu: subprocess.Popen | None = None
+        if case == "clients":
+            self.cpu = subprocess.Popen([sys.executable, "-c", CPU_JOB.format(seconds=seconds)])
+            self.clients = Clients(url, CLIENTS, seconds)
+        elif case == "tabs":
+            for _ in range(TABS):
+                page = browser.new_page(viewport={"width": 1280, "height": 800})
+                page.goto(url)
+                self.pages.append(page)
+        elif case in ("learned", "gesture", "training"):
+            self.pages.append(browser.new_page(viewport={"width": 1280, "height": 800}))
+            if case == "gesture":
+                self._open_gesture_step()
+            elif case == "training":
+                self.pages[0].goto(url + "/learned", timeout=120_000)
+
+    def _open_gesture_step(self) -> None:
+        page = self.pages[0]
+        page.goto(self.url + "/behaviors")
+        page.get_by_label("New behavior's name (its button says this)").fill("Sing a song")
+        page.get_by_role("button", name="Create behavior").click()
+        page.get_by_role("checkbox", name="Gesture (how Tangy moves its arms)").click()
+        page.get_by_role("button", name="Next", exact=True).click()
+        page.locator("input[type=file]").set_input_files(str(WAVE))
+        page.get_by_role("button", name="Learn the gesture").wait_for()
+
+    def before_stop(self) -> None:
+        """Start the heavy thing in the other tab, without waiting for it."""
+        if not self.pages or self.case == "tabs":
+            return
+        page = self.pages[0]
+        if self.case == "learned":
+            page.goto(self.url + "/learned", wait_until="commit", timeout=120_000)
+        elif self.case == "gesture":
+            page.get_by_role("button", name="Learn the gesture").click(no_wait_after=True)
+        else:
+            page.get_by_role("button", name="Train from the demonstrations").click(no_wait_after=True)
+        page.wait_for_timeout(300)  # it is under way when the stop comes
+
+    def close(self) -> str:
+        note = ""
+        if self.clients is not None:
+            self.clients.stop()
+            note = f"; {self.clients.requests} requests to / ({self.clients.failures} failed)"
+        if self.cpu is not None:
+            self.cpu.kill()
+            self.cpu.wait()
+        for page in self.pages:
+            page.close()
+        return note
+
+
+def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], list[float], int]:
+    """Click the Emergency stop ``stops`` times; returns (ms to applied, ms to preempted, applied)."""
+    applied_ms, preempted_ms, applied = [], [], 0
+    for _ in range(stops):
+        time.sleep(1.5)  # let the robot start a behavior
+        load.before_stop()
+        before = len(events(log))
+        clicked = time.time()
+        tab.get_by_role("button", name="Emergency stop (Esc)").click(no_wait_after=True, timeout=60_000)
+        clicked = tab.evaluate("window.tangyStoppedAt || 0") / 1000 or clicked
+        stop = wait_for_event(log, before, "console", "emergency_stop")
+        if stop is None:
+            continue
+        applied += 1
+        applied_ms.append(1000 * (stop["wall"] - clicked))
+        preempted = wait_for_event(log, before, "interrupted", seconds=2.0)
+        if preempted is not None:
+            preempted_ms.append(1000 * (preempted["wall"] - clicked))
+        after = len(events(log))
+        tab.get_by_role("button", name="Release emergency stop").click(timeout=60_000)
+        wait_for_event(log, after, "console", "release_stop", seconds=60)
+    return applied_ms, preempted_ms, applied
+
+
+def figures(name: str, values: list[float]) -> str:
+    if not values:
+        return f"{name}: none"
+    return f"{name}: median {statistics.median(values):.0f} ms, worst {max(values):.0f} ms"
+
+
+def page_latency(tab, log: Path, seconds: float) -> list[float]:
+    tab.evaluate(OBSERVE)
+    time.sleep(seconds)
+    seen = tab.evaluate("window.seen")
+    page_ms = []
+    for event in (e for e in events(log) if e["type"] == "behavior" and e.get("speech")):
+        stamp = time.strftime("[%H:%M:%S]", time.gmtime(int(event["t"])))  # the transcript's clock
+        shown = [at for at, text in seen if text.startswith(stamp) and event["speech"] in text]
+        if shown:
+            page_ms.append(shown[0] - 1000 * event["wall"])
+    return page_ms
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--stops", type=int, default=10)
+    parser.add_argument("--cases", default=",".join(CASES), help=f"which cases, comma-separated: {', '.join(CASES)}")
+    parser.add_argument("--stops", type=int, default=10, help="emergency stops per case")
     parser.add_argument("--seconds", type=float, default=60, help="how long to watch the game for page latency")
+    parser.add_argument("--load-seconds", type=float, default=40, help="how long the clients case's load lasts")
+    parser.add_argument("--policy-trees", type=int, default=1000, help="trees of the large policy (learned case)")
     parser.add_argument("--screenshots", type=Path, help="also write screenshots of each page at two sizes here")
     args = parser.parse_args()
+    cases = [c.strip() for c in args.cases.split(",") if c.strip()]
+    unknown = set(cases) - set(CASES)
+    if unknown or not 1 <= args.stops <= 100 or not 0 < args.load_seconds <= 120:
+        raise SystemExit(f"--cases from {', '.join(CASES)}; --stops 1 to 100; --load-seconds up to 120")
+    results = []
     with tempfile.TemporaryDirectory() as scratch, sync_playwright() as playwright:
         folder = Path(scratch)
+        if {"learned", "training"} & set(cases):
+            prepare_facility(folder, args.policy_trees)
         app, url = start_app(folder)
         try:
             browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
@@ -189,39 +381,29 @@ def main() -> None:
             tab.get_by_role("button", name="Start game").click()
             tab.get_by_text("Bingo: running").wait_for()
             other.goto(url)
-            tab.evaluate(OBSERVE)
             if args.screenshots:
                 time.sleep(12)
                 game_screenshots(browser, url, args.screenshots)
-            time.sleep(args.seconds)
-            seen = tab.evaluate("window.seen")
-            page_ms = []
-            for event in (e for e in events(log) if e["type"] == "behavior" and e.get("speech")):
-                stamp = time.strftime("[%H:%M:%S]", time.gmtime(int(event["t"])))  # the transcript's clock
-                shown = [at for at, text in seen if text.startswith(stamp) and event["speech"] in text]
-                if shown:
-                    page_ms.append(shown[0] - 1000 * event["wall"])
-            stop_ms = []
-            for _ in range(args.stops):
-                time.sleep(2.0)  # let the robot start a behavior
-                before = len(events(log))
-                clicked = time.time()
-                tab.get_by_role("button", name="Emergency stop (Esc)").click()
-                for _ in range(100):
-                    stopped = [e for e in events(log)[before:] if e["type"] == "interrupted"]
-                    if stopped:
-                        stop_ms.append(1000 * (stopped[0]["wall"] - clicked))
-                        break
-                    time.sleep(0.02)
-                tab.get_by_role("button", name="Release emergency stop").click()
+            page_ms = page_latency(tab, log, args.seconds) if "idle" in cases else []
+            for case in cases:
+                started = time.monotonic()
+                load = Load(case, browser, url, args.load_seconds)
+                try:
+                    applied_ms, preempted_ms, applied = measure_stops(tab, log, load, args.stops)
+                finally:
+                    note = load.close()
+                results.append((case, applied, applied_ms, preempted_ms, f"{time.monotonic() - started:.0f} s{note}"))
+            paused = [e for e in events(log) if e["type"] == "console" and e.get("by") == "The app"]
             browser.close()
         finally:
             app.terminate()
             app.wait(10)
-    print(f"two tabs open, game ticking at 10 Hz; {len(page_ms)} behaviors watched, {len(stop_ms)} emergency stops")
-    if stop_ms:
-        print(f"emergency stop click -> behavior preempted: median {statistics.median(stop_ms):.0f} ms "
-              f"(min {min(stop_ms):.0f}, max {max(stop_ms):.0f}); goal <= 150 ms")
+    print(f"game ticking at 10 Hz, {os.cpu_count()} cores shared by the app, the browser and the load; "
+          f"goal per case: every stop applied, median <= 150 ms, worst <= 500 ms")
+    for case, applied, applied_ms, preempted_ms, note in results:
+        print(f"{case:9} stops applied {applied}/{args.stops}; click -> {figures('applied', applied_ms)}; "
+              f"{figures('behavior preempted', preempted_ms)} ({len(preempted_ms)} preempted; {note})")
+    print(f"dead man's switch pauses (no page in contact): {len(paused)}")
     if page_ms:
         print(f"behavior started -> shown on the page: median {statistics.median(page_ms):.0f} ms "
               f"(min {min(page_ms):.0f}, max {max(page_ms):.0f}); goal <= 250 ms")
