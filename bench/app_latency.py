@@ -38,6 +38,7 @@ import threading
 import time
 from pathlib import Path
 
+from playwright.sync_api import Error as PlaywrightError
 from playwright.sync_api import sync_playwright
 
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -305,18 +306,24 @@ class Load:
         return note
 
 
-def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], list[float], int]:
-    """Click the Emergency stop ``stops`` times; returns (ms to applied, ms to preempted, applied)."""
-    applied_ms, preempted_ms, applied = [], [], 0
+def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], list[float], int, list[str]]:
+    """Click the Emergency stop ``stops`` times; returns (ms to applied, ms to preempted, applied,
+    what went wrong). A click the page could not take (it was reloading) is a stop not applied."""
+    applied_ms, preempted_ms, applied, problems = [], [], 0, []
     for _ in range(stops):
         time.sleep(1.5)  # let the robot start a behavior
-        load.before_stop()
-        before = len(events(log))
-        clicked = time.time()
-        tab.get_by_role("button", name="Emergency stop (Esc)").click(no_wait_after=True, timeout=60_000)
-        clicked = tab.evaluate("window.tangyStoppedAt || 0") / 1000 or clicked
+        try:
+            load.before_stop()
+            before = len(events(log))
+            clicked = time.time()
+            tab.get_by_role("button", name="Emergency stop (Esc)").click(no_wait_after=True, timeout=30_000)
+            clicked = tab.evaluate("window.tangyStoppedAt || 0") / 1000 or clicked
+        except PlaywrightError as exc:
+            problems.append(f"the click could not be made ({str(exc).splitlines()[0]})")
+            continue
         stop = wait_for_event(log, before, "console", "emergency_stop")
         if stop is None:
+            problems.append("clicked, never applied")
             continue
         applied += 1
         applied_ms.append(1000 * (stop["wall"] - clicked))
@@ -324,9 +331,12 @@ def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], 
         if preempted is not None:
             preempted_ms.append(1000 * (preempted["wall"] - clicked))
         after = len(events(log))
-        tab.get_by_role("button", name="Release emergency stop").click(timeout=60_000)
+        try:
+            tab.get_by_role("button", name="Release emergency stop").click(timeout=60_000)
+        except PlaywrightError:
+            problems.append("Release could not be clicked")
         wait_for_event(log, after, "console", "release_stop", seconds=60)
-    return applied_ms, preempted_ms, applied
+    return applied_ms, preempted_ms, applied, problems
 
 
 def figures(name: str, values: list[float]) -> str:
@@ -389,10 +399,15 @@ def main() -> None:
                 started = time.monotonic()
                 load = Load(case, browser, url, args.load_seconds)
                 try:
-                    applied_ms, preempted_ms, applied = measure_stops(tab, log, load, args.stops)
+                    applied_ms, preempted_ms, applied, problems = measure_stops(tab, log, load, args.stops)
                 finally:
                     note = load.close()
-                results.append((case, applied, applied_ms, preempted_ms, f"{time.monotonic() - started:.0f} s{note}"))
+                problems = f"; {len(problems)} problems: {sorted(set(problems))}" if problems else ""
+                results.append((case, applied, applied_ms, preempted_ms,
+                                f"{time.monotonic() - started:.0f} s{note}{problems}"))
+                print(f"{case}: done", file=sys.stderr, flush=True)
+                tab.reload(timeout=120_000)  # the next case starts from a page that has loaded
+                tab.get_by_role("button", name="Emergency stop (Esc)").wait_for(timeout=120_000)
             paused = [e for e in events(log) if e["type"] == "console" and e.get("by") == "The app"]
             browser.close()
         finally:
