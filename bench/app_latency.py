@@ -311,8 +311,9 @@ def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], 
     what went wrong). A click the page could not take (it was reloading) is a stop not applied."""
     applied_ms, preempted_ms, applied, problems = [], [], 0, []
     for _ in range(stops):
-        time.sleep(1.5)  # let the robot start a behavior
         try:
+            running_again(tab)
+            time.sleep(1.5)  # let the robot start a behavior
             load.before_stop()
             before = len(events(log))
             clicked = time.time()
@@ -345,6 +346,33 @@ def figures(name: str, values: list[float]) -> str:
     return f"{name}: median {statistics.median(values):.0f} ms, worst {max(values):.0f} ms"
 
 
+def case_line(case: str, applied: int, stops: int, applied_ms: list[float], preempted_ms: list[float],
+              note: str) -> str:
+    return (f"{case:9} stops applied {applied}/{stops}; click -> {figures('applied', applied_ms)}; "
+            f"{figures('behavior preempted', preempted_ms)} ({len(preempted_ms)} preempted; {note})")
+
+
+def running_again(tab) -> None:
+    """Each stop starts from a running game: release a stop, resume a pause left from before."""
+    for name in ("Release emergency stop", "Resume"):
+        button = tab.get_by_role("button", name=name, exact=True)
+        if button.is_visible():
+            button.click(timeout=60_000)
+    tab.get_by_text("Bingo: running").wait_for(timeout=60_000)
+
+
+def reopen(tab, url: str, tries: int = 5) -> None:
+    """Load the page again (after a case that may have left it reloading)."""
+    for _ in range(tries):
+        try:
+            tab.goto(url, timeout=60_000)
+            tab.get_by_role("button", name="Emergency stop (Esc)").wait_for(timeout=60_000)
+            return
+        except PlaywrightError:
+            time.sleep(2)
+    raise SystemExit("the Facilitate page did not load again")
+
+
 def page_latency(tab, log: Path, seconds: float) -> list[float]:
     tab.evaluate(OBSERVE)
     time.sleep(seconds)
@@ -371,7 +399,8 @@ def main() -> None:
     unknown = set(cases) - set(CASES)
     if unknown or not 1 <= args.stops <= 100 or not 0 < args.load_seconds <= 120:
         raise SystemExit(f"--cases from {', '.join(CASES)}; --stops 1 to 100; --load-seconds up to 120")
-    results = []
+    print(f"game ticking at 10 Hz, {os.cpu_count()} cores shared by the app, the browser and the load; "
+          f"goal per case: every stop applied, median <= 150 ms, worst <= 500 ms", flush=True)
     with tempfile.TemporaryDirectory() as scratch, sync_playwright() as playwright:
         folder = Path(scratch)
         if {"learned", "training"} & set(cases):
@@ -403,21 +432,14 @@ def main() -> None:
                 finally:
                     note = load.close()
                 problems = f"; {len(problems)} problems: {sorted(set(problems))}" if problems else ""
-                results.append((case, applied, applied_ms, preempted_ms,
-                                f"{time.monotonic() - started:.0f} s{note}{problems}"))
-                print(f"{case}: done", file=sys.stderr, flush=True)
-                tab.reload(timeout=120_000)  # the next case starts from a page that has loaded
-                tab.get_by_role("button", name="Emergency stop (Esc)").wait_for(timeout=120_000)
+                print(case_line(case, applied, args.stops, applied_ms, preempted_ms,
+                                f"{time.monotonic() - started:.0f} s{note}{problems}"), flush=True)
+                reopen(tab, url)  # the next case starts from a page that has loaded
             paused = [e for e in events(log) if e["type"] == "console" and e.get("by") == "The app"]
             browser.close()
         finally:
             app.terminate()
             app.wait(10)
-    print(f"game ticking at 10 Hz, {os.cpu_count()} cores shared by the app, the browser and the load; "
-          f"goal per case: every stop applied, median <= 150 ms, worst <= 500 ms")
-    for case, applied, applied_ms, preempted_ms, note in results:
-        print(f"{case:9} stops applied {applied}/{args.stops}; click -> {figures('applied', applied_ms)}; "
-              f"{figures('behavior preempted', preempted_ms)} ({len(preempted_ms)} preempted; {note})")
     print(f"dead man's switch pauses (no page in contact): {len(paused)}")
     if page_ms:
         print(f"behavior started -> shown on the page: median {statistics.median(page_ms):.0f} ms "
