@@ -306,13 +306,20 @@ class Load:
         return note
 
 
-def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], list[float], int, list[str]]:
+def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], list[float], int, int, list[str]]:
     """Click the Emergency stop ``stops`` times; returns (ms to applied, ms to preempted, applied,
-    what went wrong). A click the page could not take (it was reloading) is a stop not applied."""
+    attempted, what went wrong). A click the page could not take (it was reloading) is a stop
+    attempted and not applied."""
     applied_ms, preempted_ms, applied, problems = [], [], 0, []
+    attempted = 0
     for _ in range(stops):
         try:
             running_again(tab)
+        except PlaywrightError:
+            problems.append("no stop tried: Release or Resume (over the websocket) could not be clicked")
+            continue
+        attempted += 1
+        try:
             time.sleep(1.5)  # let the robot start a behavior
             load.before_stop()
             before = len(events(log))
@@ -320,7 +327,7 @@ def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], 
             tab.get_by_role("button", name="Emergency stop (Esc)").click(no_wait_after=True, timeout=30_000)
             clicked = tab.evaluate("window.tangyStoppedAt || 0") / 1000 or clicked
         except PlaywrightError as exc:
-            problems.append(f"the click could not be made ({str(exc).splitlines()[0]})")
+            problems.append(f"the stop could not be clicked ({str(exc).splitlines()[0]})")
             continue
         stop = wait_for_event(log, before, "console", "emergency_stop")
         if stop is None:
@@ -337,7 +344,7 @@ def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], 
         except PlaywrightError:
             problems.append("Release could not be clicked")
         wait_for_event(log, after, "console", "release_stop", seconds=60)
-    return applied_ms, preempted_ms, applied, problems
+    return applied_ms, preempted_ms, applied, attempted, problems
 
 
 def figures(name: str, values: list[float]) -> str:
@@ -346,9 +353,9 @@ def figures(name: str, values: list[float]) -> str:
     return f"{name}: median {statistics.median(values):.0f} ms, worst {max(values):.0f} ms"
 
 
-def case_line(case: str, applied: int, stops: int, applied_ms: list[float], preempted_ms: list[float],
+def case_line(case: str, applied: int, attempted: int, applied_ms: list[float], preempted_ms: list[float],
               note: str) -> str:
-    return (f"{case:9} stops applied {applied}/{stops}; click -> {figures('applied', applied_ms)}; "
+    return (f"{case:9} stops applied {applied}/{attempted} attempted; click -> {figures('applied', applied_ms)}; "
             f"{figures('behavior preempted', preempted_ms)} ({len(preempted_ms)} preempted; {note})")
 
 
@@ -428,11 +435,12 @@ def main() -> None:
                 started = time.monotonic()
                 load = Load(case, browser, url, args.load_seconds)
                 try:
-                    applied_ms, preempted_ms, applied, problems = measure_stops(tab, log, load, args.stops)
+                    applied_ms, preempted_ms, applied, attempted, problems = measure_stops(tab, log, load,
+                                                                                          args.stops)
                 finally:
                     note = load.close()
                 problems = f"; {len(problems)} problems: {sorted(set(problems))}" if problems else ""
-                print(case_line(case, applied, args.stops, applied_ms, preempted_ms,
+                print(case_line(case, applied, attempted, applied_ms, preempted_ms,
                                 f"{time.monotonic() - started:.0f} s{note}{problems}"), flush=True)
                 reopen(tab, url)  # the next case starts from a page that has loaded
             paused = [e for e in events(log) if e["type"] == "console" and e.get("by") == "The app"]
