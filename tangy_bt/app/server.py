@@ -20,6 +20,7 @@ from tangy_bt.app.study_page import study_page
 from tangy_bt.app.network import install_guards, server_options
 from tangy_bt.app.security import LOCAL_HOSTS, check_passphrase
 from tangy_bt.app.state import AppSettings, AppState
+from tangy_bt.app.stop_server import StopServer
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -84,8 +85,13 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
     install_guards(app, settings)
     logging.basicConfig(format="%(asctime)s %(message)s")  # the guards' refusals, one line each
     app.on_startup(state.workers.start)
+    stop = StopServer(state, host=settings.host, port=settings.stop_port, app_port=settings.port,
+                      passphrase=settings.passphrase).start()
+    settings.stop_port = stop.port  # the pages call it there
+    app.on_shutdown(stop.close)
     app.on_shutdown(state.close)
-    print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it)", flush=True)
+    print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it); the emergency stop also listens on port "
+          f"{stop.port}", flush=True)
     ui.run(host=settings.host, port=settings.port, title="Tangy", reload=False, show=show,
            show_welcome_message=False, favicon="🤖", uvicorn_logging_level="warning",
            **server_options(settings))
