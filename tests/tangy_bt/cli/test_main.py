@@ -276,13 +276,15 @@ def test_run_refuses_to_write_events_or_a_trace_over_a_store_or_a_policy(tmp_pat
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bingo.policy.json", "demonstrations.db"]
 
 
-@pytest.mark.parametrize("target, says", [("/dev/full", "it is not a regular file (a device or a pipe)"),
-                                          (None, "it is a folder; give a file name")])
+@pytest.mark.parametrize("target, says", [
+    ("/dev/full", "tangy: error: cannot write {target}: it is not a regular file (a device or a pipe)"),
+    (None, "tangy run: error: argument --events: {target} is a folder; give the name of a file to write "
+           "(see 'tangy run --help')")])
 def test_run_refuses_a_device_or_a_folder_for_events(tmp_path, target, says):
     target = target or str(tmp_path)
     result = tangy("run", "bingo", "--quiet", "--events", target)
     assert result.returncode == 2
-    assert result.stderr.strip().splitlines() == [f"tangy: error: cannot write {target}: {says}"]
+    assert result.stderr.strip().splitlines() == [says.format(target=target)]
     assert list(tmp_path.iterdir()) == []
 
 
