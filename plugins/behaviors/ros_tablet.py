@@ -9,7 +9,8 @@ from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.ros import environment
-from tangy_bt.ros.environment import Confirmed
+from tangy_bt.ros.environment import reached
+from tangy_bt.runtime.stopping import Confirmation
 
 
 class RosTablet:
@@ -31,16 +32,16 @@ class RosTablet:
     def cancel(self) -> None:
         self._show("")
 
-    def stop(self) -> Confirmed:
-        return Confirmed(self._show(""))
+    def stop(self) -> Confirmation:
+        return reached(self._show(""))
 
-    def pause(self) -> Confirmed:
-        return Confirmed(self.env.link.connected)
+    def pause(self) -> Confirmation:
+        return reached(self.env.link.connected)
 
     resume = pause
 
-    def release(self) -> Confirmed:
-        return Confirmed(True)
+    def release(self) -> Confirmation:
+        return Confirmation.yes()
 
 
 @hookimpl

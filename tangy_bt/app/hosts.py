@@ -14,6 +14,7 @@ and so are this machine's own names: its hostname, its fully qualified name and
 
 from __future__ import annotations
 
+import functools
 import ipaddress
 import socket
 from urllib.parse import urlsplit
@@ -26,6 +27,7 @@ LOOPBACK_NAMES = ("127.0.0.1", "localhost", "::1")
 SAFE_METHODS = ("GET", "HEAD", "OPTIONS")
 
 
+@functools.lru_cache(maxsize=8)  # getfqdn() may ask DNS: once per listening address
 def allowed_names(listen_host: str) -> frozenset[str]:
     names = {*LOOPBACK_NAMES, listen_host.strip("[]").lower()}
     if listen_host in EVERY_ADDRESS:
@@ -42,21 +44,29 @@ def _is_ip_address(name: str) -> bool:
     return True
 
 
+def names_this_app(name: str | None, listen_host: str) -> bool:
+    """Whether a host name (a Host header's or an Origin's) is one the app answers to. The app's
+    guard and the emergency stop's own endpoint both ask this, so they answer to the same names."""
+    if not name:
+        return False
+    name = name.strip("[]").lower()
+    return name in allowed_names(listen_host) or (listen_host in EVERY_ADDRESS and _is_ip_address(name))
+
+
 class HostGuard:
     """Refuse a foreign Host (421) and, on a websocket or a state-changing request, an Origin
     that is not the app's own page (403)."""
 
     def __init__(self, app: ASGIApp, *, listen_host: str) -> None:
         self.app = app
-        self.names = allowed_names(listen_host)
-        self.any_address = listen_host in EVERY_ADDRESS
+        self.listen_host = listen_host
 
     def host_allowed(self, host: str) -> bool:
         try:
             name = urlsplit(f"//{host}").hostname or ""
         except ValueError:  # an unclosed [IPv6 address
             return False
-        return "@" not in host and (name in self.names or (self.any_address and _is_ip_address(name)))
+        return "@" not in host and names_this_app(name, self.listen_host)
 
     @staticmethod
     def origin_allowed(scope: Scope, host: str) -> bool:

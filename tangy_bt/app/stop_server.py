@@ -19,7 +19,6 @@ the page can read them. The pages send no body and no custom header, so they nee
 
 from __future__ import annotations
 
-import ipaddress
 import json
 import socket
 import threading
@@ -27,33 +26,16 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from typing import Any
 from urllib.parse import urlsplit
 
+from tangy_bt.app.hosts import names_this_app
 from tangy_bt.app.security import check_key
 from tangy_bt.app.state import AppState, stop_message
 from tangy_bt.errors import TangyError
 from tangy_bt.runtime.stopping import Confirmation
 
-LOOPBACK_NAMES = ("127.0.0.1", "localhost", "::1")
-WILDCARDS = ("0.0.0.0", "::")
 #: A client that sends nothing is dropped after this long (it holds a thread meanwhile).
 CLIENT_TIMEOUT_SECONDS = 5
 #: The pages send no body; anything longer than this is not read.
 MAX_BODY = 1024
-
-
-def allowed_host(name: str | None, listening_on: str) -> bool:
-    """Whether a Host (or an Origin's host) names this app, not a name an attacker's DNS points here."""
-    if not name:
-        return False
-    name = name.strip("[]").lower()
-    if name in LOOPBACK_NAMES or name == listening_on.lower():
-        return True
-    if listening_on in WILDCARDS:  # reached by this computer's addresses: any address, but no DNS name
-        try:
-            ipaddress.ip_address(name)
-        except ValueError:
-            return False
-        return True
-    return False
 
 
 def _host_and_port(text: str) -> tuple[str | None, int | None]:
@@ -99,7 +81,7 @@ class StopServer:
     def refusal(self, headers: Any, query: str) -> tuple[int, str] | None:
         """Why a request is refused (status, reason), or None when it may act."""
         host, port = _host_and_port(headers.get("Host") or "")
-        if not allowed_host(host, self.host) or port not in (None, self.port):
+        if not names_this_app(host, self.host) or port not in (None, self.port):
             return 403, "this address is not the Tangy app's"
         origin = headers.get("Origin")
         if origin is not None and not self.own_origin(origin):
@@ -116,7 +98,7 @@ class StopServer:
             port = parts.port
         except ValueError:
             return False
-        return parts.scheme == "http" and allowed_host(parts.hostname, self.host) and port == self.app_port
+        return parts.scheme == "http" and names_this_app(parts.hostname, self.host) and port == self.app_port
 
     def act(self, path: str) -> dict[str, Any] | None:
         """Carry out a request; None for an unknown path."""

@@ -14,9 +14,9 @@ import dataclasses
 import json
 import threading
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.activity import Game, Player
 from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
@@ -39,15 +39,12 @@ CONNECT_TIMEOUT = 15.0  # s: a robot on a busy Wi-Fi, a loaded laptop
 ZERO_TWIST = {"linear": {"x": 0.0, "y": 0.0, "z": 0.0}, "angular": {"x": 0.0, "y": 0.0, "z": 0.0}}
 
 
-@dataclass(frozen=True)
-class Confirmed:
-    """What a stop, pause or resume achieved: ``confirmed`` when it reached the robot."""
+LINK_DOWN = "the link to the robot is down"
 
-    confirmed: bool
-    detail: str = ""
 
-    def __bool__(self) -> bool:
-        return self.confirmed
+def reached(ok: bool, why: str = LINK_DOWN) -> Confirmation:
+    """The stop contract's answer for a command sent over the link: confirmed when it got there."""
+    return Confirmation.yes() if ok else Confirmation.no(why)
 
 
 class RosEnvironment:
@@ -107,25 +104,27 @@ class RosEnvironment:
         self.link.transport.close()
 
     # the stop contract ----------------------------------------------------------------
-    def stop(self) -> Confirmed:
+    def stop(self) -> Confirmation:
         """Cancel every running goal and send the base a zero velocity."""
         cancelled = sum(tracker.cancel() for tracker in list(self.trackers))
         sent = self.zero_velocity(settle=True)
-        return Confirmed(self.link.connected and (sent or self.profile.stop is None), f"{cancelled} goal(s) cancelled")
+        if not self.link.connected:
+            return reached(False, f"{LINK_DOWN} ({cancelled} goal(s) cancelled here, not confirmed by the robot)")
+        return reached(sent or self.profile.stop is None, "the robot did not take the zero velocity")
 
-    def release(self) -> Confirmed:
-        return Confirmed(True)
+    def release(self) -> Confirmation:
+        return Confirmation.yes()
 
-    def pause(self) -> Confirmed:
+    def pause(self) -> Confirmation:
         self.held = True
         return self.stop()
 
-    def resume(self) -> Confirmed:
+    def resume(self) -> Confirmation:
         """The caregiver lets the game go on (after a pause or a dropped link)."""
         if not self.link.connected:
-            return Confirmed(False, "the link to the robot is still down")
+            return reached(False, "the link to the robot is still down")
         self.held = False
-        return Confirmed(True)
+        return Confirmation.yes()
 
     # the link ---------------------------------------------------------------------------
     def _link_changed(self, up: bool) -> None:

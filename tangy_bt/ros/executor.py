@@ -9,7 +9,8 @@ from typing import Any
 from tangy_bt.errors import TangyError
 from tangy_bt.ros import environment
 from tangy_bt.ros.actions import GoalTracker
-from tangy_bt.ros.environment import Confirmed
+from tangy_bt.ros.environment import reached
+from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.ros.profile import Endpoint
 
 
@@ -44,15 +45,15 @@ class ActionExecutor:
     def cancel(self) -> None:
         self.goals.cancel()
 
-    def stop(self) -> Confirmed:
+    def stop(self) -> Confirmation:
         self.goals.cancel()
-        return Confirmed(self.env.link.connected)
+        return reached(self.env.link.connected)
 
-    def pause(self) -> Confirmed:
+    def pause(self) -> Confirmation:
         return self.stop()
 
-    def resume(self) -> Confirmed:
-        return Confirmed(self.env.link.connected)
+    def resume(self) -> Confirmation:
+        return reached(self.env.link.connected)
 
-    def release(self) -> Confirmed:
-        return Confirmed(True)
+    def release(self) -> Confirmation:
+        return Confirmation.yes()
