@@ -14,6 +14,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from tangy_bt.errors import TangyError
+
 #: Joint names of Tangy's arms (3-DOF shoulders, 1-DOF elbows, Sect. 4.2).
 ARM_JOINTS: tuple[str, ...] = (
     "left_shoulder_pitch", "left_shoulder_roll", "left_shoulder_yaw", "left_elbow",
@@ -69,16 +71,46 @@ def waiting(name: str, label: str, seconds: float, **more: Any) -> BehaviorSpec:
     return BehaviorSpec(name, label, wait=seconds, interruptible=True, **more)
 
 
-class _Blank(dict):
-    def __missing__(self, key: str) -> str:
-        return ""
+def placeholders(template: str) -> list[str]:
+    """The ``{placeholders}`` a template uses, or one line naming what is not a plain one.
+
+    Only plain names: a format spec (``{number:>99999999}``), a conversion (``{number!r}``) or
+    an attribute or index (``{name.upper}``) would hand a caregiver's words to ``str.format``'s
+    machinery at play time, where a spec can hang the game, exhaust memory or fail every game
+    that follows.
+    """
+    try:
+        parsed = list(string.Formatter().parse(template))
+    except ValueError:
+        raise TangyError("the speech has a '{' or '}' that is not part of a {placeholder}; write placeholders "
+                         "like {name}, and {{ or }} for a brace itself") from None
+    found = []
+    for _, name, spec, conversion in parsed:
+        if name is None:
+            continue
+        if not name.isidentifier():
+            raise TangyError(f"{{{name}}} is not a placeholder: write a plain name in braces, like {{name}}, "
+                             f"without '.', '[' or numbers")
+        if conversion:
+            raise TangyError(f"{{{name}!{conversion}...}} has a conversion after '!'; write plain {{{name}}}")
+        if spec:
+            raise TangyError(f"{{{name}:{spec}}} has a format after ':'; write plain {{{name}}}")
+        found.append(name)
+    return found
+
+
+def render(template: str, values: Mapping[str, Any]) -> str:
+    """Each placeholder replaced by its value (empty when there is none), by our own hand: a
+    value is inserted as it is, and nothing in the template is ever interpreted."""
+    placeholders(template)
+    return "".join(literal + ("" if name is None else str(values.get(name, "")))
+                   for literal, name, _, _ in string.Formatter().parse(template))
 
 
 def fill(template: str, values: Mapping[str, Any]) -> str:
     """Fill a caregiver's template; a placeholder the situation has no value for is left out, and
     so is the comma or space it leaves behind ("Hello, {name}!" to everyone: "Hello!")."""
-    text = string.Formatter().vformat(template, (), _Blank(values))
-    text = re.sub(r"\s*,\s*(?=[!?.,]|$)", "", text)
+    text = re.sub(r"\s*,\s*(?=[!?.,]|$)", "", render(template, values))
     return re.sub(r"\s+([!?.,])", r"\1", re.sub(r"\s{2,}", " ", text)).strip()
 
 

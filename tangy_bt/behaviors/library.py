@@ -14,12 +14,11 @@ from __future__ import annotations
 import dataclasses
 import json
 import re
-import string
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from tangy_bt.activity import Activity
-from tangy_bt.behavior import BehaviorSpec, Gesture
+from tangy_bt.behavior import BehaviorSpec, Gesture, placeholders
 from tangy_bt.behaviors.created import plugin_activity, with_created
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
@@ -57,15 +56,6 @@ def name_for(label: str) -> str:
     words = re.findall(r"[a-z0-9]+", label.lower())
     name = "_".join(words)[:40].strip("_")
     return name if name and name[0].isalpha() else f"b_{name}"[:40]
-
-
-def placeholders(text: str) -> list[str]:
-    """The ``{placeholders}`` in a template, or an error naming a stray brace."""
-    try:
-        return [field for _, field, _, _ in string.Formatter().parse(text) if field is not None]
-    except ValueError:
-        raise TangyError("the speech has a '{' or '}' that is not part of a {placeholder}; "
-                         "write placeholders like {name}") from None
 
 
 class BehaviorLibrary:
@@ -129,7 +119,12 @@ class BehaviorLibrary:
         changes = self.changes(name)
         spec = self.base(name, changes)
         if "speech" in changes:
-            spec = dataclasses.replace(spec, speech=str(changes["speech"]))
+            speech = str(changes["speech"])
+            try:
+                placeholders(speech)  # a hand-edited file: one line here, not a game that hangs
+            except TangyError as exc:
+                raise TangyError(f"{self._path(name)}: {exc}; fix or delete it") from None
+            spec = dataclasses.replace(spec, speech=speech)
         if "gesture" in changes:
             spec = dataclasses.replace(spec, gesture=gesture_from_json(changes["gesture"], self._path(name)))
         return spec

@@ -84,3 +84,44 @@ def test_a_facilitys_behaviors_are_what_the_game_says(bingo, registry, table3_po
     assert session.run()
     calls = [e["speech"] for e in session.events.of_type("behavior") if e["name"] == "call_number"]
     assert calls and all(c.startswith("Here comes ") and c.endswith("!") for c in calls)
+
+
+@pytest.mark.parametrize("speech", ["Number {number:d}!", "{number:%}", "{number:>99999999}",
+                                    "{number:>999999999999}", "{number!r}", "{name.upper}", "{name[0]}", "Hi {name"])
+def test_a_speech_with_more_than_plain_placeholders_is_refused_and_nothing_is_written(bingo, tmp_path, speech):
+    library = BehaviorLibrary(bingo, tmp_path)
+    with pytest.raises(TangyError) as refused:
+        library.save("call_number", speech=speech)
+    assert "\n" not in str(refused.value)
+    assert not (tmp_path / "behaviors" / "bingo" / "call_number.json").exists()
+    with pytest.raises(TangyError):
+        library.create("sing_a_song", "Sing a song", speech=speech)
+    assert library.created_names() == []
+
+
+def test_a_hand_edited_behavior_file_with_a_format_spec_is_one_line_not_a_hung_game(bingo, tmp_path):
+    folder = tmp_path / "behaviors" / "bingo"
+    folder.mkdir(parents=True)
+    (folder / "call_number.json").write_text(json.dumps({"speech": "Here is {number:>999999999999}"}))
+    with pytest.raises(TangyError, match=r"call_number.json.*format after ':'") as refused:
+        BehaviorLibrary(bingo, tmp_path).get("call_number")
+    assert "\n" not in str(refused.value)
+
+
+def test_the_editor_refuses_a_format_spec_at_the_speech_step(bingo, tmp_path):
+    editor = BehaviorEditor(BehaviorLibrary(bingo, tmp_path))
+    editor.select("call_number")
+    editor.choose(speech=True, gesture=False)
+    with pytest.raises(TangyError, match="format after ':'"):
+        editor.enter_speech("Number {number:d}")
+
+
+def test_every_built_in_behavior_of_every_activity_renders_as_str_format_did(registry):
+    """Our renderer against the standard library's, on the templates we ship (which are ours)."""
+    from tangy_bt.behavior import placeholders, render
+
+    for name in registry.activity_names:
+        for spec in registry.activity(name).behaviors():
+            for template in (spec.speech, spec.tablet):
+                values = {field: f"<{field} value>" for field in placeholders(template)}
+                assert render(template, values) == template.format_map(values), (name, spec.name)

@@ -1,0 +1,23 @@
+"""``tangy behavior``: bad speech and bad names are one line, exit 2, and nothing is written."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+
+def tangy(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "tangy_bt.cli", *args], capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.parametrize("command", [
+    ["set-speech", "call_number", "Number {number:d}"],
+    ["create", "sing_a_song", "--label", "Sing", "--speech", "La {name!r}"],
+])
+def test_a_format_spec_in_speech_is_one_line_exit_2_and_writes_nothing(tmp_path, command):
+    result = tangy("behavior", *command, "--activity", "bingo", "--facility", str(tmp_path))
+    assert result.returncode == 2, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
+    assert not list(tmp_path.rglob("*.json"))
