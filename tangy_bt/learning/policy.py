@@ -20,6 +20,16 @@ Progress = Callable[[int, int], None]
 #: Schemas with at most this many feature combinations get every answer precomputed (Bingo has
 #: 240; Trivia's 19 968 take longer to precompute than a game has decisions, so they fill lazily).
 TABLE_LIMIT = 5_000
+#: Trees × demonstration pairs a forest may be grown from: each limit alone (10 000 trees, a
+#: million pairs) still allows a rebuild that runs for hours. Table 3's 100 trees × 352 pairs
+#: is 35 200; this allows 100 trees on 200 000 pairs, about a minute here.
+MAX_FOREST_WORK = 20_000_000
+
+
+def check_forest_size(trees: int, pairs: int) -> None:
+    if trees * pairs > MAX_FOREST_WORK:
+        raise PolicyError(f"{trees} trees on {pairs} demonstrations is more than the {MAX_FOREST_WORK:,} "
+                          f"trees × demonstrations a forest may grow from; use fewer trees")
 
 
 class PolicyAnswer(dict):
@@ -51,6 +61,7 @@ class ActivityPolicy:
         """
         if demonstrations.schema != self.schema:
             raise PolicyError("demonstrations were recorded under another schema")
+        check_forest_size(self.n_estimators, len(demonstrations))
         pairs = list(demonstrations.expanded())
         if not pairs:
             raise PolicyError("cannot learn from zero demonstrations")

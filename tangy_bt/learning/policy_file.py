@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from numbers import Integral
 from pathlib import Path
 from typing import Any
 
@@ -22,7 +23,8 @@ import sklearn
 from tangy_bt import __version__
 from tangy_bt.errors import PolicyError, SchemaError
 from tangy_bt.learning.demonstrations import Demonstrations
-from tangy_bt.learning.policy import ActivityPolicy, WidenedPolicy
+from tangy_bt.learning.policy import ActivityPolicy, WidenedPolicy, check_forest_size
+from tangy_bt.reading import MB, parse_json, read_bytes
 from tangy_bt.world import Schema
 
 FORMAT = "tangy_bt.learning.policy"
@@ -31,6 +33,8 @@ FIELDS = {"format", "format_version", "activity", "schema", "estimator", "traini
           "demonstrations", "versions"}
 MAX_PAIRS = 1_000_000  # far beyond any facility's teaching, far below exhausting memory
 MAX_TREES = 10_000
+MAX_SEED = 2**32 - 1  # what scikit-learn's random_state accepts
+MAX_BYTES = 64 * MB
 
 
 def answers_digest(policy: ActivityPolicy) -> str:
@@ -69,17 +73,32 @@ def _field(document: dict[str, Any], name: str, kind: type, path: Path) -> Any:
 
 
 def _read(path: Path) -> dict[str, Any]:
+    raw = read_bytes(path, what="policy file", max_bytes=MAX_BYTES, error=PolicyError)
     try:
-        raw = Path(path).read_bytes()
-    except OSError as exc:
-        raise PolicyError(f"cannot read policy file {path}: {exc.strerror}") from None
-    try:
-        document = json.loads(raw.decode("utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError):
-        raise PolicyError(f"{path} is not a tangy policy file (not JSON; pickles are never loaded)") from None
+        document = parse_json(raw, where=str(path), error=PolicyError)
+    except PolicyError as exc:
+        raise PolicyError(f"{exc}: not a tangy policy file (pickles are never loaded)") from None
     if not isinstance(document, dict) or document.get("format") != FORMAT:
         raise PolicyError(f"{path} is not a tangy policy file")
     return document
+
+
+def _whole(value: Any, low: int, high: int) -> bool:
+    """A JSON integer in range: not a string ("3000000"), a float (1e10) or a bool."""
+    return isinstance(value, Integral) and not isinstance(value, bool) and low <= value <= high
+
+
+def _records(records: list[Any], path: Path) -> list[tuple[Any, Any, int]]:
+    """(state, behavior, count) of each stored pair, counts checked before any are expanded."""
+    pairs = []
+    for number, record in enumerate(records, start=1):
+        if not (isinstance(record, dict) and _whole(record.get("count"), 1, 2**64)):
+            raise PolicyError(f"policy file {path} is damaged: demonstration {number}'s 'count' must be a whole "
+                              f"number, 1 or more")
+        pairs.append((record.get("state"), record.get("behavior"), record["count"]))
+    if sum(count for _, _, count in pairs) > MAX_PAIRS:
+        raise PolicyError(f"policy file {path} claims more than {MAX_PAIRS} demonstrations; refused")
+    return pairs
 
 
 def activity_of(path: Path) -> str:
@@ -117,18 +136,18 @@ def load(path: Path, schema: Schema) -> ActivityPolicy | WidenedPolicy:
     estimator = _field(document, "estimator", dict, path)
     n_estimators = estimator.get("n_estimators")
     seed = estimator.get("random_state")
-    if not (isinstance(n_estimators, int) and 1 <= n_estimators <= MAX_TREES and isinstance(seed, int)):
-        raise PolicyError(f"policy file {path} is damaged: bad forest settings")
-    records = _field(document, "demonstrations", list, path)
-    if sum(r.get("count", 0) if isinstance(r, dict) and isinstance(r.get("count"), int) else 0
-           for r in records) > MAX_PAIRS:
-        raise PolicyError(f"policy file {path} claims more than {MAX_PAIRS} demonstrations; refused")
+    if not (_whole(n_estimators, 1, MAX_TREES) and _whole(seed, 0, MAX_SEED)):
+        raise PolicyError(f"policy file {path} is damaged: bad forest settings (n_estimators 1 to {MAX_TREES}, "
+                          f"random_state 0 to {MAX_SEED})")
+    pairs = _records(_field(document, "demonstrations", list, path), path)
     try:
-        demos = Demonstrations.from_pairs(
-            trained_schema, [(r["state"], r["behavior"], int(r["count"])) for r in records]
-        )
-    except (SchemaError, KeyError, TypeError, ValueError) as exc:
+        demos = Demonstrations.from_pairs(trained_schema, pairs)
+    except (SchemaError, TypeError, ValueError, AttributeError) as exc:
         raise PolicyError(f"policy file {path} is damaged: {exc}") from None
+    try:
+        check_forest_size(n_estimators, len(demos))
+    except PolicyError as exc:
+        raise PolicyError(f"policy file {path}: {exc}") from None
     if demos.digest() != document.get("training_hash"):
         raise PolicyError(f"policy file {path} is damaged: its training data does not match its hash")
     policy = ActivityPolicy(trained_schema, n_estimators=n_estimators, random_state=seed).fit(demos)

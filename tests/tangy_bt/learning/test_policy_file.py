@@ -102,3 +102,65 @@ def test_a_rebuild_that_answers_differently_is_refused(saved, bingo):
     saved.write_text(json.dumps(document))
     with pytest.raises(PolicyError, match="rebuilds to a different forest here"):
         policy_file.load(saved, bingo.schema)
+
+
+@pytest.mark.parametrize("count", ["2", 2.0, True, 1e10, None, [2]])
+def test_a_count_that_is_not_a_json_whole_number_is_refused(saved, bingo, count):
+    """The string "3000000" used to skip the pair limit and hang; 1e10 was a MemoryError."""
+    document = json.loads(saved.read_text())
+    document["demonstrations"][0]["count"] = count
+    saved.write_text(json.dumps(document))
+    with pytest.raises(PolicyError, match="'count' must be a whole number"):
+        policy_file.load(saved, bingo.schema)
+
+
+@pytest.mark.parametrize("setting, value", [("n_estimators", "100"), ("n_estimators", True),
+                                            ("n_estimators", 100.0), ("random_state", 2**40)])
+def test_forest_settings_must_be_json_whole_numbers_in_range(saved, bingo, setting, value):
+    document = json.loads(saved.read_text())
+    document["estimator"][setting] = value
+    saved.write_text(json.dumps(document))
+    with pytest.raises(PolicyError, match="bad forest settings"):
+        policy_file.load(saved, bingo.schema)
+
+
+def test_trees_times_pairs_is_bounded_before_training(saved, bingo):
+    """Each limit alone held (10 000 trees, 900 000 pairs) and the rebuild ran for hours."""
+    from tangy_bt.learning.demonstrations import Demonstrations
+
+    document = json.loads(saved.read_text())
+    document["estimator"]["n_estimators"] = policy_file.MAX_TREES
+    record = document["demonstrations"][0]
+    record["count"] = 900_000
+    document["demonstrations"] = [record]
+    document["training_hash"] = Demonstrations.from_pairs(
+        bingo.schema, [(record["state"], record["behavior"], record["count"])]).digest()
+    saved.write_text(json.dumps(document))
+    with pytest.raises(PolicyError, match="trees × demonstrations"):
+        policy_file.load(saved, bingo.schema)
+
+
+@pytest.mark.parametrize("content, says", [
+    (b"[" * 100_000 + b"]" * 100_000, "not a tangy policy file"),
+    (b'{"format": "tangy_bt.learning.policy", "x": ' + b"[" * 200 + b"]" * 200 + b"}", "nests deeper"),
+    (b'{"format": "tangy_bt.learning.policy", "activity": "bingo\xff"}', "not UTF-8|not valid JSON"),
+    (b'{"format": "tangy_bt.learning.policy", "format_version": ' + b"9" * 5000 + b"}", "not valid JSON"),
+])
+def test_deep_non_utf8_and_huge_number_files_are_one_line(tmp_path, bingo, content, says):
+    path = tmp_path / "bad.policy.json"
+    path.write_bytes(content)
+    with pytest.raises(PolicyError, match=says) as refused:
+        policy_file.load(path, bingo.schema)
+    assert "\n" not in str(refused.value)
+
+
+def test_a_file_larger_than_the_limit_is_refused_unread(saved, bingo, monkeypatch):
+    monkeypatch.setattr(policy_file, "MAX_BYTES", 1000)
+    with pytest.raises(PolicyError, match="larger than"):
+        policy_file.load(saved, bingo.schema)
+
+
+def test_a_device_is_not_read(bingo):
+    """/dev/zero given as a policy read until memory ran out."""
+    with pytest.raises(PolicyError, match="not a regular file"):
+        policy_file.load("/dev/zero", bingo.schema)
