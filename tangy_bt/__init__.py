@@ -21,6 +21,7 @@ PLUGIN_API = (
     "tangy_bt.registry",  # PluginRegistry, for commands a plugin adds
     "tangy_bt.roster",  # read_roster: the players file
     "tangy_bt.facility",  # default_facility: where a facility's files live
+    "tangy_bt.reading",  # read_json, read_text: bounded, strict reading of a plugin's own files
     "tangy_bt.runtime.clock",  # Clock
     "tangy_bt.learning.demonstrations",  # Demonstrations, read_file: starter demonstrations
     "tangy_bt.sim.participants",  # SimulatedGroup

@@ -22,6 +22,7 @@ from tangy_bt.behavior import BehaviorSpec, Gesture, placeholders
 from tangy_bt.behaviors.created import plugin_activity, with_created
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
+from tangy_bt.reading import MB, read_json
 
 if TYPE_CHECKING:
     from tangy_bt.learning.store import DemonstrationStore
@@ -49,6 +50,7 @@ LOCATIONS: dict[str, str] = {"front": "front", "player": "user"}
 NAME = re.compile(r"[a-z][a-z0-9_]{0,39}")
 MAX_LABEL = 80
 MAX_SPEECH = 600
+MAX_FILE_BYTES = MB  # a speech, a label and a gesture's key poses
 
 
 def name_for(label: str) -> str:
@@ -88,10 +90,7 @@ class BehaviorLibrary:
         return path
 
     def _read(self, path: Path) -> dict[str, Any]:
-        try:
-            changes = json.loads(path.read_text(encoding="utf-8"))
-        except json.JSONDecodeError as exc:
-            raise TangyError(f"{path} is not valid JSON ({exc.msg}, line {exc.lineno}); fix or delete it") from None
+        changes = read_json(path, what="behavior file", max_bytes=MAX_FILE_BYTES)
         allowed = {"speech", "gesture", BY} | ({CREATED} if path.stem not in self.defaults else set())
         if not isinstance(changes, dict) or not set(changes) <= allowed:
             raise TangyError(f"{path} may change only 'speech' and 'gesture'")

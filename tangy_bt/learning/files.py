@@ -9,17 +9,24 @@ used, and a bad row is refused with its line, its column and the values the colu
 from __future__ import annotations
 
 import csv
+import io
 import json
+import math
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from tangy_bt.errors import SchemaError, TangyError
+from tangy_bt.reading import MB, parse_json, read_text
 from tangy_bt.world import Schema
 
 META_COLUMNS = ("behavior", "teacher", "session", "t")
 OPTIONAL_COLUMNS = ("count", "table_row")
+MAX_BYTES = 64 * MB
+#: The most copies one row may stand for: a policy holds at most a million pairs in all.
+MAX_COUNT = 1_000_000
+MAX_DIGITS = 40  # "t" and "count": int() of 5000 digits is an error, float() of them infinity
 
 
 @dataclass(frozen=True)
@@ -40,35 +47,43 @@ def columns(schema: Schema) -> list[str]:
 
 def _records(path: Path) -> Iterator[tuple[int, dict[str, Any]]]:
     """(line number, record) pairs from a .csv or .jsonl file."""
+    text = read_text(path, what="demonstrations", max_bytes=MAX_BYTES)
+    lines = enumerate(io.StringIO(text, newline=""), start=1)  # split as the file reader would
+    if path.suffix == ".jsonl":
+        for number, line in lines:
+            if line.strip():
+                record = parse_json(line, where=f"{path}, line {number}")
+                if not isinstance(record, dict):
+                    raise TangyError(f"{path}, line {number}: expected a JSON object")
+                yield number, record
+        return
+    numbered = ((n, line) for n, line in lines if not line.startswith("#"))
+    first = next(numbered, None)
+    if first is None:
+        return
+    header_line, header = first
+    names = _csv_values(header, f"{path}, line {header_line}")
+    for number, line in numbered:
+        if not line.strip():
+            continue
+        values = _csv_values(line, f"{path}, line {number}")
+        if len(values) != len(names):
+            raise TangyError(f"{path}, line {number}: {len(values)} values for {len(names)} columns")
+        yield number, dict(zip(names, values))
+
+
+def _csv_values(line: str, where: str) -> list[str]:
     try:
-        handle = open(path, newline="", encoding="utf-8")
-    except OSError as exc:
-        raise TangyError(f"cannot read demonstrations {path}: {exc.strerror}") from None
-    with handle:
-        if path.suffix == ".jsonl":
-            for number, line in enumerate(handle, start=1):
-                if line.strip():
-                    try:
-                        record = json.loads(line)
-                    except json.JSONDecodeError as exc:
-                        raise TangyError(f"{path}, line {number}: not JSON ({exc.msg})") from None
-                    if not isinstance(record, dict):
-                        raise TangyError(f"{path}, line {number}: expected a JSON object")
-                    yield number, record
-            return
-        numbered = ((n, line) for n, line in enumerate(handle, start=1) if not line.startswith("#"))
-        first = next(numbered, None)
-        if first is None:
-            return
-        _, header = first
-        names = next(csv.reader([header]))
-        for number, line in numbered:
-            if not line.strip():
-                continue
-            values = next(csv.reader([line]))
-            if len(values) != len(names):
-                raise TangyError(f"{path}, line {number}: {len(values)} values for {len(names)} columns")
-            yield number, dict(zip(names, values))
+        return next(csv.reader([line]))
+    except csv.Error as exc:  # a NUL byte, a field past the csv module's size limit
+        raise TangyError(f"{where}: not a CSV line ({exc})") from None
+
+
+def _number(record: dict[str, Any], column: str, default: str, where: str) -> str:
+    value = str(record.get(column) or default)
+    if len(value) > MAX_DIGITS:
+        raise TangyError(f"{where}, column '{column}': a number of {len(value)} characters; not a real value")
+    return value
 
 
 def _row(schema: Schema, record: dict[str, Any], where: str) -> Row:
@@ -90,12 +105,14 @@ def _row(schema: Schema, record: dict[str, Any], where: str) -> Row:
     except SchemaError as exc:
         raise TangyError(f"{where}, column 'behavior': {exc}") from None
     try:
-        t = float(record.get("t") or 0.0)
-        count = int(record.get("count") or 1)
+        t = float(_number(record, "t", "0", where))
+        count = int(_number(record, "count", "1", where))
     except (TypeError, ValueError):
         raise TangyError(f"{where}: 't' must be a number of seconds and 'count' a whole number") from None
-    if count < 1:
-        raise TangyError(f"{where}, column 'count': must be at least 1")
+    if not math.isfinite(t):
+        raise TangyError(f"{where}, column 't': must be a number of seconds, not {t}")
+    if not 1 <= count <= MAX_COUNT:
+        raise TangyError(f"{where}, column 'count': must be from 1 to {MAX_COUNT}")
     return Row(state, behavior, str(record.get("teacher") or "unknown"), str(record.get("session") or ""), t, count)
 
 

@@ -17,11 +17,13 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from tangy_bt import reading
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.bvh import BvhClip, read_bvh
 
@@ -70,19 +72,17 @@ def from_bvh(clip: BvhClip, fps: float | None = None) -> SkeletonClip:
 
 def read_json(path: Path) -> SkeletonClip:
     try:
-        document = json.loads(Path(path).read_text(encoding="utf-8"))
+        document = reading.read_json(path, what="skeleton clip")
         fps = float(document["fps"])
         raw = document["joints"]
         positions = {}
         for joint in JOINTS:
             rows = [[np.nan] * 3 if p is None else [float(v) for v in p] for p in raw[joint]]
             positions[joint] = np.array(rows, dtype=float).reshape(-1, 3)
-    except OSError as exc:
-        raise TangyError(f"cannot read {path}: {exc.strerror}") from None
     except (ValueError, KeyError, TypeError) as exc:
         raise TangyError(f"{path} is not a skeleton clip: {exc!r} (see tangy_bt.motion.skeleton)") from None
     lengths = {len(v) for v in positions.values()}
-    if len(lengths) != 1 or fps <= 0:
+    if len(lengths) != 1 or not math.isfinite(fps) or fps <= 0:
         raise TangyError(f"{path}: every joint needs the same number of frames, and fps must be positive")
     return SkeletonClip(fps, positions)
 

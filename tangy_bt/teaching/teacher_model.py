@@ -15,12 +15,12 @@ to it can be measured (see bench/teaching_convergence.py).
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping
 from pathlib import Path
 
 from tangy_bt.errors import SchemaError, TangyError
 from tangy_bt.learning.policy import PolicyAnswer
+from tangy_bt.reading import read_json
 from tangy_bt.world import Schema
 
 
@@ -32,12 +32,7 @@ class TeacherModel:
 
     @classmethod
     def load(cls, path: Path, schema: Schema) -> TeacherModel:
-        try:
-            document = json.loads(Path(path).read_text(encoding="utf-8"))
-        except OSError as exc:
-            raise TangyError(f"cannot read teacher model {path}: {exc.strerror}") from None
-        except json.JSONDecodeError as exc:
-            raise TangyError(f"teacher model {path} is not JSON: {exc.msg} at line {exc.lineno}") from None
+        document = read_json(path, what="teacher model")
         if not isinstance(document, dict) or document.get("activity") != schema.activity:
             raise TangyError(f"teacher model {path} is not for {schema.activity}")
         rules = []

@@ -13,7 +13,6 @@ the robot then asks to see the card, never guesses. Anything that is not a colou
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -35,6 +34,7 @@ from tangy_plugins.activities.bingo.printed_cards import (
 from tangy_plugins.sensors.fiducials import MarkerDetector
 
 from tangy_bt.errors import TangyError
+from tangy_bt.reading import read_json
 
 MIN_MARKERS = 2
 SCALE = 0.5  # the card is rectified at half its print resolution: plenty for markers, 4x faster
@@ -59,16 +59,14 @@ class Registry:
     @classmethod
     def load(cls, path: Path) -> Registry:
         try:
-            document = json.loads(Path(path).read_text(encoding="utf-8"))
+            document = read_json(path, what="card registry")
             cards = {}
             for c in document["cards"]:
                 grid = tuple(tuple(int(n) for n in row) for row in c["numbers"])
                 cells = [[tuple(int(v) for v in box) for box in row] for row in c["cells"]]
                 cards[int(c["card_id"])] = RegisteredCard(int(c["card_id"]), str(c["player"]), int(c["seat"]),
                                                           BingoCard(f"card-{c['card_id']}", grid), cells)
-        except OSError as exc:
-            raise TangyError(f"cannot read card registry {path}: {exc.strerror}") from None
-        except (ValueError, KeyError, TypeError) as exc:
+        except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise TangyError(f"{path} is not a card registry ({exc!r})") from None
         return cls(cards)
 

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from tangy_bt.errors import TangyError
+from tangy_bt.reading import read_json
 from tangy_bt.roster import RosterEntry
 
 LETTERS = ("A", "B", "C", "D")
@@ -98,11 +99,9 @@ def make_paddles(players: list[RosterEntry], out: Path) -> Path:
 def load_registry(path: Path) -> dict[int, tuple[str, str]]:
     """marker id → (player, letter), from a registry ``make_paddles`` wrote."""
     try:
-        document = json.loads(Path(path).read_text(encoding="utf-8"))
-        if document.get("format") != "tangy_bt.trivia_paddles":
+        document = read_json(path, what="paddle registry")
+        if not isinstance(document, dict) or document.get("format") != "tangy_bt.trivia_paddles":
             raise ValueError("not a paddle registry")
         return {int(p["marker"]): (str(p["player"]), str(p["letter"])) for p in document["paddles"]}
-    except OSError as exc:
-        raise TangyError(f"cannot read paddle registry {path}: {exc.strerror}") from None
     except (ValueError, KeyError, TypeError, AttributeError) as exc:
         raise TangyError(f"{path} is not a paddle registry ({exc})") from None
