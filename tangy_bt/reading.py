@@ -51,8 +51,9 @@ def decode(data: bytes, *, where: str, error: type[TangyError] = TangyError, bom
         return data.decode("utf-8-sig" if bom else "utf-8")
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
-        raise error(f"{where} is not UTF-8 text: byte {exc.start} (line {line}) is 0x{data[exc.start]:02x}; "
-                    f"save it as UTF-8") from None
+        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise error(f"{where}, line {line}, column {column}: not UTF-8 text (byte {exc.start} is "
+                    f"0x{data[exc.start]:02x}); save it as UTF-8") from None
 
 
 def read_text(path: Path, *, what: str, max_bytes: int = MAX_BYTES, error: type[TangyError] = TangyError,

@@ -14,9 +14,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tangy_bt.errors import TangyError
+from tangy_bt.reading import MB, read_text
 
 MAX_PLAYERS = 250
 MAX_NAME = 40
+MAX_BYTES = MB  # 250 names of 40 characters fit 200 times over
 RESIDENTS_FILE = "residents.csv"
 
 
@@ -28,18 +30,15 @@ class RosterEntry:
 
 def read_roster(path: Path, *, limit: int = MAX_PLAYERS) -> list[RosterEntry]:
     """A players file: one ``name,seat`` per line (a header line ``name,seat`` is allowed)."""
-    try:
-        lines = [line.strip() for line in Path(path).read_text(encoding="utf-8").splitlines() if line.strip()]
-    except OSError as exc:
-        raise TangyError(f"cannot read players {path}: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise TangyError(f"{path} is not a text file of 'name,seat' lines") from None
+    text = read_text(path, what="players file", max_bytes=MAX_BYTES, bom=True)
+    lines = [line.strip() for line in text.splitlines() if line.strip()]
     if lines and lines[0].lower().replace(" ", "") == "name,seat":
         lines = lines[1:]
     players = []
     for number, line in enumerate(lines, start=1):
         name, _, seat = line.rpartition(",")
-        if not name.strip() or not seat.strip().isdigit():
+        seat = seat.strip()
+        if not name.strip() or not (seat.isascii() and seat.isdigit() and len(seat) <= 4):
             raise TangyError(f"{path}, line {number}: expected 'name,seat', got {line[:60]!r}")
         players.append(RosterEntry(name.strip(), int(seat)))
     try:
@@ -56,9 +55,9 @@ def check_roster(entries: Sequence[RosterEntry], *, limit: int = MAX_PLAYERS) ->
     seen: dict[int, str] = {}
     for entry in entries:
         name = entry.name.strip()
-        if not name or "," in name or "\n" in name or len(name) > MAX_NAME:
-            raise TangyError(f"a resident's name must be 1 to {MAX_NAME} characters without commas, "
-                             f"not {entry.name[:60]!r}")
+        if not name or "," in name or not name.isprintable() or len(name) > MAX_NAME:
+            raise TangyError(f"a resident's name must be 1 to {MAX_NAME} characters without commas or control "
+                             f"characters, not {entry.name[:60]!r}")
         if entry.seat < 1:
             raise TangyError(f"{name}: seats are numbered from 1, not {entry.seat}")
         if entry.seat in seen:

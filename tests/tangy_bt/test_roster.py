@@ -43,3 +43,31 @@ def test_a_file_error_names_the_file_and_line(tmp_path):
     path.write_text("Ada,3\nBo,3\n")
     with pytest.raises(TangyError, match="players.csv: seat 3 is given to both Ada and Bo"):
         read_roster(path)
+
+
+@pytest.mark.parametrize("content, says", [
+    (b"name,seat\nAnn,1\nB\xe9a,2\n", r"line 3, column 2: not UTF-8 text"),
+    (b"Ann,\xc2\xb2\n", "expected 'name,seat'"),
+    (b"Ann," + b"9" * 5000 + b"\n", "expected 'name,seat'"),
+    (b"An\x00n,1\n", "control characters"),
+    (b"An\x1bn,1\n", "control characters"),
+])
+def test_a_bad_players_file_is_one_line(tmp_path, content, says):
+    path = tmp_path / "players.csv"
+    path.write_bytes(content)
+    with pytest.raises(TangyError, match=says) as refused:
+        read_roster(path)
+    assert "\n" not in str(refused.value)
+
+
+def test_a_device_given_as_players_is_not_read(tmp_path):
+    """/dev/zero read until memory ran out."""
+    (tmp_path / "players.csv").symlink_to("/dev/zero")
+    with pytest.raises(TangyError, match="not a regular file"):
+        read_roster(tmp_path / "players.csv")
+
+
+def test_a_name_typed_with_a_control_character_is_refused_and_nothing_is_written(tmp_path):
+    with pytest.raises(TangyError, match="control characters"):
+        write_roster(residents_file(tmp_path), [RosterEntry("Ann\tMarie", 1)])
+    assert not residents_file(tmp_path).exists()

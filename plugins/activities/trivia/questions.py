@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from tangy_bt.errors import TangyError
+from tangy_bt.reading import MB, decode, read_bytes
 
 LETTERS = ("A", "B", "C", "D")
 COLUMNS = ("id", "category", "question", "a", "b", "c", "d", "correct", "hint")
@@ -30,6 +31,7 @@ ALL = "all"
 #: What still reads well on the robot's chest tablet and in one breath of speech.
 MAX_QUESTION, MAX_ANSWER, MAX_HINT, MAX_NAME = 240, 60, 160, 40
 MAX_QUESTIONS = 5000
+MAX_BYTES = 16 * MB  # 5000 questions of the longest kind, three times over
 _NAME = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
 
 
@@ -63,22 +65,12 @@ def _problem(where: str, line: int, column: str | int, what: str) -> TangyError:
     return TangyError(f"{where}, line {line}, column {column}: {what}")
 
 
-def _decode(data: bytes, where: str) -> str:
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise TangyError(f"{where}, line {line}, column {column}: not UTF-8 text (save the sheet as CSV UTF-8)") \
-            from None
-
-
 def parse(data: bytes, where: str, *, source: str, taken: Iterable[str] = ()) -> list[Question]:
     """Every question in a CSV file's bytes, or a one-line error naming the first bad cell.
 
     ``taken`` are ids already in use (the built-in bank, the facility's earlier imports).
     """
-    text = _decode(data, where)
+    text = decode(data, where=where, bom=True)  # spreadsheets write a byte-order mark
     if "\x00" in text:
         line = text.count("\n", 0, text.index("\x00")) + 1
         raise TangyError(f"{where}, line {line}: not a text file (it holds NUL bytes)")
@@ -153,10 +145,7 @@ def _question(row: dict[str, str], header: list[str], where: str, line: int, sou
 
 
 def _bytes(path: Path) -> bytes:
-    try:
-        return Path(path).read_bytes()
-    except OSError as exc:
-        raise TangyError(f"cannot read {path}: {exc.strerror}") from None
+    return read_bytes(path, what="questions file", max_bytes=MAX_BYTES)
 
 
 def _read(path: Path, *, source: str, taken: Iterable[str] = ()) -> list[Question]:

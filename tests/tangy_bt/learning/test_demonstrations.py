@@ -40,7 +40,7 @@ def test_a_missing_column_is_named(tmp_path, bingo):
 
 
 @pytest.mark.parametrize("cells, says", [
-    (("greet", b"\xff\xfe"), r"not UTF-8 text: byte \d+ \(line 3\)"),
+    (("greet", b"\xff\xfe"), r"line 3, column \d+: not UTF-8 text \(byte \d+ is 0xff\)"),
     (("greet", b"nan"), "column 't'"),
     (("greet", b"inf"), "column 't'"),
     (("greet", b"9" * 5000), "5000 characters"),

@@ -119,3 +119,10 @@ def test_the_command_imports_lists_and_refuses_with_one_line_and_exit_2(tmp_path
     assert "line 2, column 8 (correct)" in refused.stderr
     with open(bank.facility_file(facility), newline="", encoding="utf-8") as kept:
         assert len(list(csv.reader(kept))) == 3  # header and the two good questions
+
+
+def test_a_device_given_as_a_questions_file_is_not_read(tmp_path):
+    """/dev/zero read until memory ran out."""
+    (tmp_path / "questions.csv").symlink_to("/dev/zero")
+    with pytest.raises(TangyError, match="not a regular file"):
+        bank.import_file(tmp_path / "questions.csv", tmp_path / "facility")
