@@ -14,10 +14,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tangy_bt.errors import TangyError
+from tangy_bt.names import check_name
 from tangy_bt.reading import MB, read_text
 
 MAX_PLAYERS = 250
-MAX_NAME = 40
 MAX_BYTES = MB  # 250 names of 40 characters fit 200 times over
 RESIDENTS_FILE = "residents.csv"
 
@@ -54,10 +54,9 @@ def check_roster(entries: Sequence[RosterEntry], *, limit: int = MAX_PLAYERS) ->
         raise TangyError(f"list 1 to {limit} players")
     seen: dict[int, str] = {}
     for entry in entries:
-        name = entry.name.strip()
-        if not name or "," in name or not name.isprintable() or len(name) > MAX_NAME:
-            raise TangyError(f"a resident's name must be 1 to {MAX_NAME} characters without commas or control "
-                             f"characters, not {entry.name[:60]!r}")
+        name = check_name(entry.name, what="resident's name")
+        if "," in name:
+            raise TangyError(f"a resident's name must be written without commas: {name!r}")
         if entry.seat < 1:
             raise TangyError(f"{name}: seats are numbered from 1, not {entry.seat}")
         if entry.seat in seen:

@@ -22,6 +22,8 @@ from tangy_bt.behavior import BehaviorSpec, Gesture, placeholders
 from tangy_bt.behaviors.created import plugin_activity, with_created
 from tangy_bt.errors import TangyError
 from tangy_bt.facility import default_facility
+from tangy_bt.names import check_name
+from tangy_bt.nodes.stochastic_selector import GO, SKIP, WAIT
 from tangy_bt.reading import MB, read_json
 
 if TYPE_CHECKING:
@@ -73,9 +75,13 @@ class BehaviorLibrary:
         if not self.folder.is_dir():
             return []
         found = []
+        taken = self._meanings()
         for path in self.folder.glob("*.json"):
             if path.stem not in self.defaults and NAME.fullmatch(path.stem):
                 created = self._read(path).get(CREATED)
+                if created is not None and path.stem in taken:
+                    raise TangyError(f"{path}: a behavior cannot be named {path.stem!r}, which already means "
+                                     f"{taken[path.stem]}; rename or delete the file")
                 if created is not None:
                     found.append((created.get("order", 0), path.stem))
         return [name for _, name in sorted(found)]
@@ -170,6 +176,7 @@ class BehaviorLibrary:
         """Keep a change; ``by`` (the caregiver's name) is kept with it, for the study toolkit's
         count of behaviors each teacher customised."""
         changes = self.changes(name)
+        by = _teacher(by)
         if by:
             changes[BY] = by
         if speech is not None:
@@ -183,14 +190,18 @@ class BehaviorLibrary:
                source: str | None = None, by: str | None = None) -> BehaviorSpec:
         """A new behavior for this facility; ``source`` (an existing behavior) lends it its speech,
         gesture and location, which ``speech`` and ``location`` override."""
-        label = label.strip()
         if not NAME.fullmatch(name):
             raise TangyError(f"a behavior name is lowercase letters, digits and _ (up to 40), starting with a "
                              f"letter, e.g. {name_for(name or label or 'sing a song')}; not {name!r}")
         if name in self.names():
             raise TangyError(f"{self.activity.title} already has a behavior named {name!r}")
-        if not label or len(label) > MAX_LABEL:
+        taken = self._meanings()
+        if name in taken:
+            raise TangyError(f"{name!r} already means {taken[name]}; give the behavior another name")
+        if not label.strip() or len(label.strip()) > MAX_LABEL:
             raise TangyError(f"give the behavior a label of 1 to {MAX_LABEL} characters (what its button says)")
+        label = check_name(label, what="behavior's label", limit=MAX_LABEL)
+        by = _teacher(by)
         _check_location(location)
         origin = self.get(source) if source is not None else None
         if location is None and origin is not None and origin.location is not None:
@@ -207,6 +218,17 @@ class BehaviorLibrary:
         except TangyError:
             (self.folder / f"{name}.json").unlink()  # a refused speech leaves no half-made behavior
             raise
+
+    def _meanings(self) -> dict[str, str]:
+        """Names that already mean something where behavior names are stored: a created behavior
+        named ``none`` would be the world state's "no behavior yet", and a supervisor's verdict is
+        go, wait, skip or a behavior's name; a world-state value or feature is ambiguous in files."""
+        schema = self.activity.schema
+        meanings = {value: f"a value of the world state's {feature.name}" for feature in schema.features
+                    for value in feature.values}
+        meanings |= {feature.name: "a feature of the world state" for feature in schema.features}
+        meanings |= {word: "a supervisor's verdict" for word in (GO, WAIT, SKIP)}
+        return meanings | {"none": "the world state's \"no behavior yet\""}
 
     def check_movable(self, name: str) -> None:
         if not self.is_created(name):
@@ -261,6 +283,10 @@ class BehaviorLibrary:
     def activity_for_facility(self) -> Activity:
         """The activity with this facility's created behaviors in its behavior set."""
         return with_created(self.activity, self.created())
+
+
+def _teacher(by: str | None) -> str | None:
+    return check_name(by, what="teacher's name") if by and by.strip() else None
 
 
 def _check_location(location: str | None) -> None:

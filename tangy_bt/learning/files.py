@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from tangy_bt.errors import SchemaError, TangyError
+from tangy_bt.names import check_name
 from tangy_bt.reading import MB, parse_json, read_text
 from tangy_bt.world import Schema
 
@@ -113,7 +114,11 @@ def _row(schema: Schema, record: dict[str, Any], where: str) -> Row:
         raise TangyError(f"{where}, column 't': must be a number of seconds, not {t}")
     if not 1 <= count <= MAX_COUNT:
         raise TangyError(f"{where}, column 'count': must be from 1 to {MAX_COUNT}")
-    return Row(state, behavior, str(record.get("teacher") or "unknown"), str(record.get("session") or ""), t, count)
+    try:
+        teacher = check_name(str(record.get("teacher") or "unknown"), what="teacher's name")
+    except TangyError as exc:
+        raise TangyError(f"{where}, column 'teacher': {exc}") from None
+    return Row(state, behavior, teacher, str(record.get("session") or ""), t, count)
 
 
 def read(path: Path, schema: Schema) -> list[Row]:

@@ -23,6 +23,7 @@ from py_trees.common import Status
 from tangy_bt.activity import Activity
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, Sink
+from tangy_bt.names import check_name
 from tangy_bt.learning.store import DemonstrationStore, Pair
 from tangy_bt.nodes import WORLD
 from tangy_bt.nodes.execute_behavior import ExecuteBehavior
@@ -77,7 +78,7 @@ class TeachingSession:
             raise TangyError(f"the teaching speed factor must be from 1 to {MAX_TEACHING_SPEED:g}")
         self.activity = activity
         self.store = store
-        self.teacher = teacher
+        self.teacher = teacher = check_name(teacher, what="teacher's name")
         self.session_id = session or uuid.uuid4().hex[:12]
         self.recorder = StoreRecorder(store, activity, teacher=teacher, session=self.session_id)
         drivers = {**settings.drivers, **({"gesture": "none"} if settings.skip_motion else {})}

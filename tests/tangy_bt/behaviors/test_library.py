@@ -125,3 +125,33 @@ def test_every_built_in_behavior_of_every_activity_renders_as_str_format_did(reg
             for template in (spec.speech, spec.tablet):
                 values = {field: f"<{field} value>" for field in placeholders(template)}
                 assert render(template, values) == template.format_map(values), (name, spec.name)
+
+
+@pytest.mark.parametrize("name, says", [
+    ("none", "no behavior yet"), ("go", "verdict"), ("skip", "verdict"), ("wait", "verdict"),
+    ("front", "value of the world state's robot_location"), ("card", "feature of the world state"),
+    ("greet", "already has a behavior"),
+])
+def test_a_created_behavior_cannot_take_a_name_that_already_means_something(bingo, tmp_path, name, says):
+    library = BehaviorLibrary(bingo, tmp_path)
+    with pytest.raises(TangyError, match=says):
+        library.create(name, "A label")
+    assert library.created_names() == []
+
+
+@pytest.mark.parametrize("label, by", [("Sing\x00a song", None), ("Sing\na song", None), ("Sing", "Ann\x1b[31m")])
+def test_control_characters_in_a_label_or_teacher_name_are_refused(bingo, tmp_path, label, by):
+    library = BehaviorLibrary(bingo, tmp_path)
+    with pytest.raises(TangyError, match="control characters"):
+        library.create("sing_a_song", label, by=by)
+    with pytest.raises(TangyError, match="control characters"):
+        library.save("greet", speech="Hello!", by=by or "Ann\x00")
+    assert not list(tmp_path.rglob("*.json"))
+
+
+def test_a_hand_made_behavior_file_named_none_is_one_line(bingo, tmp_path):
+    folder = tmp_path / "behaviors" / "bingo"
+    folder.mkdir(parents=True)
+    (folder / "none.json").write_text(json.dumps({"created": {"label": "Nothing", "order": 1}}))
+    with pytest.raises(TangyError, match=r"none.json: a behavior cannot be named 'none'"):
+        BehaviorLibrary(bingo, tmp_path).activity_for_facility()

@@ -75,3 +75,11 @@ def test_a_device_given_as_demonstrations_is_not_read(tmp_path, bingo):
     (tmp_path / "zero.csv").symlink_to("/dev/zero")
     with pytest.raises(TangyError, match="not a regular file"):
         read_file(tmp_path / "zero.csv", bingo.schema)
+
+
+def test_a_teacher_name_with_a_control_character_in_a_csv_is_one_line(tmp_path, bingo):
+    state = ",".join(f.values[0] for f in bingo.schema.features)
+    path = tmp_path / "demos.csv"
+    path.write_text(f"{','.join(bingo.schema.feature_names)},behavior,teacher\n{state},greet,Ann\x1b[31m\n")
+    with pytest.raises(TangyError, match="line 2, column 'teacher': a teacher's name cannot hold control"):
+        read_file(path, bingo.schema)

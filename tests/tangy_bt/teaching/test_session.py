@@ -167,3 +167,10 @@ def test_the_teacher_chooses_whom_to_go_to_and_the_pair_is_the_same(teaching, st
     teaching.command("navigate_to_front")
     teaching.command("navigate_to_player")  # no choice: the longest-waiting
     assert teaching.parts.robot.env.user_at_robot().id == "p1"
+
+
+@pytest.mark.parametrize("teacher", ["Ann\x00", "Ann\r\nBob", "\x1b[2JAnn", "", "A" * 41])
+def test_a_teacher_name_with_control_characters_or_out_of_length_is_refused(bingo, registry, store, teacher):
+    with pytest.raises(TangyError, match="teacher's name"):
+        TeachingSession(bingo, registry, store, teacher=teacher)
+    assert store.teachers("bingo") == []
