@@ -7,13 +7,12 @@ from a small file of ``column,statement`` lines, so the table reads as the paper
 
 from __future__ import annotations
 
-import csv
 import statistics
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from tangy_bt.study.tables import PARTICIPANT, StudyError, read_table
+from tangy_bt.study.tables import PARTICIPANT, StudyError, csv_lines, read_table
 
 POINTS = 5
 
@@ -42,10 +41,7 @@ class StatementResult:
 
 def read_statements(path: Path) -> dict[str, str]:
     """``column,statement`` lines (a header ``column,statement`` is allowed)."""
-    try:
-        rows = [r for r in csv.reader(Path(path).read_text(encoding="utf-8-sig").splitlines()) if any(r)]
-    except OSError as exc:
-        raise StudyError(f"cannot read {path}: {exc.strerror}") from None
+    rows = [r for r in csv_lines(path) if any(r)]
     if rows and [c.strip().lower() for c in rows[0]] == ["column", "statement"]:
         rows = rows[1:]
     wording = {}

@@ -10,6 +10,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tangy_bt.errors import TangyError
+from tangy_bt.reading import MB, read_text
+
+#: A sheet of a few hundred participants is kilobytes.
+MAX_BYTES = 16 * MB
 
 PARTICIPANT = "participant"
 
@@ -58,16 +62,19 @@ class Table:
         return value
 
 
+def csv_lines(path: Path) -> list[list[str]]:
+    """A study sheet's rows, read bounded (a spreadsheet may write a byte-order mark)."""
+    text = read_text(path, what="study sheet", max_bytes=MAX_BYTES, error=StudyError, bom=True)
+    try:
+        return list(csv.reader(text.splitlines()))
+    except csv.Error as exc:  # a field past the csv module's size limit
+        raise StudyError(f"{path}: not a CSV file ({exc})") from None
+
+
 def read_table(path: Path, required: Sequence[str] = (PARTICIPANT,)) -> Table:
     """A CSV with a header row holding at least ``required``; rows of blanks are skipped."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8-sig")  # spreadsheets write a byte-order mark
-    except OSError as exc:
-        raise StudyError(f"cannot read {path}: {exc.strerror}") from None
-    except UnicodeDecodeError:
-        raise StudyError(f"{path} is not a text (CSV) file") from None
-    lines = list(csv.reader(text.splitlines()))
+    lines = csv_lines(path)
     if not lines or not any(cell.strip() for cell in lines[0]):
         raise StudyError(f"{path} is empty: expected a header row with {', '.join(required)}")
     columns = tuple(cell.strip() for cell in lines[0])

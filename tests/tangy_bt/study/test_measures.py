@@ -78,7 +78,7 @@ def test_the_cli_reports_the_tables_and_charts(tmp_path):
 
 
 @pytest.mark.parametrize("args, says", [
-    (["tlx", "missing.csv"], "cannot read missing.csv"),
+    (["tlx", "missing.csv"], "cannot read study sheet missing.csv"),
     (["correlate", "a.csv", "b.csv:x"], "name a measure as FILE:COLUMN"),
 ])
 def test_the_cli_says_what_is_wrong_in_one_line_exit_2(args, says):
