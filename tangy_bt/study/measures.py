@@ -10,7 +10,6 @@ Trivia's questions asked): the toolkit counts them by type without knowing any a
 
 from __future__ import annotations
 
-import json
 import statistics
 from collections import Counter, defaultdict
 from collections.abc import Iterable, Mapping
@@ -19,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from tangy_bt.learning.store import Pair
+from tangy_bt.reading import MB, parse_json, read_text
 from tangy_bt.study.tables import StudyError
 
 #: Picks made while supervising a game are demonstrations, but not teaching time.
@@ -87,18 +87,19 @@ class GameMeasures:
         return found
 
 
+#: A whole day of games' events.
+MAX_EVENTS_BYTES = 256 * MB
+
+
 def read_events(path: Path) -> list[dict[str, Any]]:
-    try:
-        lines = Path(path).read_text(encoding="utf-8").splitlines()
-    except OSError as exc:
-        raise StudyError(f"cannot read {path}: {exc.strerror}") from None
+    lines = read_text(path, what="events file", max_bytes=MAX_EVENTS_BYTES, error=StudyError).splitlines()
     events = []
     for number, line in enumerate(lines, start=1):
         if not line.strip():
             continue
         try:
-            event = json.loads(line)
-        except json.JSONDecodeError:
+            event = parse_json(line, where=f"{path}, line {number}", error=StudyError)
+        except StudyError:
             raise StudyError(f"{path}, line {number}: not a JSON event (an events file from tangy run --events)") \
                 from None
         if not isinstance(event, dict) or "type" not in event or "t" not in event:

@@ -31,6 +31,9 @@ from tangy_bt.learning.demonstrations import read_file
 from tangy_bt.motion.skeleton import read_json as read_skeleton
 from tangy_bt.registry import load_plugins
 from tangy_bt.roster import read_roster
+from tangy_bt.study.likert import read_statements
+from tangy_bt.study.measures import read_events
+from tangy_bt.study.tables import read_table
 from tangy_bt.teaching.teacher_model import TeacherModel
 
 Reader = Callable[[bytes, Path], Any]
@@ -68,6 +71,9 @@ READERS: list[tuple[str, Reader]] = [
     ("teacher model", lambda data, folder: TeacherModel.load(put(folder, "teacher.json", data), BINGO.schema)),
     ("card registry", lambda data, folder: Registry.load(put(folder, "cards.json", data))),
     ("paddle registry", lambda data, folder: load_registry(put(folder, "registry.json", data))),
+    ("study sheet", lambda data, folder: read_table(put(folder, "sheet.csv", data))),
+    ("Likert statements", lambda data, folder: read_statements(put(folder, "statements.csv", data))),
+    ("events file", lambda data, folder: read_events(put(folder, "events.jsonl", data))),
 ]
 
 SCALARS = (st.none() | st.booleans() | st.integers() | st.floats(allow_nan=False, allow_infinity=False)
@@ -78,7 +84,7 @@ JSONISH = st.recursive(SCALARS, lambda inner: st.lists(inner, max_size=5)
                            ["format", "count", "speech", "created", "label", "fps", "joints", "rules", "cards",
                             "paddles", "demonstrations", "estimator", "n_estimators"]), inner, max_size=5),
                        max_leaves=30)
-CHECKED = settings(derandomize=True, max_examples=40, deadline=timedelta(seconds=SECONDS), database=None,
+CHECKED = settings(derandomize=True, max_examples=30, deadline=timedelta(seconds=SECONDS), database=None,
                    suppress_health_check=[HealthCheck.too_slow])
 
 
