@@ -21,3 +21,16 @@ def test_a_format_spec_in_speech_is_one_line_exit_2_and_writes_nothing(tmp_path,
     assert result.returncode == 2, result.stderr
     assert len(result.stderr.strip().splitlines()) == 1 and "Traceback" not in result.stderr
     assert not list(tmp_path.rglob("*.json"))
+
+
+@pytest.mark.parametrize("command, says", [
+    (["create", "none", "--label", "Nothing"], "the world state's \"no behavior yet\""),
+    (["create", "skip", "--label", "Skip it"], "a supervisor's verdict"),
+    (["create", "sing_a_song", "--label", "Sing\x1b[2J"], "control characters"),
+    (["set-speech", "greet", "Hello!", "--teacher", "Ann\x07"], "control characters"),
+])
+def test_a_reserved_name_or_a_control_character_is_one_line_exit_2_and_writes_nothing(tmp_path, command, says):
+    result = tangy("behavior", *command, "--activity", "bingo", "--facility", str(tmp_path))
+    assert result.returncode == 2 and says in result.stderr, result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert not list(tmp_path.rglob("*.json"))
