@@ -173,3 +173,20 @@ def test_the_learned_page_shows_disagreements_untaught_situations_and_any_tree(p
     expect(page.get_by_role("img", name="Decision tree 7 of the forest")).to_be_visible()
     page.get_by_role("button", name="Find untaught situations").click()
     expect(page.get_by_text(re.compile(r"^\d+% of decisions: robot behavior: ")).first).to_be_visible(timeout=90_000)
+
+
+def test_the_speech_step_names_a_format_spec_while_typing_and_keeps_nothing(page, app):
+    """{number:d} was "Ready." and saved; every later game then exited 3."""
+    page.goto(f"{app.url}/behaviors")
+    page.get_by_label("Behavior", exact=True).click()
+    page.get_by_role("option", name="Call out a Bingo number").click()
+    page.get_by_role("button", name="Next: choose what to change").click()
+    page.get_by_role("button", name="Next", exact=True).click()
+    speech = page.get_by_label("What Tangy says")
+    speech.fill("Number {number:d}!")
+    expect(page.get_by_text("{number:d} has a format after ':'; write plain {number}")).to_be_visible()
+    speech.fill("Number {number!r}!")
+    expect(page.get_by_text(re.compile(r"\{number!r\.\.\.\} has a conversion"))).to_be_visible()
+    page.get_by_role("button", name="Next: preview").click()
+    expect(page.get_by_text("Play preview")).not_to_be_visible()
+    assert not behavior_file(app, "call_number").exists()
