@@ -70,9 +70,14 @@ def parse_json(data: bytes | str, *, where: str, max_depth: int = MAX_DEPTH,
         document = orjson.loads(data)
     except orjson.JSONDecodeError as exc:
         raise error(f"{where} is not valid JSON ({exc.msg}, line {exc.lineno}); fix or delete it") from None
+    check_depth(document, where=where, max_depth=max_depth, error=error)
+    return document
+
+
+def check_depth(document: Any, *, where: str, max_depth: int = MAX_DEPTH,
+                error: type[TangyError] = TangyError) -> None:
     if _depth_exceeds(document, max_depth):
         raise error(f"{where} nests deeper than {max_depth} levels; no file of ours does")
-    return document
 
 
 def read_json(path: Path, *, what: str, max_bytes: int = MAX_BYTES, max_depth: int = MAX_DEPTH,

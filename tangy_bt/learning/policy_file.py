@@ -18,13 +18,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy
+import orjson
 import sklearn
 
 from tangy_bt import __version__
 from tangy_bt.errors import PolicyError, SchemaError
 from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.learning.policy import ActivityPolicy, WidenedPolicy, check_forest_size
-from tangy_bt.reading import MB, parse_json, read_bytes
+from tangy_bt.reading import MB, check_depth, read_bytes
 from tangy_bt.world import Schema
 
 FORMAT = "tangy_bt.learning.policy"
@@ -75,9 +76,10 @@ def _field(document: dict[str, Any], name: str, kind: type, path: Path) -> Any:
 def _read(path: Path) -> dict[str, Any]:
     raw = read_bytes(path, what="policy file", max_bytes=MAX_BYTES, error=PolicyError)
     try:
-        document = parse_json(raw, where=str(path), error=PolicyError)
-    except PolicyError as exc:
-        raise PolicyError(f"{exc}: not a tangy policy file (pickles are never loaded)") from None
+        document = orjson.loads(raw)  # strict UTF-8, no NaN, nesting limited in C (tangy_bt.reading)
+    except orjson.JSONDecodeError:
+        raise PolicyError(f"{path} is not a tangy policy file (not JSON; pickles are never loaded)") from None
+    check_depth(document, where=str(path), error=PolicyError)
     if not isinstance(document, dict) or document.get("format") != FORMAT:
         raise PolicyError(f"{path} is not a tangy policy file")
     return document

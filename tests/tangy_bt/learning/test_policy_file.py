@@ -143,8 +143,8 @@ def test_trees_times_pairs_is_bounded_before_training(saved, bingo):
 @pytest.mark.parametrize("content, says", [
     (b"[" * 100_000 + b"]" * 100_000, "not a tangy policy file"),
     (b'{"format": "tangy_bt.learning.policy", "x": ' + b"[" * 200 + b"]" * 200 + b"}", "nests deeper"),
-    (b'{"format": "tangy_bt.learning.policy", "activity": "bingo\xff"}', "not UTF-8|not valid JSON"),
-    (b'{"format": "tangy_bt.learning.policy", "format_version": ' + b"9" * 5000 + b"}", "not valid JSON"),
+    (b'{"format": "tangy_bt.learning.policy", "activity": "bingo\xff"}', "not a tangy policy file"),
+    (b'{"format": "tangy_bt.learning.policy", "format_version": ' + b"9" * 5000 + b"}", "not a tangy policy file"),
 ])
 def test_deep_non_utf8_and_huge_number_files_are_one_line(tmp_path, bingo, content, says):
     path = tmp_path / "bad.policy.json"
