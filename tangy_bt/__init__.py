@@ -24,6 +24,7 @@ PLUGIN_API = (
     "tangy_bt.facility",  # default_facility: where a facility's files live
     "tangy_bt.atomic_files",  # write_text_atomic, atomic_writer: files appear whole or not at all
     "tangy_bt.csv_cells",  # writer, unguard: CSV cells no spreadsheet runs as a formula
+    "tangy_bt.reading",  # read_json, read_text: bounded, strict reading of a plugin's own files
     "tangy_bt.runtime.clock",  # Clock
     "tangy_bt.learning.demonstrations",  # Demonstrations, read_file: starter demonstrations
     "tangy_bt.sim.participants",  # SimulatedGroup

@@ -50,3 +50,31 @@ def test_a_name_a_spreadsheet_would_run_is_saved_inert_and_read_back_as_typed(tm
     write_roster(residents_file(tmp_path), entries)
     assert residents_file(tmp_path).read_text().splitlines()[1:] == ["'=HYPERLINK(\"http://x\"),1", "'@Ada,2", "'Twas,3"]
     assert facility_residents(tmp_path) == entries
+
+
+@pytest.mark.parametrize("content, says", [
+    (b"name,seat\nAnn,1\nB\xe9a,2\n", r"line 3, column 2: not UTF-8 text"),
+    (b"Ann,\xc2\xb2\n", "expected 'name,seat'"),
+    (b"Ann," + b"9" * 5000 + b"\n", "expected 'name,seat'"),
+    (b"An\x00n,1\n", "control characters"),
+    (b"An\x1bn,1\n", "control characters"),
+])
+def test_a_bad_players_file_is_one_line(tmp_path, content, says):
+    path = tmp_path / "players.csv"
+    path.write_bytes(content)
+    with pytest.raises(TangyError, match=says) as refused:
+        read_roster(path)
+    assert "\n" not in str(refused.value)
+
+
+def test_a_device_given_as_players_is_not_read(tmp_path):
+    """/dev/zero read until memory ran out."""
+    (tmp_path / "players.csv").symlink_to("/dev/zero")
+    with pytest.raises(TangyError, match="not a regular file"):
+        read_roster(tmp_path / "players.csv")
+
+
+def test_a_name_typed_with_a_control_character_is_refused_and_nothing_is_written(tmp_path):
+    with pytest.raises(TangyError, match="control characters"):
+        write_roster(residents_file(tmp_path), [RosterEntry("Ann\tMarie", 1)])
+    assert not residents_file(tmp_path).exists()

@@ -1,10 +1,12 @@
-"""The Learned page loads a policy off the event loop: another tab's emergency stop is answered
-while a large policy is still being rebuilt."""
+"""The Learned page in a real browser: it loads a policy off the event loop (another tab's
+emergency stop is answered while a large policy is still being rebuilt), and a broken policy
+file is an error on the page, not HTTP 500."""
 
 from __future__ import annotations
 
 from playwright.sync_api import expect
 
+from tangy_bt.app.learned_page import policy_path
 from tangy_bt.learning import policy_file
 from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.learning.policy import ActivityPolicy
@@ -40,3 +42,13 @@ def test_a_stop_in_one_tab_is_answered_while_another_loads_a_large_policy(page, 
 
     expect(page.get_by_text(LOADED)).to_be_visible(timeout=180_000)  # slow on a shared machine
     assert not loaded_when_answered, "the stop was answered only once the other tab's policy had loaded"
+
+
+def test_a_broken_policy_file_is_shown_as_an_error_not_a_server_error(page, app):
+    path = policy_path(app.facility, "bingo")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_bytes(b"[" * 100_000 + b"]" * 100_000)  # a RecursionError in the standard json module
+    response = page.goto(f"{app.url}/learned")
+    assert response.status == 200
+    expect(page.get_by_text("The last policy cannot be shown")).to_be_visible()
+    expect(page.get_by_text("not a tangy policy file")).to_be_visible()

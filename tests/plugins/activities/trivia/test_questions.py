@@ -141,3 +141,10 @@ def test_an_import_into_a_read_only_facility_is_one_line_and_changes_nothing(tmp
     assert result.stderr.startswith(f"tangy: error: the folder {facility} is read-only: "
                                     f"{facility}/trivia/questions.csv cannot be saved")
     assert result.stderr.count("\n") == 1 and list(facility.iterdir()) == []
+
+
+def test_a_device_given_as_a_questions_file_is_not_read(tmp_path):
+    """/dev/zero read until memory ran out."""
+    (tmp_path / "questions.csv").symlink_to("/dev/zero")
+    with pytest.raises(TangyError, match="not a regular file"):
+        bank.import_file(tmp_path / "questions.csv", tmp_path / "facility")
