@@ -9,6 +9,7 @@ import threading
 from pathlib import Path
 from typing import Any
 
+from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -37,7 +38,7 @@ def cmd_robot(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if args.robot_command == "template":
         if args.out.exists():
             raise TangyError(f"{args.out} exists; give another --out (nothing was overwritten)")
-        args.out.write_text(profile.TEMPLATE, encoding="utf-8")
+        write_text_atomic(args.out, profile.TEMPLATE)
         print(f"Wrote {args.out}: edit it for your robot, then 'tangy robot check {args.out}'")
         return 0
     from tangy_bt.ros.check import check

@@ -17,6 +17,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from tangy_bt import reading
 from tangy_bt.errors import TangyError
 
 Point = tuple[float, float]
@@ -185,17 +186,9 @@ def _check_on_map(room: Room, where: str) -> None:
 
 
 def load(path: Path) -> Room:
+    text = reading.read_text(path, what="room file", max_bytes=MAX_ROOM_FILE_BYTES)
     try:
-        with open(path, "rb") as handle:
-            data = handle.read(MAX_ROOM_FILE_BYTES + 1)
-    except OSError as exc:
-        raise TangyError(f"cannot read room {path}: {exc.strerror}") from None
-    if len(data) > MAX_ROOM_FILE_BYTES:
-        raise TangyError(f"{path} is larger than a room file can be ({MAX_ROOM_FILE_BYTES} bytes)")
-    try:
-        document = tomllib.loads(data.decode("utf-8"))
-    except UnicodeDecodeError as exc:
-        raise TangyError(f"{path} is not UTF-8 text (byte {exc.start}); save the room file as UTF-8") from None
+        document = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise TangyError(f"{path} is not a room file (TOML): {exc}") from None
     except RecursionError:

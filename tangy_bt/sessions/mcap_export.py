@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections import Counter
 from pathlib import Path
 
-from tangy_bt.errors import TangyError
+from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.events import EventFormatter
 from tangy_bt.sessions.archive import SessionRecord
 from tangy_bt.sessions.foxglove_messages import Channels, Converter, Message, foxglove_sdk
@@ -28,11 +28,7 @@ def export(record: SessionRecord, path: Path, formatter: EventFormatter | None =
     found = messages(record, formatter)
     context = fox.Context()  # channels of their own: nothing leaks into a live server's global context
     channels = Channels(context)
-    try:
-        out = open(path, "wb")  # noqa: SIM115 - handed to the writer, closed below
-    except OSError as exc:
-        raise TangyError(f"cannot write {path}: {exc.strerror}") from None
-    with out:
+    with atomic_writer(path, "wb") as out:  # a failed export leaves an earlier one whole
         writer = fox.open_mcap(out, context=context)
         for t, topic, message in found:
             channels.log(t, topic, message)

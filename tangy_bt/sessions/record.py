@@ -25,7 +25,6 @@ import getpass
 import hashlib
 import json
 import math
-import os
 import threading
 import uuid
 import zlib
@@ -37,6 +36,7 @@ from typing import IO, Any
 
 import numpy as np
 
+from tangy_bt.atomic_files import NewFile
 from tangy_bt.events import Event
 
 FORMAT = "tangy-session"
@@ -142,9 +142,9 @@ class SessionRecorder:
         #: Also handed every line as it is written (the live Foxglove server), and closed with the
         #: record if they have a ``close``; ``path`` None: only they get the lines.
         self.observers = list(observers)
-        self._file: IO[str] | None = None
-        if path is not None:
-            self._file = open(path, "x", encoding="utf-8")  # never overwrite another session
+        #: Made exclusively and written in place, so a killed game keeps every line up to then.
+        self._new = NewFile(path) if path is not None else None
+        self._file: IO[str] | None = self._new.file if self._new is not None else None
         self._closed = False
         self._lock = threading.Lock()  # the app's console writes from another thread than the tree's
         self._last_end: Event | None = None
@@ -230,9 +230,8 @@ class SessionRecorder:
             if self._closed:
                 return
             self._closed = True
-            if self._file is not None:
-                os.fsync(self._file.fileno())  # the finished record survives a power cut too
-                self._file.close()
+            if self._new is not None:
+                self._new.commit()  # flushed and synced: the finished record survives a power cut too
         for observer in self.observers:  # observers end with the record (the live server stops)
             if hasattr(observer, "close"):
                 observer.close()

@@ -71,7 +71,7 @@ def test_a_bad_number_in_a_room_file_names_the_file_and_the_field(tmp_path, caps
 
 @pytest.mark.parametrize("content, says", [
     ("a = " + "[" * 5000 + "]" * 5000 + "\n", "nests tables or lists too deeply"),
-    ("name = 'Salle à manger'\n".encode("latin-1"), "is not UTF-8 text (byte 14)"),
+    ("name = 'Salle à manger'\n".encode("latin-1"), "line 1, column 15: not UTF-8 text (byte 14"),
 ])
 def test_a_deep_or_latin_1_room_file_is_one_line(tmp_path, capsys, content, says):
     room = tmp_path / "room.toml"
