@@ -3,11 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import math
 from pathlib import Path
 
 from tangy_bt.cli import numbers
-from tangy_bt.errors import TangyError
 from tangy_bt.facility import FACILITY_HELP, default_facility
 from tangy_bt.registry import PluginRegistry
 
@@ -22,10 +20,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                      help="the facility's demonstrations store (default FACILITY/demonstrations.db)")
     app.add_argument("--facility", type=Path, help=FACILITY_HELP)
     app.add_argument("--no-browser", action="store_true", help="do not open a browser")
-    app.add_argument("--stop-port", type=int, default=0,
+    app.add_argument("--stop-port", type=numbers.whole_number(0, 65535), default=0,
                      help="the emergency stop's own port, served by a thread of its own (default: any free port, "
                           "printed at start)")
-    app.add_argument("--contact-seconds", type=float, default=5.0,
+    app.add_argument("--contact-seconds", type=numbers.finite_float(0, 3600), default=5.0,
                      help="pause a running game when no page of the app has been in contact this long "
                           "(the dead man's switch; default 5; 0 turns it off)")
 
@@ -37,8 +35,6 @@ def cmd_app(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
     facility = args.facility or default_facility()
     passphrase = new_passphrase() if args.passphrase == "generate" else args.passphrase
-    if not math.isfinite(args.contact_seconds) or args.contact_seconds < 0:
-        raise TangyError(f"--contact-seconds {args.contact_seconds:g}: give a number of seconds, or 0 for none")
     settings = AppSettings(store=args.store or facility / "demonstrations.db", facility=facility, host=args.host,
                            port=args.port, passphrase=passphrase, stop_port=args.stop_port,
                            contact_seconds=args.contact_seconds or None)

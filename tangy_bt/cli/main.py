@@ -181,18 +181,18 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
                                residents=_residents(args.residents, facility), room=room, **on_robot)
     if args.trace is not None and room is None:
         raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
-    recorder = cli_sessions.record_run(args, activity, settings, policy, sinks)
     with ExitStack() as records:  # each record is put in place when the game ends, however it ends
-        if recorder is not None:
-            records.callback(recorder.close)
         if args.events is not None:
             sinks.append(records.enter_context(JsonLinesSink(args.events)))
         trace = records.enter_context(JsonLinesSink(args.trace, "the trace")) if args.trace is not None else None
+        recorder = cli_sessions.record_run(args, activity, settings, policy, sinks)  # once the outputs are open
+        if recorder is not None:
+            records.callback(recorder.close)
         with Session(activity, policy, registry, settings, sinks) as session:
             if trace is not None:
                 session.env.trace = _trace_writer(trace)
             if args.environment != "sim":
-                cli_robot.console_controls(session.env)
+                cli_robot.console_controls(session)
             if recorder is not None:
                 recorder.attach(session.parts)
             succeeded = session.run()

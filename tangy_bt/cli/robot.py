@@ -77,20 +77,20 @@ def ros_session_settings(activity: Any, robot_file: Path | None, environment: st
     return {"robot": robot, "realtime": True, "limits": robot.limits, "drivers": {slot: "ros" for slot in slots}}
 
 
-def console_controls(env: Any) -> None:
-    """The caregiver's console on the command line: type ``resume``, ``pause`` or ``stop`` (and
-    Enter) while a game runs on a robot; it pauses by itself when the link drops."""
-    if not hasattr(env, "resume"):
-        return
+def console_controls(session: Any) -> None:
+    """The caregiver's console on the command line while a game runs on a robot: type ``stop``,
+    ``release``, ``pause`` or ``resume`` (and Enter). The game pauses by itself when the link
+    drops and goes on only on ``resume``. Each word acts through the session's stop contract
+    and says whether every part of the robot confirmed it."""
+    actions = {"stop": session.emergency_stop, "release": session.release_stop,
+               "pause": lambda: session.pause(by="the console"), "resume": session.resume}
 
     def listen() -> None:
         for line in sys.stdin:
             word = line.strip().lower()
-            action = {"resume": env.resume, "pause": env.pause, "stop": env.stop}.get(word)
+            action = actions.get(word)
             if action is None:
-                print("tangy: type resume, pause or stop", file=sys.stderr)
+                print(f"tangy: type {', '.join(actions)}", file=sys.stderr)
                 continue
-            result = action()
-            print(f"tangy: {word}: {'done' if result else 'not confirmed'}"
-                  f"{' (' + result.detail + ')' if getattr(result, 'detail', '') else ''}", file=sys.stderr)
+            print(f"tangy: {word}: {action().words()}", file=sys.stderr)
     threading.Thread(target=listen, daemon=True, name="tangy console").start()

@@ -14,7 +14,7 @@ from tangy_bt.activity import Activity
 from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.cli import numbers
 from tangy_bt.cli.arguments import add_facility
-from tangy_bt.cli.robot import add_robot_argument, console_controls, ros_session_settings
+from tangy_bt.cli.robot import add_robot_argument, ros_session_settings
 from tangy_bt.cli.game_options import add_option_argument
 from tangy_bt.cli.outputs import output_file, writing
 from tangy_bt.cli.sessions import record_teach
@@ -194,7 +194,6 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
                                  sinks=[kept] if kept else None) as session:
                 if kept is not None:
                     kept.attach(session.parts)
-                console_controls(session.parts.env)
                 TeachPrompt(session).cmdloop()
         finally:
             if kept is not None:

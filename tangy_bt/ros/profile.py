@@ -16,6 +16,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from tangy_bt import reading
 from tangy_bt.errors import TangyError
 from tangy_bt.safety import SafetyLimits
 
@@ -121,15 +122,16 @@ def urdf_joints() -> set[str]:
     return {j.get("name") for j in urdf.iter("joint") if j.get("type") != "fixed"}
 
 
+#: A profile is a page of TOML; anything this large is not one.
+MAX_PROFILE_BYTES = 2**20
+
+
 def load(path: Path) -> RobotProfile:
     import tomllib
 
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise TangyError(f"no robot profile at {path} (write one with 'tangy robot template --out {path}')") from None
-    except OSError as exc:
-        raise TangyError(f"cannot read the robot profile {path}: {exc.strerror}") from None
+    if not path.exists():
+        raise TangyError(f"no robot profile at {path} (write one with 'tangy robot template --out {path}')")
+    text = reading.read_text(path, what="robot profile", max_bytes=MAX_PROFILE_BYTES)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

@@ -74,10 +74,16 @@ class SessionRecord:
     outcome: dict[str, Any] | None = None
 
 
+#: A header is one short line; anything longer is not a session's.
+MAX_HEADER_BYTES = 64 * 1024
+
+
 def _header_of(path: Path) -> dict[str, Any] | None:
     try:
+        if not path.is_file() or path.is_symlink():  # a record is a file the recorder made
+            return None
         with open(path, encoding="utf-8") as file:
-            first = json.loads(file.readline())
+            first = json.loads(file.readline(MAX_HEADER_BYTES))
     except (OSError, UnicodeDecodeError, json.JSONDecodeError):
         return None
     if not isinstance(first, dict) or first.get("record") != HEADER or first.get("format") != FORMAT:

@@ -148,6 +148,7 @@ class SessionRecorder:
         self._closed = False
         self._lock = threading.Lock()  # the app's console writes from another thread than the tree's
         self._last_end: Event | None = None
+        self._events = 0
         self._write(header.to_record())
 
     def _write(self, record: dict[str, Any], flush: bool = True) -> None:
@@ -163,6 +164,7 @@ class SessionRecorder:
                 observe(record)
 
     def __call__(self, event: Event) -> None:
+        self._events += 1
         if event["type"] == "end":
             self._last_end = event
         self._write(event)
@@ -230,7 +232,9 @@ class SessionRecorder:
             if self._closed:
                 return
             self._closed = True
-            if self._new is not None:
+            if self._new is not None and self._events == 0:  # a session that never began leaves nothing
+                self._new.discard()
+            elif self._new is not None:
                 self._new.commit()  # flushed and synced: the finished record survives a power cut too
         for observer in self.observers:  # observers end with the record (the live server stops)
             if hasattr(observer, "close"):

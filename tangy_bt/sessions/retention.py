@@ -15,6 +15,7 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
+from tangy_bt import reading
 from tangy_bt.errors import TangyError
 
 SETTINGS_FILE = "settings.toml"
@@ -35,15 +36,17 @@ def _count(table: dict[str, object], key: str, where: Path) -> int | None:
     return value
 
 
+#: The facility's settings are a few lines of TOML.
+MAX_SETTINGS_BYTES = 2**20
+
+
 def facility_retention(facility: Path) -> Retention:
     """The facility's retention setting (keep everything when it has none)."""
     path = facility / SETTINGS_FILE
-    try:
-        document = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
+    if not path.exists():
         return Retention()
-    except (OSError, UnicodeDecodeError) as exc:
-        raise TangyError(f"cannot read {path}: {exc}") from None
+    try:
+        document = tomllib.loads(reading.read_text(path, what="settings file", max_bytes=MAX_SETTINGS_BYTES))
     except tomllib.TOMLDecodeError as exc:
         raise TangyError(f"{path} is not valid TOML: {exc}") from None
     table = document.get("sessions", {})

@@ -91,7 +91,7 @@ def test_a_new_modality_is_accepted_and_a_malformed_one_refused():
 
 
 def test_choosing_a_driver_that_does_not_exist_names_the_available_ones(registry):
-    with pytest.raises(PluginError, match="no executor driver 'loud' for speech; available: sim"):
+    with pytest.raises(PluginError, match="no executor driver 'loud' for speech; available: ros, sim"):
         registry.driver("executor", "speech", "loud")
 
 

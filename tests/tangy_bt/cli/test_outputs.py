@@ -56,4 +56,4 @@ def store(tmp_path):
 def test_an_export_onto_a_full_disk_is_one_line_naming_the_file(store, command, capsys):
     capsys.readouterr()
     assert _status([*command, str(store), "--out", FULL]) == 2
-    assert capsys.readouterr().err == f"tangy: error: cannot write {FULL}: No space left on device\n"
+    assert capsys.readouterr().err == f"tangy: error: cannot write {FULL}: it is not a regular file (a device or a pipe)\n"

@@ -60,3 +60,35 @@ def test_prune_by_flag(played, capsys):
     assert capsys.readouterr().out == f"deleted 1 sessions from {played / 'sessions'}\n"
     assert main(["sessions", "prune", "--facility", str(played)]) == 2
     assert "nothing to prune by" in capsys.readouterr().err
+
+
+def _bingo_id(facility, capsys) -> str:
+    assert main(["sessions", "list", "--activity", "bingo", "--json", "--facility", str(facility)]) == 0
+    return json.loads(capsys.readouterr().out)[0]["id"]
+
+
+def test_an_export_never_replaces_a_file_that_is_not_an_earlier_export(played, tmp_path, capsys):
+    """It once wrote MCAP over a store, a policy and the session's own record."""
+    session = _bingo_id(played, capsys)
+    record = next((played / "sessions").glob(f"{session}*"))
+    policy = tmp_path / "bingo.json"
+    policy.write_text('{"format": "tangy_bt.policy"}')
+    for target in (policy, record):
+        before = target.read_bytes()
+        assert main(["sessions", "export", session, "--mcap", str(target), "--facility", str(played)]) == 2
+        assert "it is not an MCAP file" in capsys.readouterr().err
+        assert target.read_bytes() == before
+    again = tmp_path / "game.mcap"
+    for _ in range(2):  # an earlier export is replaced
+        assert main(["sessions", "export", session, "--mcap", str(again), "--facility", str(played)]) == 0
+    assert again.read_bytes().startswith(b"\x89MCAP0\r\n")
+
+
+def test_a_command_refused_before_the_game_leaves_no_session(tmp_path, capsys):
+    facility = tmp_path / "facility"
+    store = tmp_path / "home.db"
+    store.write_bytes(b"SQLite format 3\x00")
+    assert main(["run", "bingo", "--quiet", "--events", str(store), "--facility", str(facility)]) == 2
+    capsys.readouterr()
+    assert main(["sessions", "list", "--json", "--facility", str(facility)]) == 0
+    assert json.loads(capsys.readouterr().out) == []

@@ -70,3 +70,10 @@ def test_a_tts_goal_can_put_the_text_in_a_nested_field_beside_fixed_ones():
     speech = profile.parse(data).speech
     assert speech.goal_for("B 12") == {"rawtext": {"lang_id": "en_GB", "text": "B 12"}, "speakerName": ""}
     assert speech.goal_for("N 40")["rawtext"]["text"] == "N 40"  # each goal is a fresh copy
+
+
+def test_a_device_given_as_the_profile_is_not_read(tmp_path):
+    """/dev/zero was read until the kernel killed the process."""
+    (tmp_path / "robot.toml").symlink_to("/dev/zero")
+    with pytest.raises(TangyError, match="is not a regular file"):
+        profile.load(tmp_path / "robot.toml")

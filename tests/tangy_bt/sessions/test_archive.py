@@ -14,6 +14,8 @@ from tangy_bt.sessions.recording import start_recording
 from tangy_bt.sessions.retention import Retention, facility_retention
 
 NOW = datetime(2026, 12, 15, 3, 0, tzinfo=UTC)
+#: A session that never began (no event) is not kept: these have begun.
+BEGUN = {"t": 0.0, "type": "behavior", "behavior": "greet"}
 
 
 def keep(facility, *, days_ago: float, short_id: str, activity: str = "bingo") -> SessionHeader:
@@ -21,7 +23,9 @@ def keep(facility, *, days_ago: float, short_id: str, activity: str = "bingo") -
     folder.mkdir(parents=True, exist_ok=True)
     header = SessionHeader(kind="game", activity=activity, who="Ann", seed=0, started=NOW - timedelta(days=days_ago),
                            short_id=short_id)
-    SessionRecorder(folder / f"{header.id}.jsonl", header).close()
+    recorder = SessionRecorder(folder / f"{header.id}.jsonl", header)
+    recorder(BEGUN)
+    recorder.close()
     return header
 
 
@@ -63,6 +67,7 @@ def test_a_new_session_applies_the_facilitys_retention(tmp_path):
     warnings: list[str] = []
     header = SessionHeader(kind="game", activity="bingo", who="Ann", seed=0)
     recorder = start_recording(tmp_path, header, warnings.append)
+    recorder(BEGUN)
     recorder.close()
     assert warnings == []
     assert [s.header["short_id"] for s in SessionArchive(tmp_path).summaries()] == ["s10000", header.short_id]
@@ -74,7 +79,9 @@ def test_a_bad_retention_setting_is_one_line_and_deletes_nothing(tmp_path):
     with pytest.raises(TangyError, match=r"\[sessions\] keep_days must be a whole number, 1 or more, not 'a year'"):
         facility_retention(tmp_path)
     warnings: list[str] = []
-    start_recording(tmp_path, SessionHeader(kind="game", activity="bingo", who="Ann", seed=0), warnings.append).close()
+    recorder = start_recording(tmp_path, SessionHeader(kind="game", activity="bingo", who="Ann", seed=0), warnings.append)
+    recorder(BEGUN)
+    recorder.close()
     assert len(warnings) == 1 and warnings[0].startswith("old sessions were not tidied up:")
     assert len(SessionArchive(tmp_path).summaries()) == 2
 
@@ -85,4 +92,11 @@ def test_retention_settings(tmp_path):
     assert facility_retention(tmp_path) == Retention(90, 500)
     (tmp_path / "settings.toml").write_text("[sessions]\nkeep_weeks = 3\n")
     with pytest.raises(TangyError, match="has no setting 'keep_weeks'"):
+        facility_retention(tmp_path)
+
+
+def test_a_settings_file_that_is_a_device_is_one_line(tmp_path):
+    """A settings.toml pointing at /dev/zero made every game a MemoryError."""
+    (tmp_path / "settings.toml").symlink_to("/dev/zero")
+    with pytest.raises(TangyError, match="is not a regular file"):
         facility_retention(tmp_path)

@@ -75,7 +75,7 @@ def test_each_scripted_teaching_game_is_kept_as_a_teaching_session(facility, tmp
     assert main(["teach", "bingo", "--auto", "--teacher", "scripted", "--games", "2", "--teacher-id", "Nadia",
                  "--store", str(tmp_path / "s.db"), "--facility", str(facility)]) == 0
     kept = SessionArchive(facility).summaries()
-    assert [(s.header["kind"], s.header["who"], s.header["settings"]["game"]) for s in kept] == [
+    assert sorted((s.header["kind"], s.header["who"], s.header["settings"]["game"]) for s in kept) == [  # same second
         ("teaching", "Nadia", 1), ("teaching", "Nadia", 2)]
     assert all(s.outcome is not None for s in kept)
 
