@@ -85,14 +85,15 @@ def check_target(path: Path) -> Path:
         raise WriteError(f"cannot write {path}: it is a folder; give a file name")
     if not stat.S_ISREG(mode):
         raise WriteError(f"cannot write {path}: it is not a regular file (a device or a pipe)")
-    if _is_sqlite(path):
+    if is_sqlite(path):
         raise WriteError(f"will not write over {path}: it is a SQLite database (a demonstrations store, say); "
                          f"give another file name")
     return path
 
 
-def _is_sqlite(path: Path) -> bool:
-    """No file the project writes this way is a database: replacing one is always a mistake."""
+def is_sqlite(path: Path) -> bool:
+    """Whether ``path`` is an SQLite database (a demonstrations store). No file the project writes
+    this way is one: replacing one is always a mistake."""
     try:
         with open(path, "rb") as existing:
             return existing.read(len(_SQLITE)) == _SQLITE

@@ -47,8 +47,9 @@ def new_passphrase() -> str:
 
 def check_passphrase(passphrase: str) -> None:
     """A passphrase short enough to guess is refused before the app starts."""
-    if len(passphrase) < MIN_PASSPHRASE:
-        raise TangyError(f"the passphrase has {len(passphrase)} characters; give at least {MIN_PASSPHRASE}, "
+    letters = len("".join(passphrase.split()))  # spaces are easy to guess: they do not count
+    if letters < MIN_PASSPHRASE:
+        raise TangyError(f"the passphrase has {letters} characters besides spaces; give at least {MIN_PASSPHRASE}, "
                          "or --passphrase generate")
 
 

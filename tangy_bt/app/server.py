@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import errno
 import logging
+import ipaddress
 import re
 import socket
 from urllib.parse import quote
@@ -17,19 +18,40 @@ from tangy_bt.app.learned_page import learned_page
 from tangy_bt.app.pages import facilitate_page, teach_page
 from tangy_bt.app.plugin_pages import plugin_page
 from tangy_bt.app.study_page import study_page
+from tangy_bt.app.hosts import EVERY_ADDRESS
 from tangy_bt.app.network import install_guards, server_options
 from tangy_bt.app.security import LOCAL_HOSTS, check_passphrase
 from tangy_bt.app.state import AppSettings, AppState
 from tangy_bt.app.stop_server import StopServer
+from tangy_bt.atomic_files import is_sqlite
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
 
-def address(settings: AppSettings) -> str:
-    host = "127.0.0.1" if settings.host in ("0.0.0.0", "::") else settings.host
+def address(settings: AppSettings, host: str | None = None) -> str:
+    host = host or ("127.0.0.1" if settings.host in EVERY_ADDRESS else settings.host)
     host = f"[{host}]" if ":" in host else host
     key = f"/?key={quote(settings.passphrase, safe='')}" if settings.passphrase else "/"
     return f"http://{host}:{settings.port}{key}"
+
+
+def network_addresses(settings: AppSettings) -> list[str]:
+    """Where a tablet on the home's network reaches an app listening on every address: this
+    computer's own addresses (as its name resolves here; nothing is sent anywhere)."""
+    if settings.host not in EVERY_ADDRESS:
+        return []
+    ips: list[str] = []
+    try:
+        ips += [info[4][0] for info in socket.getaddrinfo(socket.gethostname(), None, proto=socket.IPPROTO_TCP)]
+    except OSError:
+        pass
+    try:  # the address the default route leaves from: a UDP "connect" looks the route up, sends nothing
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as probe:
+            probe.connect(("192.0.2.1", 9))  # TEST-NET-1, never routed anywhere
+            ips.append(probe.getsockname()[0])
+    except OSError:
+        pass
+    return [address(settings, ip) for ip in dict.fromkeys(ips) if not ipaddress.ip_address(ip).is_loopback]
 
 
 def check(settings: AppSettings) -> None:
@@ -43,6 +65,9 @@ def check(settings: AppSettings) -> None:
         raise TangyError(f"the facility folder {settings.facility} is a file, not a folder")
     if settings.store.exists() and not settings.store.is_file():
         raise TangyError(f"the store {settings.store} is not a file: give a .db file with --store")
+    if settings.store.is_file() and settings.store.stat().st_size and not is_sqlite(settings.store):
+        raise TangyError(f"{settings.store} is not a demonstrations store (a policy or another file?): give the "
+                         "facility's .db file with --store")
     try:
         with socket.socket(socket.AF_INET6 if ":" in settings.host else socket.AF_INET) as probe:
             probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)  # as the web server will
@@ -90,6 +115,8 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
     settings.stop_port = stop.port  # the pages call it there
     app.on_shutdown(stop.close)
     app.on_shutdown(state.close)
+    for elsewhere in network_addresses(settings):
+        print(f"From a tablet on this network: {elsewhere}", flush=True)
     print(f"Tangy's app is at {address(settings)} (Ctrl-C stops it); the emergency stop also listens on port "
           f"{stop.port}", flush=True)
     ui.run(host=settings.host, port=settings.port, title="Tangy", reload=False, show=show,

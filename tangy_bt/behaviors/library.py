@@ -189,7 +189,7 @@ class BehaviorLibrary:
         gesture and location, which ``speech`` and ``location`` override."""
         if not NAME.fullmatch(name):
             raise TangyError(f"a behavior name is lowercase letters, digits and _ (up to 40), starting with a "
-                             f"letter, e.g. {name_for(name or label or 'sing a song')}; not {name!r}")
+                             f"letter, e.g. {name_for(label or 'sing a song')}; not {name!r}")
         if name in self.names():
             raise TangyError(f"{self.activity.title} already has a behavior named {name!r}")
         taken = self._meanings()

@@ -65,12 +65,13 @@ class BingoGame(Game):
 
     @property
     def outcome(self) -> str:
+        called = "1 number" if len(self.called) == 1 else f"{len(self.called)} numbers"
         if self.succeeded:
             assert self.winner is not None
-            return f"{self.winner.name} won after {len(self.called)} numbers; the win was celebrated and goodbye said"
+            return f"{self.winner.name} won after {called}; the win was celebrated and goodbye said"
         if self.goodbye_said:
-            return f"goodbye was said after {len(self.called)} numbers, but no win was celebrated"
-        return f"the game is still going after {len(self.called)} numbers"
+            return f"goodbye was said after {called}, but no win was celebrated"
+        return f"nobody had won yet, after {called}"
 
     def activity_state(self) -> dict[str, Any]:
         return {"called": list(self.called), "pattern": self.pattern.name,

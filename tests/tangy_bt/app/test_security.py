@@ -32,10 +32,12 @@ def test_listening_beyond_this_computer_without_a_passphrase_is_refused(tmp_path
     assert done.returncode == 2 and "--passphrase" in done.stderr and done.stderr.count("\n") == 1
 
 
-def test_a_passphrase_short_enough_to_guess_is_refused_in_one_line(tmp_path):
-    done = tangy_app("--host", "0.0.0.0", "--passphrase", "teapot-42", "--store", str(tmp_path / "s.db"))
+@pytest.mark.parametrize("passphrase, letters", [("teapot-42", 9), (" " * 11 + "x", 1)])
+def test_a_passphrase_short_enough_to_guess_is_refused_in_one_line(tmp_path, passphrase, letters):
+    done = tangy_app("--host", "0.0.0.0", "--passphrase", passphrase, "--store", str(tmp_path / "s.db"))
     assert done.returncode == 2 and done.stderr.count("\n") == 1
-    assert "the passphrase has 9 characters; give at least 12, or --passphrase generate" in done.stderr
+    assert (f"the passphrase has {letters} characters besides spaces; give at least 12, or --passphrase generate"
+            in done.stderr)
 
 
 def answer(url: str, headers: dict[str, str] | None = None, data: bytes | None = None):

@@ -26,6 +26,24 @@ def test_a_store_or_facility_of_the_wrong_kind_is_one_line_exit_2(tmp_path):
     assert_one_line(tangy_app("--facility", str(tmp_path), "--store", str(tmp_path)),
                     f"the store {tmp_path} is not a file: give a .db file with --store")
     assert a_file.read_text() == "not a folder"
+    policy = tmp_path / "bingo.json"
+    policy.write_text('{"format": "tangy_bt.policy"}')
+    assert_one_line(tangy_app("--facility", str(tmp_path), "--store", str(policy)),
+                    f"{policy} is not a demonstrations store (a policy or another file?)")
+    assert policy.read_text() == '{"format": "tangy_bt.policy"}'
+
+
+def test_on_every_address_the_app_prints_where_a_tablet_finds_it():
+    from pathlib import Path
+
+    from tangy_bt.app.server import network_addresses
+    from tangy_bt.app.state import AppSettings
+
+    settings = AppSettings(store=Path("s.db"), facility=Path("f"), host="0.0.0.0", port=8080, passphrase="x" * 12)
+    found = network_addresses(settings)
+    assert found and all(a.startswith("http://") and a.endswith(":8080/?key=xxxxxxxxxxxx") for a in found)
+    assert not any("127.0.0.1" in a for a in found)
+    assert network_addresses(AppSettings(store=Path("s.db"), facility=Path("f"), host="127.0.0.1", port=8080)) == []
 
 
 @pytest.mark.parametrize("host", ["nohost.invalid", "192.0.2.1"])  # no such name; an address not this computer's
