@@ -172,6 +172,11 @@ class AppState:
         game = self.game
         return game.emergency_stop() if game is not None and game.running else None
 
+    def release_stop(self) -> Confirmation | None:
+        """Release the emergency stop, from any thread; None when no game is running."""
+        game = self.game
+        return game.release_stop() if game is not None and game.running else None
+
     def contact(self) -> None:
         """A page of the app is open and in contact: the dead man's switch is fed."""
         game = self.game

@@ -54,7 +54,8 @@ def stop_answer(result: Confirmation | None) -> dict[str, Any]:
 
 
 class StopServer:
-    """The endpoint (``POST /stop``, ``POST /contact``) on ``host:port``, for pages served on ``app_port``."""
+    """The endpoint (``POST /stop``, ``POST /release``, ``POST /contact``) on ``host:port``, for pages
+    served on ``app_port``."""
 
     def __init__(self, state: AppState, *, host: str, port: int, app_port: int, passphrase: str | None) -> None:
         self.state = state
@@ -105,6 +106,10 @@ class StopServer:
         if path == "/stop":
             self.state.contact()  # the page that stops is there
             return stop_answer(self.state.emergency_stop())
+        if path == "/release":  # so a release does not wait on a busy event loop either
+            self.state.contact()
+            result = self.state.release_stop()
+            return {"released": result is not None, "confirmed": bool(result and result.confirmed)}
         if path == "/contact":
             self.state.contact()
             game = self.state.game
@@ -172,4 +177,5 @@ class _Handler(BaseHTTPRequestHandler):
         self._send(404, {"error": f"no {path} here"}) if answer is None else self._send(200, answer)
 
     def do_GET(self) -> None:  # noqa: N802
-        self._send(405, {"error": "POST /stop stops Tangy; POST /contact is a page's heartbeat"}, [("Allow", "POST")])
+        self._send(405, {"error": "POST /stop stops Tangy, POST /release releases the stop; "
+                                  "POST /contact is a page's heartbeat"}, [("Allow", "POST")])

@@ -11,6 +11,7 @@ import urllib.request
 import pytest
 
 from tangy_bt.app.live import GameRequest
+from tangy_bt.app.security import session_token
 from tangy_bt.app.state import AppSettings, AppState
 from tangy_bt.app.stop_server import StopServer
 
@@ -81,7 +82,7 @@ def test_the_endpoint_refuses_another_host_a_foreign_origin_and_in_passphrase_mo
     assert post(guarded, "/stop?key=wrong")[0] == 401
     assert post(guarded, "/contact", Cookie="tangy_key=nope")[0] == 401
     assert not game.console().estop, "no refused request stopped anything"
-    status, answer = post(guarded, "/stop", Cookie="tangy_key=blue-teapot-42", Origin=f"http://localhost:{APP_PORT}")
+    status, answer = post(guarded, "/stop", Cookie=f"tangy_key={session_token('blue-teapot-42')}", Origin=f"http://localhost:{APP_PORT}")
     assert status == 200 and answer["confirmed"]
 
 
@@ -100,3 +101,17 @@ def test_without_contact_the_game_pauses_says_why_and_does_not_resume_by_itself(
     assert game.console().paused and game.running
     game.set_paused(False)
     assert not game.console().paused and game.pause_reason is None
+
+
+def test_release_through_the_endpoint_lets_the_stopped_game_go_on_and_is_guarded_like_the_stop(state, endpoint):
+    server = endpoint()
+    game = state.start_game(GameRequest("bingo"))
+    wait_for(lambda: game.session.events.of_type("behavior"))
+    assert post(server, "/stop")[0] == 200 and game.console().estop
+    assert post(server, "/release", Origin="http://evil.example")[0] == 403
+    assert post(server, "/release", Host="rebound.example.com")[0] == 403
+    assert game.console().estop, "a refused release released nothing"
+    status, answer = post(server, "/release")
+    assert status == 200 and answer["released"], answer
+    assert not game.console().estop
+    assert post(endpoint(passphrase="blue-teapot-42"), "/release")[0] == 401
