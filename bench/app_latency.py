@@ -36,6 +36,7 @@ import sys
 import tempfile
 import threading
 import time
+from collections import Counter
 from pathlib import Path
 
 from playwright.sync_api import Error as PlaywrightError
@@ -48,25 +49,54 @@ OBSERVE = """() => { window.seen = []; const log = document.querySelector('[aria
     window.seen.push([Date.now(), n.textContent])))).observe(log, {childList: true, subtree: true}); }"""
 
 
-def start_app(folder: Path) -> tuple[subprocess.Popen, str]:
+def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
+        return s.getsockname()[1]
+
+
+def start_app(folder: Path) -> tuple[subprocess.Popen, str, int]:
+    """The app, its URL and its emergency stop's own port."""
+    port, stop_port = free_port(), free_port()
     env = {k: v for k, v in os.environ.items() if k != "PYTEST_CURRENT_TEST"}
     app = subprocess.Popen([sys.executable, "-m", "tangy_bt.cli", "app", "--no-browser", "--port", str(port),
-                            "--store", str(folder / "s.db"), "--facility", str(folder / "facility")], env=env,
+                            "--stop-port", str(stop_port), "--store", str(folder / "s.db"),
+                            "--facility", str(folder / "facility")], env=env,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     for _ in range(300):
         try:
             socket.create_connection(("127.0.0.1", port), timeout=0.2).close()
-            return app, f"http://127.0.0.1:{port}"
+            return app, f"http://127.0.0.1:{port}", stop_port
         except OSError:
             time.sleep(0.1)
     raise SystemExit("the app did not start")
 
 
-def events(path: Path) -> list[dict]:
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+def endpoint(stop_port: int, path: str) -> dict:
+    """POST to the emergency stop's own endpoint (its own thread: no event loop, no client limits)."""
+    connection = http.client.HTTPConnection("127.0.0.1", stop_port, timeout=10)
+    try:
+        connection.request("POST", path)
+        return json.loads(connection.getresponse().read())
+    finally:
+        connection.close()
+
+
+class EventLog:
+    """The game's events file, read incrementally (the bench polls it every 10 ms: re-reading the
+    whole file each time would itself load the 2 cores being measured)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path, self.offset, self.events = path, 0, []
+
+    def read(self) -> list[dict]:
+        with self.path.open("rb") as file:
+            file.seek(self.offset)
+            data = file.read()
+        complete = data.rfind(b"\n") + 1
+        self.offset += complete
+        self.events += [json.loads(line) for line in data[:complete].splitlines() if line.strip()]
+        return self.events
 
 
 SIZES = (("desktop", (1280, 800)), ("tablet", (768, 1024)))
@@ -215,6 +245,7 @@ class Clients:
         self.deadline = time.monotonic() + seconds
         self.done = threading.Event()
         self.requests = self.failures = 0
+        self.statuses: Counter[int] = Counter()
         self.threads = [threading.Thread(target=self._client, daemon=True) for _ in range(count)]
         for thread in self.threads:
             thread.start()
@@ -224,9 +255,11 @@ class Clients:
             try:
                 connection = http.client.HTTPConnection(self.host, int(self.port), timeout=10)
                 connection.request("GET", "/")
-                connection.getresponse().read()
+                answer = connection.getresponse()
+                answer.read()
                 connection.close()
                 self.requests += 1
+                self.statuses[answer.status] += 1
             except OSError:
                 self.failures += 1
                 time.sleep(0.05)
@@ -237,10 +270,31 @@ class Clients:
             thread.join(12)
 
 
-def wait_for_event(log: Path, since: int, kind: str, action: str | None = None, seconds: float = 30.0) -> dict | None:
+def settle(url: str, seconds: float = 180.0) -> None:
+    """Wait until the app serves a page again within a second: after the clients case its loop is
+    still working through the connections the load left queued."""
+    host, port = url.removeprefix("http://").split(":")
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline:
-        for event in events(log)[since:]:
+        started = time.monotonic()
+        try:
+            connection = http.client.HTTPConnection(host, int(port), timeout=30)
+            connection.request("GET", "/")
+            connection.getresponse().read()
+            connection.close()
+            if time.monotonic() - started < 1.0:
+                return
+        except OSError:
+            pass
+        time.sleep(1)
+    raise SystemExit(f"the app did not serve a page within a second again in {seconds:.0f} s")
+
+
+def wait_for_event(log: EventLog, since: int, kind: str, action: str | None = None,
+                   seconds: float = 30.0) -> dict | None:
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        for event in log.read()[since:]:
             if event["type"] == kind and (action is None or event.get("action") == action):
                 return event
         time.sleep(0.01)
@@ -261,7 +315,7 @@ class Load:
         elif case == "tabs":
             for _ in range(TABS):
                 page = browser.new_page(viewport={"width": 1280, "height": 800})
-                page.goto(url)
+                page.goto(url, timeout=120_000)
                 self.pages.append(page)
         elif case in ("learned", "gesture", "training"):
             self.pages.append(browser.new_page(viewport={"width": 1280, "height": 800}))
@@ -297,7 +351,8 @@ class Load:
         note = ""
         if self.clients is not None:
             self.clients.stop()
-            note = f"; {self.clients.requests} requests to / ({self.clients.failures} failed)"
+            answers = ", ".join(f"{n} x {status}" for status, n in sorted(self.clients.statuses.items()))
+            note = f"; {self.clients.requests} requests to / ({answers}; {self.clients.failures} failed to connect)"
         if self.cpu is not None:
             self.cpu.kill()
             self.cpu.wait()
@@ -306,23 +361,24 @@ class Load:
         return note
 
 
-def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], list[float], int, int, list[str]]:
-    """Click the Emergency stop ``stops`` times; returns (ms to applied, ms to preempted, applied,
-    attempted, what went wrong). A click the page could not take (it was reloading) is a stop
-    attempted and not applied."""
+def measure_stops(tab, log: EventLog, load: Load, stops: int, stop_port: int
+                  ) -> tuple[list[float], list[float], int, int, list[str]]:
+    """Click the Emergency stop ``stops`` times on the tab opened before the load began (never
+    reloaded: a caregiver's page is already open when the room gets busy); returns (ms to applied,
+    ms to preempted, applied, attempted, what went wrong). A click the page could not take is a
+    stop attempted and not applied."""
     applied_ms, preempted_ms, applied, problems = [], [], 0, []
     attempted = 0
     for _ in range(stops):
         try:
-            running_again(tab)
-        except PlaywrightError:
-            problems.append("no stop tried: Release or Resume (over the websocket) could not be clicked")
+            running_again(tab, log, stop_port)
+        except (PlaywrightError, OSError, RuntimeError) as exc:
+            problems.append(f"no stop tried: the game did not go on ({str(exc).splitlines()[0]})")
             continue
         attempted += 1
         try:
-            time.sleep(1.5)  # let the robot start a behavior
             load.before_stop()
-            before = len(events(log))
+            before = len(log.read())
             clicked = time.time()
             tab.get_by_role("button", name="Emergency stop (Esc)").click(no_wait_after=True, timeout=30_000)
             clicked = tab.evaluate("window.tangyStoppedAt || 0") / 1000 or clicked
@@ -331,19 +387,15 @@ def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], 
             continue
         stop = wait_for_event(log, before, "console", "emergency_stop")
         if stop is None:
-            problems.append("clicked, never applied")
+            late = [e for e in log.read()[before - 20:] if e["type"] == "console"]
+            problems.append(f"clicked, never applied (page's stop sent at {tab.evaluate('window.tangyStoppedAt')}, "
+                            f"clicked {clicked:.3f}; stopped now: {stopped(stop_port)}; console events: {late})")
             continue
         applied += 1
         applied_ms.append(1000 * (stop["wall"] - clicked))
         preempted = wait_for_event(log, before, "interrupted", seconds=2.0)
         if preempted is not None:
             preempted_ms.append(1000 * (preempted["wall"] - clicked))
-        after = len(events(log))
-        try:
-            tab.get_by_role("button", name="Release emergency stop").click(timeout=60_000)
-        except PlaywrightError:
-            problems.append("Release could not be clicked")
-        wait_for_event(log, after, "console", "release_stop", seconds=60)
     return applied_ms, preempted_ms, applied, attempted, problems
 
 
@@ -359,33 +411,38 @@ def case_line(case: str, applied: int, attempted: int, applied_ms: list[float], 
             f"{figures('behavior preempted', preempted_ms)} ({len(preempted_ms)} preempted; {note})")
 
 
-def running_again(tab) -> None:
-    """Each stop starts from a running game: release a stop, resume a pause left from before."""
-    for name in ("Release emergency stop", "Resume"):
-        button = tab.get_by_role("button", name=name, exact=True)
-        if button.is_visible():
-            button.click(timeout=60_000)
-    tab.get_by_text("Bingo: running").wait_for(timeout=60_000)
+def stopped(stop_port: int) -> bool:
+    return endpoint(stop_port, "/contact")["stop"] is not None
 
 
-def reopen(tab, url: str, tries: int = 5) -> None:
-    """Load the page again (after a case that may have left it reloading)."""
+def running_again(tab, log: EventLog, stop_port: int, tries: int = 3) -> None:
+    """Each stop starts from a behavior under way. A stop left from before is released through the
+    stop's own endpoint (over the websocket, a release may wait on a loaded event loop for
+    minutes); a pause left by the dead man's switch is resumed on the page. A stop that arrives
+    late from before (the button's websocket message, queued behind the load) is released again."""
     for _ in range(tries):
-        try:
-            tab.goto(url, timeout=60_000)
-            tab.get_by_role("button", name="Emergency stop (Esc)").wait_for(timeout=60_000)
+        since = len(log.read())
+        if stopped(stop_port):
+            endpoint(stop_port, "/release")
+        resume = tab.get_by_role("button", name="Resume", exact=True)
+        if resume.is_visible():
+            resume.click(timeout=60_000)
+        if wait_for_event(log, since, "behavior", seconds=60) is None:
+            recent = [(e["type"], e.get("action") or e.get("name") or e.get("behavior")) for e in log.read()[since:]]
+            raise RuntimeError(f"no behavior started within 60 s (stopped: {stopped(stop_port)}; since the "
+                               f"release: {recent[-12:]})")
+        time.sleep(0.5)  # the behavior is under way when the stop comes
+        if not stopped(stop_port):
             return
-        except PlaywrightError:
-            time.sleep(2)
-    raise SystemExit("the Facilitate page did not load again")
+    raise RuntimeError(f"stopped again {tries} times right after a release")
 
 
-def page_latency(tab, log: Path, seconds: float) -> list[float]:
+def page_latency(tab, log: EventLog, seconds: float) -> list[float]:
     tab.evaluate(OBSERVE)
     time.sleep(seconds)
     seen = tab.evaluate("window.seen")
     page_ms = []
-    for event in (e for e in events(log) if e["type"] == "behavior" and e.get("speech")):
+    for event in (e for e in log.read() if e["type"] == "behavior" and e.get("speech")):
         stamp = time.strftime("[%H:%M:%S]", time.gmtime(int(event["t"])))  # the transcript's clock
         shown = [at for at, text in seen if text.startswith(stamp) and event["speech"] in text]
         if shown:
@@ -412,7 +469,7 @@ def main() -> None:
         folder = Path(scratch)
         if {"learned", "training"} & set(cases):
             prepare_facility(folder, args.policy_trees)
-        app, url = start_app(folder)
+        app, url, stop_port = start_app(folder)
         try:
             browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
             if args.screenshots:
@@ -424,7 +481,7 @@ def main() -> None:
             tab.goto(url)
             tab.get_by_role("button", name="Start game").click()
             tab.get_by_text("Bingo: running").wait_for()
-            log = next((folder / "facility" / "events").glob("*-bingo.jsonl"))  # the app keeps it there
+            log = EventLog(next((folder / "facility" / "events").glob("*-bingo.jsonl")))  # the app keeps it there
             other.goto(url)
             if args.screenshots:
                 time.sleep(12)
@@ -434,15 +491,15 @@ def main() -> None:
                 started = time.monotonic()
                 load = Load(case, browser, url, args.load_seconds)
                 try:
-                    applied_ms, preempted_ms, applied, attempted, problems = measure_stops(tab, log, load,
-                                                                                          args.stops)
+                    applied_ms, preempted_ms, applied, attempted, problems = measure_stops(
+                        tab, log, load, args.stops, stop_port)
                 finally:
                     note = load.close()
                 problems = f"; {len(problems)} problems: {sorted(set(problems))}" if problems else ""
                 print(case_line(case, applied, attempted, applied_ms, preempted_ms,
                                 f"{time.monotonic() - started:.0f} s{note}{problems}"), flush=True)
-                reopen(tab, url)  # the next case starts from a page that has loaded
-            paused = [e for e in events(log) if e["type"] == "console" and e.get("by") == "The app"]
+                settle(url)  # the next case starts on an app that has caught up
+            paused = [e for e in log.read() if e["type"] == "console" and e.get("by") == "The app"]
             browser.close()
         finally:
             app.terminate()
