@@ -418,8 +418,9 @@ def stopped(stop_port: int) -> bool:
 def running_again(tab, log: EventLog, stop_port: int, tries: int = 3) -> None:
     """Each stop starts from a behavior under way. A stop left from before is released through the
     stop's own endpoint (over the websocket, a release may wait on a loaded event loop for
-    minutes); a pause left by the dead man's switch is resumed on the page. A stop that arrives
-    late from before (the button's websocket message, queued behind the load) is released again."""
+    minutes); a pause left by the dead man's switch is resumed on the page. The button's own
+    websocket message for the last stop may arrive after that release (queued behind the load)
+    and stop the game again: it is released again."""
     for _ in range(tries):
         since = len(log.read())
         if stopped(stop_port):
@@ -427,13 +428,16 @@ def running_again(tab, log: EventLog, stop_port: int, tries: int = 3) -> None:
         resume = tab.get_by_role("button", name="Resume", exact=True)
         if resume.is_visible():
             resume.click(timeout=60_000)
-        if wait_for_event(log, since, "behavior", seconds=60) is None:
-            recent = [(e["type"], e.get("action") or e.get("name") or e.get("behavior")) for e in log.read()[since:]]
-            raise RuntimeError(f"no behavior started within 60 s (stopped: {stopped(stop_port)}; since the "
-                               f"release: {recent[-12:]})")
-        time.sleep(0.5)  # the behavior is under way when the stop comes
-        if not stopped(stop_port):
-            return
+        started = wait_for_event(log, since, "behavior", seconds=20)
+        if started is None and not stopped(stop_port):
+            started = wait_for_event(log, since, "behavior", seconds=40)
+        if started is not None:
+            time.sleep(0.5)  # the behavior is under way when the stop comes
+            if not stopped(stop_port):
+                return
+        if started is None and not stopped(stop_port):
+            recent = [(e["type"], e.get("action") or e.get("name")) for e in log.read()[since:]]
+            raise RuntimeError(f"no behavior started within 60 s of a release (since: {recent[-12:]})")
     raise RuntimeError(f"stopped again {tries} times right after a release")
 
 
