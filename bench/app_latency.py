@@ -20,6 +20,32 @@ The load generator, the CPU-bound job, the browser and the app all share this ma
 the same wall clock (app events carry ``wall``; the page's ``Date.now()`` stamps the click).
 Everything is bounded in count and time, on 127.0.0.1 only.
 
+The caregiver's tab is opened, and its websocket connected, before any load starts, and is never
+reloaded (a caregiver's page is already open when the room gets busy). The stop is clicked on it;
+between stops the bench releases through the stop's own endpoint (``POST /release``): a release
+over the websocket may wait on a loaded event loop. The load clients and the browser all come
+from 127.0.0.1, so the app's per-address limits apply to both; the stop's endpoint is a server
+of its own, behind none of them.
+
+Measured 2026-12-15 (2 cores shared by the app, the browser, the load and other work: load
+average 3-6), 12 stops per case, ms from the click::
+
+    case      applied  preempted median  worst  click->applied median
+    idle       12/12        59             75        5
+    clients    12/12        71            159       16
+    tabs       12/12        61             74        4
+    learned    12/12        96            213        7
+    gesture    12/12        66            129        7
+    training   12/12        43            112        5
+
+The clients case varies most from run to run. Five earlier runs of it (10-12 stops each, load
+average 4-8) had worst preempted 946, 253, 135, 310 and 844 ms. The switch is set within tens of
+ms every time; the tree's next tick then waits for the interpreter, which the event loop keeps
+busy with the load's pages. In the first of those runs one click of ten was followed by no stop
+event: the bench released through the endpoint, and the button's websocket message for the
+previous stop, queued behind the load, set the switch again just before the click (later runs
+showed this as a stop right after a release, which the bench now releases again).
+
 Run: python bench/app_latency.py [--cases idle,tabs] [--stops 10] [--seconds 60] [--screenshots DIR]
 """
 
