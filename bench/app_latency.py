@@ -20,6 +20,32 @@ The load generator, the CPU-bound job, the browser and the app all share this ma
 the same wall clock (app events carry ``wall``; the page's ``Date.now()`` stamps the click).
 Everything is bounded in count and time, on 127.0.0.1 only.
 
+The caregiver's tab is opened, and its websocket connected, before any load starts, and is never
+reloaded (a caregiver's page is already open when the room gets busy). The stop is clicked on it;
+between stops the bench releases through the stop's own endpoint (``POST /release``): a release
+over the websocket may wait on a loaded event loop. The load clients and the browser all come
+from 127.0.0.1, so the app's per-address limits apply to both; the stop's endpoint is a server
+of its own, behind none of them.
+
+Measured 2026-12-15 (2 cores shared by the app, the browser, the load and other work: load
+average 3-6), 12 stops per case, ms from the click::
+
+    case      applied  preempted median  worst  click->applied median
+    idle       12/12        59             75        5
+    clients    12/12        71            159       16
+    tabs       12/12        61             74        4
+    learned    12/12        96            213        7
+    gesture    12/12        66            129        7
+    training   12/12        43            112        5
+
+The clients case varies most from run to run. Five earlier runs of it (10-12 stops each, load
+average 4-8) had worst preempted 946, 253, 135, 310 and 844 ms. The switch is set within tens of
+ms every time; the tree's next tick then waits for the interpreter, which the event loop keeps
+busy with the load's pages. In the first of those runs one click of ten was followed by no stop
+event: the bench released through the endpoint, and the button's websocket message for the
+previous stop, queued behind the load, set the switch again just before the click (later runs
+showed this as a stop right after a release, which the bench now releases again).
+
 Run: python bench/app_latency.py [--cases idle,tabs] [--stops 10] [--seconds 60] [--screenshots DIR]
 """
 
@@ -36,6 +62,7 @@ import sys
 import tempfile
 import threading
 import time
+from collections import Counter
 from pathlib import Path
 
 from playwright.sync_api import Error as PlaywrightError
@@ -48,25 +75,54 @@ OBSERVE = """() => { window.seen = []; const log = document.querySelector('[aria
     window.seen.push([Date.now(), n.textContent])))).observe(log, {childList: true, subtree: true}); }"""
 
 
-def start_app(folder: Path) -> tuple[subprocess.Popen, str]:
+def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
+        return s.getsockname()[1]
+
+
+def start_app(folder: Path) -> tuple[subprocess.Popen, str, int]:
+    """The app, its URL and its emergency stop's own port."""
+    port, stop_port = free_port(), free_port()
     env = {k: v for k, v in os.environ.items() if k != "PYTEST_CURRENT_TEST"}
     app = subprocess.Popen([sys.executable, "-m", "tangy_bt.cli", "app", "--no-browser", "--port", str(port),
-                            "--store", str(folder / "s.db"), "--facility", str(folder / "facility")], env=env,
+                            "--stop-port", str(stop_port), "--store", str(folder / "s.db"),
+                            "--facility", str(folder / "facility")], env=env,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     for _ in range(300):
         try:
             socket.create_connection(("127.0.0.1", port), timeout=0.2).close()
-            return app, f"http://127.0.0.1:{port}"
+            return app, f"http://127.0.0.1:{port}", stop_port
         except OSError:
             time.sleep(0.1)
     raise SystemExit("the app did not start")
 
 
-def events(path: Path) -> list[dict]:
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+def endpoint(stop_port: int, path: str) -> dict:
+    """POST to the emergency stop's own endpoint (its own thread: no event loop, no client limits)."""
+    connection = http.client.HTTPConnection("127.0.0.1", stop_port, timeout=10)
+    try:
+        connection.request("POST", path)
+        return json.loads(connection.getresponse().read())
+    finally:
+        connection.close()
+
+
+class EventLog:
+    """The game's events file, read incrementally (the bench polls it every 10 ms: re-reading the
+    whole file each time would itself load the 2 cores being measured)."""
+
+    def __init__(self, path: Path) -> None:
+        self.path, self.offset, self.events = path, 0, []
+
+    def read(self) -> list[dict]:
+        with self.path.open("rb") as file:
+            file.seek(self.offset)
+            data = file.read()
+        complete = data.rfind(b"\n") + 1
+        self.offset += complete
+        self.events += [json.loads(line) for line in data[:complete].splitlines() if line.strip()]
+        return self.events
 
 
 SIZES = (("desktop", (1280, 800)), ("tablet", (768, 1024)))
@@ -215,6 +271,7 @@ class Clients:
         self.deadline = time.monotonic() + seconds
         self.done = threading.Event()
         self.requests = self.failures = 0
+        self.statuses: Counter[int] = Counter()
         self.threads = [threading.Thread(target=self._client, daemon=True) for _ in range(count)]
         for thread in self.threads:
             thread.start()
@@ -224,9 +281,11 @@ class Clients:
             try:
                 connection = http.client.HTTPConnection(self.host, int(self.port), timeout=10)
                 connection.request("GET", "/")
-                connection.getresponse().read()
+                answer = connection.getresponse()
+                answer.read()
                 connection.close()
                 self.requests += 1
+                self.statuses[answer.status] += 1
             except OSError:
                 self.failures += 1
                 time.sleep(0.05)
@@ -237,10 +296,31 @@ class Clients:
             thread.join(12)
 
 
-def wait_for_event(log: Path, since: int, kind: str, action: str | None = None, seconds: float = 30.0) -> dict | None:
+def settle(url: str, seconds: float = 180.0) -> None:
+    """Wait until the app serves a page again within a second: after the clients case its loop is
+    still working through the connections the load left queued."""
+    host, port = url.removeprefix("http://").split(":")
     deadline = time.monotonic() + seconds
     while time.monotonic() < deadline:
-        for event in events(log)[since:]:
+        started = time.monotonic()
+        try:
+            connection = http.client.HTTPConnection(host, int(port), timeout=30)
+            connection.request("GET", "/")
+            connection.getresponse().read()
+            connection.close()
+            if time.monotonic() - started < 1.0:
+                return
+        except OSError:
+            pass
+        time.sleep(1)
+    raise SystemExit(f"the app did not serve a page within a second again in {seconds:.0f} s")
+
+
+def wait_for_event(log: EventLog, since: int, kind: str, action: str | None = None,
+                   seconds: float = 30.0) -> dict | None:
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        for event in log.read()[since:]:
             if event["type"] == kind and (action is None or event.get("action") == action):
                 return event
         time.sleep(0.01)
@@ -261,7 +341,7 @@ class Load:
         elif case == "tabs":
             for _ in range(TABS):
                 page = browser.new_page(viewport={"width": 1280, "height": 800})
-                page.goto(url)
+                page.goto(url, timeout=120_000)
                 self.pages.append(page)
         elif case in ("learned", "gesture", "training"):
             self.pages.append(browser.new_page(viewport={"width": 1280, "height": 800}))
@@ -297,7 +377,8 @@ class Load:
         note = ""
         if self.clients is not None:
             self.clients.stop()
-            note = f"; {self.clients.requests} requests to / ({self.clients.failures} failed)"
+            answers = ", ".join(f"{n} x {status}" for status, n in sorted(self.clients.statuses.items()))
+            note = f"; {self.clients.requests} requests to / ({answers}; {self.clients.failures} failed to connect)"
         if self.cpu is not None:
             self.cpu.kill()
             self.cpu.wait()
@@ -306,23 +387,24 @@ class Load:
         return note
 
 
-def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], list[float], int, int, list[str]]:
-    """Click the Emergency stop ``stops`` times; returns (ms to applied, ms to preempted, applied,
-    attempted, what went wrong). A click the page could not take (it was reloading) is a stop
-    attempted and not applied."""
+def measure_stops(tab, log: EventLog, load: Load, stops: int, stop_port: int
+                  ) -> tuple[list[float], list[float], int, int, list[str]]:
+    """Click the Emergency stop ``stops`` times on the tab opened before the load began (never
+    reloaded: a caregiver's page is already open when the room gets busy); returns (ms to applied,
+    ms to preempted, applied, attempted, what went wrong). A click the page could not take is a
+    stop attempted and not applied."""
     applied_ms, preempted_ms, applied, problems = [], [], 0, []
     attempted = 0
     for _ in range(stops):
         try:
-            running_again(tab)
-        except PlaywrightError:
-            problems.append("no stop tried: Release or Resume (over the websocket) could not be clicked")
+            running_again(tab, log, stop_port)
+        except (PlaywrightError, OSError, RuntimeError) as exc:
+            problems.append(f"no stop tried: the game did not go on ({str(exc).splitlines()[0]})")
             continue
         attempted += 1
         try:
-            time.sleep(1.5)  # let the robot start a behavior
             load.before_stop()
-            before = len(events(log))
+            before = len(log.read())
             clicked = time.time()
             tab.get_by_role("button", name="Emergency stop (Esc)").click(no_wait_after=True, timeout=30_000)
             clicked = tab.evaluate("window.tangyStoppedAt || 0") / 1000 or clicked
@@ -331,19 +413,15 @@ def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], 
             continue
         stop = wait_for_event(log, before, "console", "emergency_stop")
         if stop is None:
-            problems.append("clicked, never applied")
+            late = [e for e in log.read()[before - 20:] if e["type"] == "console"]
+            problems.append(f"clicked, never applied (page's stop sent at {tab.evaluate('window.tangyStoppedAt')}, "
+                            f"clicked {clicked:.3f}; stopped now: {stopped(stop_port)}; console events: {late})")
             continue
         applied += 1
         applied_ms.append(1000 * (stop["wall"] - clicked))
         preempted = wait_for_event(log, before, "interrupted", seconds=2.0)
         if preempted is not None:
             preempted_ms.append(1000 * (preempted["wall"] - clicked))
-        after = len(events(log))
-        try:
-            tab.get_by_role("button", name="Release emergency stop").click(timeout=60_000)
-        except PlaywrightError:
-            problems.append("Release could not be clicked")
-        wait_for_event(log, after, "console", "release_stop", seconds=60)
     return applied_ms, preempted_ms, applied, attempted, problems
 
 
@@ -359,33 +437,42 @@ def case_line(case: str, applied: int, attempted: int, applied_ms: list[float], 
             f"{figures('behavior preempted', preempted_ms)} ({len(preempted_ms)} preempted; {note})")
 
 
-def running_again(tab) -> None:
-    """Each stop starts from a running game: release a stop, resume a pause left from before."""
-    for name in ("Release emergency stop", "Resume"):
-        button = tab.get_by_role("button", name=name, exact=True)
-        if button.is_visible():
-            button.click(timeout=60_000)
-    tab.get_by_text("Bingo: running").wait_for(timeout=60_000)
+def stopped(stop_port: int) -> bool:
+    return endpoint(stop_port, "/contact")["stop"] is not None
 
 
-def reopen(tab, url: str, tries: int = 5) -> None:
-    """Load the page again (after a case that may have left it reloading)."""
+def running_again(tab, log: EventLog, stop_port: int, tries: int = 3) -> None:
+    """Each stop starts from a behavior under way. A stop left from before is released through the
+    stop's own endpoint (over the websocket, a release may wait on a loaded event loop for
+    minutes); a pause left by the dead man's switch is resumed on the page. The button's own
+    websocket message for the last stop may arrive after that release (queued behind the load)
+    and stop the game again: it is released again."""
     for _ in range(tries):
-        try:
-            tab.goto(url, timeout=60_000)
-            tab.get_by_role("button", name="Emergency stop (Esc)").wait_for(timeout=60_000)
-            return
-        except PlaywrightError:
-            time.sleep(2)
-    raise SystemExit("the Facilitate page did not load again")
+        since = len(log.read())
+        if stopped(stop_port):
+            endpoint(stop_port, "/release")
+        resume = tab.get_by_role("button", name="Resume", exact=True)
+        if resume.is_visible():
+            resume.click(timeout=60_000)
+        started = wait_for_event(log, since, "behavior", seconds=20)
+        if started is None and not stopped(stop_port):
+            started = wait_for_event(log, since, "behavior", seconds=40)
+        if started is not None:
+            time.sleep(0.5)  # the behavior is under way when the stop comes
+            if not stopped(stop_port):
+                return
+        if started is None and not stopped(stop_port):
+            recent = [(e["type"], e.get("action") or e.get("name")) for e in log.read()[since:]]
+            raise RuntimeError(f"no behavior started within 60 s of a release (since: {recent[-12:]})")
+    raise RuntimeError(f"stopped again {tries} times right after a release")
 
 
-def page_latency(tab, log: Path, seconds: float) -> list[float]:
+def page_latency(tab, log: EventLog, seconds: float) -> list[float]:
     tab.evaluate(OBSERVE)
     time.sleep(seconds)
     seen = tab.evaluate("window.seen")
     page_ms = []
-    for event in (e for e in events(log) if e["type"] == "behavior" and e.get("speech")):
+    for event in (e for e in log.read() if e["type"] == "behavior" and e.get("speech")):
         stamp = time.strftime("[%H:%M:%S]", time.gmtime(int(event["t"])))  # the transcript's clock
         shown = [at for at, text in seen if text.startswith(stamp) and event["speech"] in text]
         if shown:
@@ -412,7 +499,7 @@ def main() -> None:
         folder = Path(scratch)
         if {"learned", "training"} & set(cases):
             prepare_facility(folder, args.policy_trees)
-        app, url = start_app(folder)
+        app, url, stop_port = start_app(folder)
         try:
             browser = playwright.chromium.launch(executable_path="/usr/bin/chromium", args=FLAGS)
             if args.screenshots:
@@ -424,7 +511,7 @@ def main() -> None:
             tab.goto(url)
             tab.get_by_role("button", name="Start game").click()
             tab.get_by_text("Bingo: running").wait_for()
-            log = next((folder / "facility" / "events").glob("*-bingo.jsonl"))  # the app keeps it there
+            log = EventLog(next((folder / "facility" / "events").glob("*-bingo.jsonl")))  # the app keeps it there
             other.goto(url)
             if args.screenshots:
                 time.sleep(12)
@@ -434,15 +521,15 @@ def main() -> None:
                 started = time.monotonic()
                 load = Load(case, browser, url, args.load_seconds)
                 try:
-                    applied_ms, preempted_ms, applied, attempted, problems = measure_stops(tab, log, load,
-                                                                                          args.stops)
+                    applied_ms, preempted_ms, applied, attempted, problems = measure_stops(
+                        tab, log, load, args.stops, stop_port)
                 finally:
                     note = load.close()
                 problems = f"; {len(problems)} problems: {sorted(set(problems))}" if problems else ""
                 print(case_line(case, applied, attempted, applied_ms, preempted_ms,
                                 f"{time.monotonic() - started:.0f} s{note}{problems}"), flush=True)
-                reopen(tab, url)  # the next case starts from a page that has loaded
-            paused = [e for e in events(log) if e["type"] == "console" and e.get("by") == "The app"]
+                settle(url)  # the next case starts on an app that has caught up
+            paused = [e for e in log.read() if e["type"] == "console" and e.get("by") == "The app"]
             browser.close()
         finally:
             app.terminate()
