@@ -136,9 +136,11 @@ def facilitate_page(state: AppState) -> None:
     _live_view(state, live, setup)
 
 
-def _option_inputs(activity: Any, box: ui.element) -> dict[str, ui.element]:
+def _option_inputs(activity: Any, box: ui.element, inputs: dict[str, ui.element]) -> None:
+    """Replace the option fields, in ``box`` and in ``inputs``, by ``activity``'s: the form sends
+    exactly the chosen activity's options, never one left from the activity chosen before."""
     box.clear()
-    inputs: dict[str, ui.element] = {}
+    inputs.clear()
     with box:
         for option in activity.options:
             label = f"{option.name.replace('_', ' ').capitalize()}: {option.help}"
@@ -150,7 +152,6 @@ def _option_inputs(activity: Any, box: ui.element) -> dict[str, ui.element]:
                                                 precision=0 if option.kind == "int" else None).classes("w-96")
             else:
                 inputs[option.name] = ui.input(label, value=str(default)).classes("w-96")
-    return inputs
 
 
 def residents_editor(state: AppState) -> Callable[[], list[RosterEntry]]:
@@ -218,9 +219,9 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
             seed = ui.number("Seed (same seed, same game)", value=0, min=0, precision=0).classes("w-64")
         residents = residents_editor(state)
         options_box = ui.row().classes("gap-4")
-        inputs = _option_inputs(state.activity(activity.value), options_box)
-        activity.on_value_change(lambda e: inputs.update(_option_inputs(state.activity(e.value),
-                                                                         options_box)))
+        inputs: dict[str, ui.element] = {}
+        _option_inputs(state.activity(activity.value), options_box, inputs)
+        activity.on_value_change(lambda e: _option_inputs(state.activity(e.value), options_box, inputs))
         with ui.row().classes("items-end gap-4"):
             policy = ui.input("Trained policy file (empty: the built-in demonstrations)").classes("w-96")
             vision = ui.checkbox("Use the cameras (vision)")

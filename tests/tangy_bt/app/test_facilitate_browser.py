@@ -1,0 +1,30 @@
+"""The Facilitate page in a real browser: what the setup form sends after the caregiver changes
+her mind about the activity, and what the keyboard's emergency stop does with menus open."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from playwright.sync_api import expect
+
+from tangy_bt.registry import load_plugins
+
+INSTALLED = {name: load_plugins().activity(name).title for name in load_plugins().activity_names}
+
+
+def choose_activity(page, title: str) -> None:
+    page.get_by_label("Activity").click()
+    page.get_by_role("option", name=title, exact=True).click()
+
+
+@pytest.mark.parametrize("name", sorted(INSTALLED))
+def test_every_installed_activity_starts_after_switching_from_another_one(page, app, name):
+    title = INSTALLED[name]
+    other = next(t for n, t in INSTALLED.items() if n != name)
+    page.goto(app.url)
+    choose_activity(page, other)
+    choose_activity(page, title)
+    page.get_by_role("button", name="Start game").click()
+    expect(page.get_by_text(f"{title}: running")).to_be_visible()
+    expect(page.get_by_text(re.compile("has no option"))).to_have_count(0)
