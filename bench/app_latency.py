@@ -41,6 +41,8 @@ from pathlib import Path
 from playwright.sync_api import Error as PlaywrightError
 from playwright.sync_api import sync_playwright
 
+from tangy_bt.app.pages import STOP_BUTTON
+
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 OBSERVE = """() => { window.seen = []; const log = document.querySelector('[aria-label="Transcript"]');
@@ -324,7 +326,7 @@ def measure_stops(tab, log: Path, load: Load, stops: int) -> tuple[list[float], 
             load.before_stop()
             before = len(events(log))
             clicked = time.time()
-            tab.get_by_role("button", name="Emergency stop (Esc)").click(no_wait_after=True, timeout=30_000)
+            tab.get_by_role("button", name=STOP_BUTTON).click(no_wait_after=True, timeout=30_000)
             clicked = tab.evaluate("window.tangyStoppedAt || 0") / 1000 or clicked
         except PlaywrightError as exc:
             problems.append(f"the stop could not be clicked ({str(exc).splitlines()[0]})")
@@ -373,7 +375,7 @@ def reopen(tab, url: str, tries: int = 5) -> None:
     for _ in range(tries):
         try:
             tab.goto(url, timeout=60_000)
-            tab.get_by_role("button", name="Emergency stop (Esc)").wait_for(timeout=60_000)
+            tab.get_by_role("button", name=STOP_BUTTON).wait_for(timeout=60_000)
             return
         except PlaywrightError:
             time.sleep(2)

@@ -46,8 +46,12 @@ body { font-size: 18px; }
 #tangy-stop-answer.unconfirmed { color: #b00020; }
 """
 
-#: The emergency stop's key (the button says it).
-STOP_KEY = "Escape"
+#: The emergency stop's key (the button says it). Not Esc: that is how people close a drop-down
+#: or a dialog, and a menu closed mid-game must not stop the robot. F2 is a single key next to
+#: Esc that no menu, dialog or the browser uses (F1 opens the browser's help, F5 reloads).
+STOP_KEY = "F2"
+#: The emergency stop button's name: what it does and its key.
+STOP_BUTTON = f"Emergency stop ({STOP_KEY})"
 #: How often each page tells the stop endpoint it is there (the dead man's switch listens).
 HEARTBEAT_MS = 1000
 
@@ -121,7 +125,7 @@ def header(state: AppState, current: str) -> None:
                 link = ui.link(name, path).classes("text-white text-lg q-px-sm")
                 if name == current:
                     link.props('aria-current="page"').classes("underline")
-        ui.button("Emergency stop (Esc)", on_click=stop).classes("tangy-estop").props(
+        ui.button(STOP_BUTTON, on_click=stop).classes("tangy-estop").props(
             "unelevated color=red-10 text-color=white")
     ui.keyboard(on_key=lambda e: stop() if e.key == STOP_KEY and e.action.keydown else None, ignore=[])
 

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import pytest
 
+from tangy_bt.app.pages import STOP_BUTTON
+
 CHROMIUM = Path("/usr/bin/chromium")
 #: The flags that work on this kind of machine (../shared/FACTS.md): no sandbox, no GPU, and no
 #: background networking, which otherwise keeps trying to reach hosts it cannot.
@@ -109,7 +111,7 @@ def stop_in_another_tab(browser, app):
     context = browser.new_context()
     tab = context.new_page()
     tab.goto(app.url)
-    stop = tab.get_by_role("button", name="Emergency stop (Esc)")
+    stop = tab.get_by_role("button", name=STOP_BUTTON)
     expect(stop).to_be_visible()
 
     def press() -> None:

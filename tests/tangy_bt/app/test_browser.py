@@ -11,6 +11,8 @@ import time
 
 from playwright.sync_api import expect
 
+from tangy_bt.app.pages import STOP_KEY
+
 TEN_CLICKS = ["Greet players", "Call out a Bingo number", "Call out a Bingo number", "Encourage a player",
               "Call out a Bingo number", "Tell a joke", "Call out a Bingo number"]
 
@@ -75,7 +77,7 @@ def test_a_game_is_paused_resumed_and_emergency_stopped_from_the_page_and_the_ev
     page.get_by_role("button", name="Resume").click()
     expect(page.get_by_text("Bingo: running")).to_be_visible()
     time.sleep(1.5)  # the robot calls a number or two
-    page.keyboard.press("Escape")  # the emergency stop's key
+    page.keyboard.press(STOP_KEY)  # the emergency stop's key
     expect(page.get_by_text("Bingo: EMERGENCY STOP")).to_be_visible()
     page.get_by_role("button", name="End game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()

@@ -8,6 +8,7 @@ import re
 import pytest
 from playwright.sync_api import expect
 
+from tangy_bt.app.pages import STOP_KEY
 from tangy_bt.registry import load_plugins
 
 INSTALLED = {name: load_plugins().activity(name).title for name in load_plugins().activity_names}
@@ -28,3 +29,21 @@ def test_every_installed_activity_starts_after_switching_from_another_one(page, 
     page.get_by_role("button", name="Start game").click()
     expect(page.get_by_text(f"{title}: running")).to_be_visible()
     expect(page.get_by_text(re.compile("has no option"))).to_have_count(0)
+
+
+def test_esc_closes_a_menu_mid_game_and_only_the_stop_key_stops_the_robot(page, app):
+    page.goto(app.url)
+    page.get_by_role("checkbox", name="Supervise: show each behavior before it starts").click()
+    page.get_by_label("Your name (saved with every behavior you pick)").fill("Bea")
+    page.get_by_role("button", name="Start game").click()
+    expect(page.get_by_text("Tangy is about to: Greet players")).to_be_visible()
+    page.get_by_label("Or do this instead").click()
+    expect(page.get_by_role("option", name="Tell a joke")).to_be_visible()
+    page.keyboard.press("Escape")
+    expect(page.get_by_role("option", name="Tell a joke")).to_have_count(0)
+    page.wait_for_timeout(1000)  # a stop, had Esc sent one, would be shown by now
+    expect(page.get_by_text("Bingo: running")).to_be_visible()
+    expect(page.get_by_text(re.compile("Emergency stop:"))).to_have_count(0)
+    page.keyboard.press(STOP_KEY)
+    expect(page.get_by_text("Bingo: EMERGENCY STOP")).to_be_visible()
+    expect(page.get_by_role("button", name=f"Emergency stop ({STOP_KEY})")).to_be_visible()

@@ -9,6 +9,8 @@ import re
 import pytest
 from playwright.sync_api import expect
 
+from tangy_bt.app.pages import STOP_KEY
+
 PASSPHRASE = "blue-teapot-42"
 
 
@@ -66,5 +68,5 @@ def test_in_passphrase_mode_the_key_stops_the_game_through_the_endpoint_with_the
     cut_websocket(page)
     start_game(page, f"{guarded.url}/?key={PASSPHRASE}", events)
     cut_websocket.now()
-    page.keyboard.press("Escape")
+    page.keyboard.press(STOP_KEY)
     assert_stopped_by_the_endpoint(page, events)
