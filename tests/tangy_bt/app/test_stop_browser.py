@@ -14,8 +14,11 @@ from tangy_bt.app.pages import STOP_KEY
 PASSPHRASE = "blue-teapot-42"
 
 
-def events_of(path) -> list[dict]:
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+def events_of(facility) -> list[dict]:
+    """The game's record, which the app keeps in the facility."""
+    kept = sorted((facility / "events").glob("*-bingo.jsonl"))
+    assert len(kept) == 1, kept
+    return [json.loads(line) for line in kept[0].read_text().splitlines() if line.strip()]
 
 
 @pytest.fixture
@@ -35,38 +38,35 @@ def cut_websocket():
     return cut
 
 
-def start_game(page, url: str, events) -> None:
+def start_game(page, url: str) -> None:
     page.goto(url)
-    page.get_by_label("Save events to (JSON Lines file, optional)").fill(str(events))
     page.get_by_role("button", name="Start game").click()
     expect(page.get_by_text("Bingo: running")).to_be_visible()
 
 
-def assert_stopped_by_the_endpoint(page, events) -> None:
+def assert_stopped_by_the_endpoint(page, facility) -> None:
     answer = page.get_by_role("status").filter(has_text="Emergency stop")
     expect(answer).to_have_text("Emergency stop: Tangy has stopped. Press Release to go on, or End game.")
-    logged = events_of(events)
+    logged = events_of(facility)
     assert [e for e in logged if e["type"] == "console"][-1] | {"t": 0, "wall": 0} == {
         "t": 0, "wall": 0, "type": "console", "action": "emergency_stop", "confirmed": True}
 
 
-def test_the_button_stops_the_game_through_its_own_endpoint_when_the_websocket_is_lost(page, app, tmp_path,
+def test_the_button_stops_the_game_through_its_own_endpoint_when_the_websocket_is_lost(page, app,
                                                                                        cut_websocket):
-    events = tmp_path / "game.jsonl"
     cut_websocket(page)
-    start_game(page, app.url, events)
+    start_game(page, app.url)
     page.wait_for_timeout(1500)  # the robot is doing something
     cut_websocket.now()
     page.get_by_role("button", name=re.compile("^Emergency stop")).click()
-    assert_stopped_by_the_endpoint(page, events)
+    assert_stopped_by_the_endpoint(page, app.facility)
 
 
 def test_in_passphrase_mode_the_key_stops_the_game_through_the_endpoint_with_the_page_cookie(
-        page, app_factory, tmp_path, cut_websocket):
+        page, app_factory, cut_websocket):
     guarded = app_factory("--passphrase", PASSPHRASE)
-    events = tmp_path / "game.jsonl"
     cut_websocket(page)
-    start_game(page, f"{guarded.url}/?key={PASSPHRASE}", events)
+    start_game(page, f"{guarded.url}/?key={PASSPHRASE}")
     cut_websocket.now()
     page.keyboard.press(STOP_KEY)
-    assert_stopped_by_the_endpoint(page, events)
+    assert_stopped_by_the_endpoint(page, guarded.facility)
