@@ -63,6 +63,12 @@ class BehaviorSpec:
     wait: float = 0.0
     interruptible: bool = False
     extras: Mapping[str, Any] = field(default_factory=dict)
+    with_player: bool = False
+
+    @property
+    def names_a_player(self) -> bool:
+        """Bound with a player every time: it goes to one, or its game requires one."""
+        return not self.to_group and (self.with_player or self.location == "user")
 
 
 def waiting(name: str, label: str, seconds: float, **more: Any) -> BehaviorSpec:
@@ -107,11 +113,21 @@ def render(template: str, values: Mapping[str, Any]) -> str:
                    for literal, name, _, _ in string.Formatter().parse(template))
 
 
+#: Where one sentence of a template ends and the next begins (the space kept: a tablet's lines).
+SENTENCE_END = re.compile(r"(?<=[.!?])(\s+)")
+
+
 def fill(template: str, values: Mapping[str, Any]) -> str:
-    """Fill a caregiver's template; a placeholder the situation has no value for is left out, and
-    so is the comma or space it leaves behind ("Hello, {name}!" to everyone: "Hello!")."""
-    text = re.sub(r"\s*,\s*(?=[!?.,]|$)", "", render(template, values))
-    return re.sub(r"\s+([!?.,])", r"\1", re.sub(r"\s{2,}", " ", text)).strip()
+    """Fill a caregiver's template, leaving out each sentence with a placeholder the situation has
+    no value for: Tangy never says a sentence with a hole in it ("{name}, well done! Keep going!"
+    with nobody in particular: "Keep going!")."""
+    placeholders(template)
+    parts = SENTENCE_END.split(template.strip())
+    text = ""
+    for sentence, space in zip(parts[::2], [*parts[1::2], ""]):
+        if all(str(values.get(name, "")).strip() for name in placeholders(sentence)):
+            text += render(sentence, values) + space
+    return text.strip()
 
 
 @dataclass(frozen=True)

@@ -143,10 +143,12 @@ class BehaviorLibrary:
 
     def allowed_placeholders(self, name: str) -> list[str]:
         """What a caregiver may write in braces for this behavior: what its default speech and
-        tablet use (the game fills those in), and ``{name}`` unless it speaks to everyone."""
+        tablet use (the game fills those in), and ``{name}`` when the game binds it with a player
+        every time (:attr:`~tangy_bt.behavior.BehaviorSpec.names_a_player`), never otherwise: a
+        name offered that the game may not have would be said as a hole."""
         spec = self.base(name)
         found = [*placeholders(spec.speech), *placeholders(spec.tablet)]
-        if not spec.to_group:
+        if spec.names_a_player:
             found.append("name")
         return list(dict.fromkeys(f for f in found if f))
 
@@ -160,7 +162,7 @@ class BehaviorLibrary:
         allowed = self.allowed_placeholders(name)
         for field in placeholders(text):
             if field not in allowed:
-                offer = ", ".join("{" + a + "}" for a in allowed) or "none (it speaks to everyone)"
+                offer = ", ".join("{" + a + "}" for a in allowed) or "none"
                 raise TangyError(f"{{{field}}} is not something {name} can fill in; its placeholders: {offer}")
         return text
 

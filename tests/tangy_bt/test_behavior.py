@@ -46,5 +46,7 @@ def test_a_value_with_braces_is_said_as_it_is():
     assert fill("The answer: {answer}", {"answer": "{x:>999999999}"}) == "The answer: {x:>999999999}"
 
 
-def test_missing_values_leave_no_dangling_comma():
-    assert fill("Hello, {name}!", {}) == "Hello!"
+def test_a_sentence_with_a_placeholder_the_situation_cannot_fill_is_left_out():
+    assert fill("{name}, you are doing wonderfully! Keep going!", {"name": ""}) == "Keep going!"
+    assert fill("Hello, {name}!", {}) == ""
+    assert fill("{question}\nA {a}", {"question": "Which?", "a": "Tea"}) == "Which?\nA Tea"

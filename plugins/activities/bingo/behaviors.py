@@ -39,15 +39,16 @@ DEFAULT_BEHAVIORS: tuple[BehaviorSpec, ...] = (
     BehaviorSpec("encourage", "Encourage a player", "Wow, you are close to getting Bingo!"),
     BehaviorSpec("ask_remove_markers", "Ask a player to remove incorrectly marked numbers on Bingo card",
                  "Oops! You have some misplaced markers. Please remove these markers from the following "
-                 "numbers on your card: {numbers}", POINT_TO_TABLET, tablet="{numbers}"),
+                 "numbers on your card: {numbers}", POINT_TO_TABLET, tablet="{numbers}", with_player=True),
     BehaviorSpec("ask_mark_missing", "Ask a player to mark missing numbers on Bingo card",
                  "I think you have some missing markers. Can you place markers on the following spots? {numbers}",
-                 tablet="{numbers}"),
-    BehaviorSpec("celebrate", "Celebrate a winning Bingo card", "Congratulations, you won Bingo!", CELEBRATE),
+                 tablet="{numbers}", with_player=True),
+    BehaviorSpec("celebrate", "Celebrate a winning Bingo card", "Congratulations, you won Bingo!", CELEBRATE,
+                 with_player=True),
     # Table 3 has no row after "ask to show card": the caregivers' next step was recorded as
     # if the robot had just arrived (rows 5-7), so asking keeps the robot's state (data/README.md).
     BehaviorSpec("ask_show_card", "Ask a player to show Bingo card", "Please move your Bingo card forward",
-                 sets_robot_state=False),
+                 sets_robot_state=False, with_player=True),
     BehaviorSpec("navigate_to_player", "Navigate to a player who requires help", location="user"),
     BehaviorSpec("navigate_to_front", "Navigate to the front of the room", location="front"),
     BehaviorSpec("say_goodbye", "Say goodbye to players",

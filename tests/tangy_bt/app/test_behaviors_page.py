@@ -48,20 +48,18 @@ def test_a_caregiver_creates_teaches_and_plays_sing_a_song(page, app, start_teac
     speech = page.get_by_label("What Tangy says")
     speech.fill("Here is a song for you {nmae}")
     expect(page.get_by_text(re.compile(r"\{nmae\} is not something sing_a_song can fill in"))).to_be_visible()
-    speech.fill("Here is a song for you,")
-    page.get_by_role("button", name="Insert {name}").click()
+    speech.fill("Here is a song for you")
     expect(page.get_by_text("Ready.")).to_be_visible()
     page.get_by_role("button", name="Next: preview").click()
     page.get_by_role("button", name="Play preview").click()
-    # the preview says it to the first resident, as a game would
-    expect(page.get_by_text(re.compile(r"Tangy says: Here is a song for you, Margaret \([\d.]+ s of gesture\)"))) \
+    expect(page.get_by_text(re.compile(r"Tangy says: Here is a song for you \([\d.]+ s of gesture\)"))) \
         .to_be_visible()
     expect(page.get_by_text("The preview, at Tangy's real speed")).to_be_visible()
     expect(page.get_by_label("Tangy's speech")).to_have_attribute("src", re.compile(r"/speech/[0-9a-f]{20}\.wav"))
     page.get_by_role("button", name="Save behavior").click()
     expect(page.get_by_text("Saved Sing a song")).to_be_visible()
     saved = json.loads(behavior_file(app, "sing_a_song").read_text())
-    assert saved["speech"] == "Here is a song for you, {name}" and len(saved["gesture"]["keyframes"]) >= 1
+    assert saved["speech"] == "Here is a song for you" and len(saved["gesture"]["keyframes"]) >= 1
 
     # taught in two situations: after the greeting at the front, and at a player's seat
     start_teaching(page, app)
@@ -190,3 +188,25 @@ def test_the_speech_step_names_a_format_spec_while_typing_and_keeps_nothing(page
     page.get_by_role("button", name="Next: preview").click()
     expect(page.get_by_text("Play preview")).not_to_be_visible()
     assert not behavior_file(app, "call_number").exists()
+
+
+def open_speech_step(page, label: str) -> None:
+    page.get_by_label("Behavior", exact=True).click()
+    page.get_by_role("option", name=label, exact=True).click()
+    page.get_by_role("button", name="Next: choose what to change").click()
+    page.get_by_role("button", name="Next", exact=True).click()
+    expect(page.get_by_label("What Tangy says")).to_be_visible()
+
+
+def test_the_speech_step_offers_a_name_only_where_the_game_always_has_one(page, app):
+    """{name} was offered for Encourage, which the game may play to nobody in particular: the
+    room then heard ", you are doing wonderfully!"."""
+    page.goto(f"{app.url}/behaviors")
+    open_speech_step(page, "Encourage a player")
+    expect(page.get_by_role("button", name=re.compile(r"^Insert \{"))).to_have_count(0)
+    page.goto(f"{app.url}/behaviors")
+    open_speech_step(page, "Ask a player to show Bingo card")
+    expect(page.get_by_role("button", name="Insert {name}")).to_be_visible()
+    page.goto(f"{app.url}/behaviors")
+    open_speech_step(page, "Call out a Bingo number")
+    expect(page.get_by_role("button", name=re.compile(r"^Insert \{"))).to_have_text(["Insert {number}"])
