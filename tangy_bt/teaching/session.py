@@ -40,15 +40,19 @@ MAX_TICKS_PER_COMMAND = 1_000_000
 
 
 class StoreRecorder:
-    """An event sink that stores every executed behavior as a demonstration."""
+    """An event sink that stores every executed behavior as a demonstration; ``situation``, when
+    set, is the state the next one is stored in instead of the one the robot decided in (after
+    an undo, the situation the teacher meant)."""
 
     def __init__(self, store: DemonstrationStore, activity: Activity, *, teacher: str, session: str) -> None:
         self.store, self.activity, self.teacher, self.session = store, activity, teacher, session
         self.last: Pair | None = None
+        self.situation: dict[str, str] | None = None
 
     def __call__(self, event: Event) -> None:
         if event["type"] == "behavior":
-            self.last = self.store.record(self.activity.schema, event["state"], event["name"],
+            state, self.situation = self.situation or event["state"], None
+            self.last = self.store.record(self.activity.schema, state, event["name"],
                                           teacher=self.teacher, session=self.session, t=event["t"])
 
 
@@ -98,6 +102,9 @@ class TeachingSession:
         self.tree = self.parts.build_tree(self.root)
         self._view = py_trees.blackboard.Client(name="Teacher's view")
         self._view.register_key(key=WORLD, access=py_trees.common.Access.READ)
+        #: After undoing the session's last pair: the situation it was taught in, and the room as
+        #: the robot perceived it at the undo (a change there ends the taking back).
+        self._undone: tuple[dict[str, str], dict[str, str]] | None = None
         self.tree.tick()  # perceive the room before the teacher's first look
 
     def _selector(self, children: list[py_trees.behaviour.Behaviour]) -> TeleoperatedSelector:
@@ -109,9 +116,19 @@ class TeachingSession:
     def world(self) -> WorldState:
         return self._view.get(WORLD)
 
-    def state(self) -> dict[str, str]:
+    def perceived(self) -> dict[str, str]:
         """The world state exactly as the robot perceives it now."""
         return self.activity.schema.validate(self.activity.features(self.world))
+
+    def state(self) -> dict[str, str]:
+        """The situation the next demonstration is taught in: what the robot perceives, except
+        right after the last pair was undone, while the room stays as it was: then the situation
+        that pair was taught in (the robot still remembers doing it; the teacher took it back)."""
+        perceived = self.perceived()
+        if self._undone is not None and self._undone[1] == perceived:
+            return dict(self._undone[0])
+        self._undone = None
+        return perceived
 
     @property
     def scenarios(self) -> Mapping[str, str]:
@@ -150,8 +167,11 @@ class TeachingSession:
         if user is not None and user not in dict(self.asking_for_help()):
             asking = ", ".join(f"{u} {name}" for u, name in self.asking_for_help()) or "nobody"
             raise TangyError(f"{user} is not asking for help; asking now: {asking}")
+        situation = self.state()
         self.selector.request(behavior, user)
         self.recorder.last = None
+        self.recorder.situation = situation if self._undone is not None else None
+        self._undone = None
         for _ in range(MAX_TICKS_PER_COMMAND):
             self.tree.tick()
             leaf = self._leaf(behavior)
@@ -169,7 +189,13 @@ class TeachingSession:
         return next(c for c in self.selector.children if c.name == behavior)  # type: ignore[return-value]
 
     def undo(self, pair_id: int) -> Pair:
-        return self.store.delete(self.activity.name, pair_id)
+        """Remove any pair; undoing the session's last one also takes its situation back, so the
+        next demonstration is taught where the undone one was (unless the room changes first)."""
+        mine = self.store.pairs(self.activity.name, session=self.session_id)
+        pair = self.store.delete(self.activity.name, pair_id)
+        if mine and mine[-1].id == pair_id:
+            self._undone = (self.activity.schema.validate(dict(pair.state)), self.perceived())
+        return pair
 
     def relabel(self, pair_id: int, behavior: str) -> Pair:
         return self.store.relabel(self.activity.schema, pair_id, behavior)

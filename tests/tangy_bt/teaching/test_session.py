@@ -174,3 +174,18 @@ def test_a_teacher_name_with_control_characters_or_out_of_length_is_refused(bing
     with pytest.raises(TangyError, match="teacher's name"):
         TeachingSession(bingo, registry, store, teacher=teacher)
     assert store.teachers("bingo") == []
+
+
+def test_after_undoing_the_last_pair_the_next_is_taught_in_its_situation_unless_the_room_changed(teaching, store):
+    teaching.command("greet")
+    after_greeting = teaching.state()
+    joke = teaching.command("tell_joke")
+    assert teaching.state()["robot_behavior"] == "tell_joke"
+    teaching.undo(joke.id)
+    assert teaching.state() == after_greeting  # what the panel shows: where the next press is taught
+    called = teaching.command("call_number")
+    assert called.state == after_greeting
+    teaching.undo(called.id)
+    teaching.stage("press_help", "p1")  # the room changed since: the next press is taught in the new room
+    assert teaching.state()["help"] != after_greeting["help"]
+    assert teaching.command("navigate_to_player").state == teaching.store.pairs("bingo")[-1].state != after_greeting
