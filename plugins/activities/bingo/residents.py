@@ -57,6 +57,9 @@ class BingoResident:
         self.marked: set[int] = set()
         self.missed: set[int] = set()  # called numbers this resident knows they did not mark
         self.card_hidden = False
+        #: Holding the card out for the robot because it asked (or the teacher staged it), help
+        #: light on or not: "show your card" is answered by showing it.
+        self.showing_card = False
         self.autonomous = autonomous  # False while a teacher stages what this resident does
         self.room = room
         self._rng = rng
@@ -70,8 +73,9 @@ class BingoResident:
     # what the robot can see -------------------------------------------------------------
     @property
     def holds_card_up(self) -> bool:
-        """Where the robot's camera can see it: while asking for help, unless hiding it."""
-        return self.requesting_help and not self.card_hidden
+        """Where the robot's camera can see it: while asking for help or showing it when asked,
+        unless hiding it."""
+        return (self.requesting_help or self.showing_card) and not self.card_hidden
 
     @property
     def requesting_help(self) -> bool:
@@ -128,6 +132,7 @@ class BingoResident:
 
     def show_card(self) -> None:
         self.card_hidden = False
+        self.showing_card = True
 
     def mark_missing(self) -> None:
         for number in self.reading().missing:
@@ -147,7 +152,7 @@ class BingoResident:
     def done_with_help(self) -> None:
         """The question is answered: card back on the table, help light off."""
         self.room.clear_help(self.id)
-        self.card_hidden = False
+        self.card_hidden = self.showing_card = False
         if self.autonomous and self.believes_bingo():
             self._later(self.ask_for_help)
 
@@ -237,8 +242,10 @@ class BingoResidents(SimulatedGroup):
             if not marked_called:
                 raise TangyError(f"{resident.name} has no marked called number to take off: call and mark some first")
             resident.marked.discard(marked_called[-1])
-        elif scenario in ("hide_card", "show_card"):
-            resident.card_hidden = scenario == "hide_card"
+        elif scenario == "show_card":
+            resident.show_card()
+        elif scenario == "hide_card":
+            resident.card_hidden = True
         else:
             self._stage_bingo(resident)
 
