@@ -306,6 +306,8 @@ class LiveGame:
             return session.pause()
         self.pause_reason = None
         self._last_contact = time.monotonic()  # whoever resumes is in contact now
+        if self.supervisor is not None:
+            self.supervisor.restart_countdown()
         return session.resume()
 
     def emergency_stop(self) -> Confirmation | None:

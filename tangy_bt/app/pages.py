@@ -383,7 +383,10 @@ def _live_view(state: AppState, live: ui.column, setup: ui.column) -> None:
         if waiting is not None:
             seconds = max(0.0, waiting.deadline - game.session.clock.now())
             label = game.labels.get(waiting.behavior, waiting.behavior)
-            proposal.text = f"Tangy is about to: {label} (in {seconds:.0f} s)"
+            when = "waiting: the game is paused" if paused or stopped else f"in {seconds:.0f} s"
+            proposal.text = f"Tangy is about to: {label} ({when})"
+            for answer in (let_go, skip, do_instead):
+                answer.enabled = not (paused or stopped)
             if not instead.options:
                 instead.set_options(dict(game.labels))
         room = game.room()

@@ -68,6 +68,12 @@ class Supervisor:
             self.on_verdict(answer, decision)
         return answer
 
+    def restart_countdown(self) -> None:
+        """The caregiver has the whole countdown again (after a pause: it did not run for her)."""
+        with self._lock:
+            if self._decision is not None:
+                self._deadline = self.clock.now() + self.countdown
+
     def _answer_with(self, answer: str) -> bool:
         with self._lock:
             if self._decision is None:

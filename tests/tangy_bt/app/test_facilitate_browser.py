@@ -47,3 +47,18 @@ def test_esc_closes_a_menu_mid_game_and_only_the_stop_key_stops_the_robot(page, 
     page.keyboard.press(STOP_KEY)
     expect(page.get_by_text("Bingo: EMERGENCY STOP")).to_be_visible()
     expect(page.get_by_role("button", name=f"Emergency stop ({STOP_KEY})")).to_be_visible()
+
+
+def test_while_paused_a_proposal_waits_without_a_countdown_and_cannot_be_let_go(page, app):
+    page.goto(app.url)
+    page.get_by_role("checkbox", name="Supervise: show each behavior before it starts").click()
+    page.get_by_label("Your name (saved with every behavior you pick)").fill("Bea")
+    page.get_by_role("button", name="Start game").click()
+    expect(page.get_by_text("Tangy is about to: Greet players")).to_be_visible()
+    page.get_by_role("button", name="Pause").click()
+    expect(page.get_by_text("Bingo: paused")).to_be_visible()
+    page.wait_for_timeout(5000)  # longer than the countdown
+    expect(page.get_by_text(re.compile(r"Greet players \(waiting: the game is paused\)"))).to_be_visible()
+    expect(page.get_by_role("button", name="Let it go")).to_be_disabled()
+    page.get_by_role("button", name="Resume").click()
+    expect(page.get_by_text(re.compile(r"Tangy is about to: Greet players \(in [1-9] s\)"))).to_be_visible()
