@@ -68,6 +68,8 @@ from pathlib import Path
 from playwright.sync_api import Error as PlaywrightError
 from playwright.sync_api import sync_playwright
 
+from tangy_bt.app.pages import STOP_BUTTON
+
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 OBSERVE = """() => { window.seen = []; const log = document.querySelector('[aria-label="Transcript"]');
@@ -406,7 +408,7 @@ def measure_stops(tab, log: EventLog, load: Load, stops: int, stop_port: int
             load.before_stop()
             before = len(log.read())
             clicked = time.time()
-            tab.get_by_role("button", name="Emergency stop (Esc)").click(no_wait_after=True, timeout=30_000)
+            tab.get_by_role("button", name=STOP_BUTTON).click(no_wait_after=True, timeout=30_000)
             clicked = tab.evaluate("window.tangyStoppedAt || 0") / 1000 or clicked
         except PlaywrightError as exc:
             problems.append(f"the stop could not be clicked ({str(exc).splitlines()[0]})")

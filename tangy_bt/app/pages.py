@@ -46,8 +46,12 @@ body { font-size: 18px; }
 #tangy-stop-answer.unconfirmed { color: #b00020; }
 """
 
-#: The emergency stop's key (the button says it).
-STOP_KEY = "Escape"
+#: The emergency stop's key (the button says it). Not Esc: that is how people close a drop-down
+#: or a dialog, and a menu closed mid-game must not stop the robot. F2 is a single key next to
+#: Esc that no menu, dialog or the browser uses (F1 opens the browser's help, F5 reloads).
+STOP_KEY = "F2"
+#: The emergency stop button's name: what it does and its key.
+STOP_BUTTON = f"Emergency stop ({STOP_KEY})"
 #: How often each page tells the stop endpoint it is there (the dead man's switch listens).
 HEARTBEAT_MS = 1000
 
@@ -121,7 +125,7 @@ def header(state: AppState, current: str) -> None:
                 link = ui.link(name, path).classes("text-white text-lg q-px-sm")
                 if name == current:
                     link.props('aria-current="page"').classes("underline")
-        ui.button("Emergency stop (Esc)", on_click=stop).classes("tangy-estop").props(
+        ui.button(STOP_BUTTON, on_click=stop).classes("tangy-estop").props(
             "unelevated color=red-10 text-color=white")
     ui.keyboard(on_key=lambda e: stop() if e.key == STOP_KEY and e.action.keydown else None, ignore=[])
 
@@ -136,9 +140,11 @@ def facilitate_page(state: AppState) -> None:
     _live_view(state, live, setup)
 
 
-def _option_inputs(activity: Any, box: ui.element) -> dict[str, ui.element]:
+def _option_inputs(activity: Any, box: ui.element, inputs: dict[str, ui.element]) -> None:
+    """Replace the option fields, in ``box`` and in ``inputs``, by ``activity``'s: the form sends
+    exactly the chosen activity's options, never one left from the activity chosen before."""
     box.clear()
-    inputs: dict[str, ui.element] = {}
+    inputs.clear()
     with box:
         for option in activity.options:
             label = f"{option.name.replace('_', ' ').capitalize()}: {option.help}"
@@ -150,7 +156,6 @@ def _option_inputs(activity: Any, box: ui.element) -> dict[str, ui.element]:
                                                 precision=0 if option.kind == "int" else None).classes("w-96")
             else:
                 inputs[option.name] = ui.input(label, value=str(default)).classes("w-96")
-    return inputs
 
 
 def residents_editor(state: AppState) -> Callable[[], list[RosterEntry]]:
@@ -218,9 +223,9 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
             seed = ui.number("Seed (same seed, same game)", value=0, min=0, precision=0).classes("w-64")
         residents = residents_editor(state)
         options_box = ui.row().classes("gap-4")
-        inputs = _option_inputs(state.activity(activity.value), options_box)
-        activity.on_value_change(lambda e: inputs.update(_option_inputs(state.activity(e.value),
-                                                                         options_box)))
+        inputs: dict[str, ui.element] = {}
+        _option_inputs(state.activity(activity.value), options_box, inputs)
+        activity.on_value_change(lambda e: _option_inputs(state.activity(e.value), options_box, inputs))
         with ui.row().classes("items-end gap-4"):
             policy = ui.input("Trained policy file (empty: the built-in demonstrations)").classes("w-96")
             vision = ui.checkbox("Use the cameras (vision)")
@@ -378,7 +383,10 @@ def _live_view(state: AppState, live: ui.column, setup: ui.column) -> None:
         if waiting is not None:
             seconds = max(0.0, waiting.deadline - game.session.clock.now())
             label = game.labels.get(waiting.behavior, waiting.behavior)
-            proposal.text = f"Tangy is about to: {label} (in {seconds:.0f} s)"
+            when = "waiting: the game is paused" if paused or stopped else f"in {seconds:.0f} s"
+            proposal.text = f"Tangy is about to: {label} ({when})"
+            for answer in (let_go, skip, do_instead):
+                answer.enabled = not (paused or stopped)
             if not instead.options:
                 instead.set_options(dict(game.labels))
         room = game.room()
