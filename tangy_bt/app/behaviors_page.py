@@ -57,6 +57,7 @@ class BehaviorsPage:
         self.library: BehaviorLibrary = state.library(self.activity_name)
         self.editor = BehaviorEditor(self.library, planning_body())
         self.clip: Any = None
+        self.seconds = 0.0  # the recording's length, as the timeline was drawn for it
         self.learned: LearnedGesture | None = None
 
     # layout ------------------------------------------------------------------------------
@@ -270,6 +271,7 @@ class BehaviorsPage:
     def _timeline(self, seconds: float) -> None:
         box = self.timeline_box
         box.clear()
+        self.seconds = seconds
         with box:
             ui.label("Part of the recording to learn from (seconds)")
             part = ui.range(min=0.0, max=round(seconds, 1), step=0.1, value={"min": 0.0, "max": round(seconds, 1)}) \
@@ -286,7 +288,8 @@ class BehaviorsPage:
     async def _learn(self, part: dict[str, float], longest: float | None) -> None:
         # retargeting, ruckig and collision checks: numpy and C, so a thread (it shares the editor)
         learned = await self.state.workers.in_thread(
-            self.editor.demonstrate, self.clip, start=float(part["min"]), end=float(part["max"]),
+            # the slider shows tenths: its top is the recording's end, not a tenth past it
+            self.editor.demonstrate, self.clip, start=float(part["min"]), end=min(float(part["max"]), self.seconds),
             max_seconds=float(longest) if longest else None)
         self.learned = learned
         box = self.learned_box
