@@ -94,6 +94,8 @@ class _Fault(Exception):
         self.summary, self.details = summary, details
 
 
+#: How long a finished job's last progress reports may take to reach the page.
+RELAY_SECONDS = 5.0
 #: In a worker process: the queue its jobs report progress on (set by :func:`_start_worker`).
 _progress_queue: Any = None
 
@@ -128,6 +130,9 @@ def _in_worker(job: Callable[..., T], args: tuple[Any, ...], kwargs: dict[str, A
         raise
     except Exception as exc:
         raise _Fault(f"{type(exc).__name__}: {exc}", traceback.format_exc()) from None
+    finally:
+        if report is not None:  # after every report of this job on the same queue: the page sees them all
+            _progress_queue.put((report, None, None))
 
 
 class Workers:
@@ -140,6 +145,7 @@ class Workers:
         self._queue: Any = None
         self._relay: threading.Thread | None = None
         self._reporting: dict[int, Callable[[int, int], None]] = {}
+        self._relayed: dict[int, threading.Event] = {}
         self._numbers = itertools.count(1)
         self._lock = threading.Lock()
         self._stopped = False
@@ -185,6 +191,11 @@ class Workers:
     def _relay_progress(self) -> None:
         for message in iter(self._queue.get, None):
             job, done, total = message
+            if done is None:  # the job's last word: everything it reported has been shown
+                relayed = self._relayed.pop(job, None)
+                if relayed is not None:
+                    relayed.set()
+                continue
             shown = self._reporting.get(job)
             if shown is not None:
                 shown(done, total)
@@ -206,8 +217,12 @@ class Workers:
         number = next(self._numbers) if progress is not None else None
         if number is not None:
             self._reporting[number] = progress
+            relayed = self._relayed[number] = threading.Event()
         try:
-            return await self._run(self._pool, job, functools.partial(_in_worker, job, args, kwargs, number))
+            result = await self._run(self._pool, job, functools.partial(_in_worker, job, args, kwargs, number))
+            if number is not None:  # its progress comes on another channel than its result: let it catch up
+                await asyncio.to_thread(relayed.wait, RELAY_SECONDS)
+            return result
         except BrokenProcessPool:
             log.exception("the app's worker process died running %s", _named(job))
             await asyncio.to_thread(self._end_pool)  # joins what is left; the next job starts a new pool
@@ -215,6 +230,7 @@ class Workers:
         finally:
             if number is not None:
                 self._reporting.pop(number, None)
+                self._relayed.pop(number, None)
 
     async def _run(self, executor: Executor, job: Callable[..., Any], call: Callable[[], T]) -> T:
         try:

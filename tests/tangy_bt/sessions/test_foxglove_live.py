@@ -4,6 +4,7 @@ its channels advertised with their schemas; a busy port is one line, exit 2."""
 from __future__ import annotations
 
 import asyncio
+from concurrent.futures import ThreadPoolExecutor
 import json
 
 import pytest
@@ -39,7 +40,8 @@ def test_a_client_on_loopback_sees_the_games_channels(bingo, registry, table3_po
         with Session(bingo, table3_policy, registry, settings, [recorder]) as session:
             recorder.attach(session.parts)
             session.run()
-        topics = asyncio.run(advertised(server.url))
+        with ThreadPoolExecutor(1) as thread:  # a loop of its own: the browser tests' Playwright owns this one's
+            topics = thread.submit(asyncio.run, advertised(server.url)).result()
     finally:
         recorder.close()  # and the server with it
     assert topics == {"/events": "tangy.Event", "/decisions": "tangy.Decision", "/transcript": "foxglove.Log",
