@@ -123,7 +123,42 @@ def _fsync_folder(folder: Path) -> None:
         os.close(handle)
 
 
-class AtomicFile:
+class _Written:
+    """What both kinds of file share: ``file`` is written, then made durable on :meth:`commit`
+    (flushed, synced, closed; the folder synced) or forgotten on :meth:`discard`."""
+
+    target: Path
+    file: IO[Any]
+
+    def _on_disk(self) -> Path:
+        """The file being written (removed by :meth:`discard`)."""
+        raise NotImplementedError
+
+    def _put_in_place(self) -> None:
+        """After the contents are durable: make them the target's."""
+
+    def commit(self) -> None:
+        """Make the written contents the target's, durably; on failure the target is unchanged."""
+        try:
+            self.file.flush()
+            os.fsync(self.file.fileno())
+            self.file.close()
+            self._put_in_place()
+        except OSError as exc:
+            self.discard()
+            raise write_error(self.target, exc) from None
+        _fsync_folder(self.target.parent)
+
+    def discard(self) -> None:
+        """Forget what was written: the target stays as it was and nothing half-written is left."""
+        try:
+            self.file.close()
+        except OSError:
+            pass  # closing flushes; a full disk refuses that too, and the file goes anyway
+        self._on_disk().unlink(missing_ok=True)
+
+
+class AtomicFile(_Written):
     """A temporary file beside ``path`` that replaces it on :meth:`commit`, or vanishes on
     :meth:`discard`. For writers that stay open a while (a game's events); others use
     :func:`atomic_writer`."""
@@ -150,28 +185,14 @@ class AtomicFile:
             self.temporary.unlink(missing_ok=True)
             raise write_error(self.target, exc) from None
 
-    def commit(self) -> None:
-        """Make the written contents the target's, durably; on failure the target is unchanged."""
-        try:
-            self.file.flush()
-            os.fsync(self.file.fileno())
-            self.file.close()
-            os.replace(self.temporary, self.target)
-        except OSError as exc:
-            self.discard()
-            raise write_error(self.target, exc) from None
-        _fsync_folder(self.target.parent)
+    def _on_disk(self) -> Path:
+        return self.temporary
 
-    def discard(self) -> None:
-        """Forget what was written: the target stays as it was and no temporary file is left."""
-        try:
-            self.file.close()
-        except OSError:
-            pass  # closing flushes; a full disk refuses that too, and the file goes anyway
-        self.temporary.unlink(missing_ok=True)
+    def _put_in_place(self) -> None:
+        os.replace(self.temporary, self.target)
 
 
-class NewFile:
+class NewFile(_Written):
     """A file that did not exist, written in place so it can be followed while it grows (a
     game's events): made exclusively (``O_EXCL``), so nothing anyone else wrote is replaced.
     Same interface as :class:`AtomicFile`; :meth:`discard` removes what was begun."""
@@ -184,22 +205,8 @@ class NewFile:
         except OSError as exc:
             raise write_error(self.target, exc) from None
 
-    def commit(self) -> None:
-        try:
-            self.file.flush()
-            os.fsync(self.file.fileno())
-            self.file.close()
-        except OSError as exc:
-            self.discard()
-            raise write_error(self.target, exc) from None
-        _fsync_folder(self.target.parent)
-
-    def discard(self) -> None:
-        try:
-            self.file.close()
-        except OSError:
-            pass
-        self.target.unlink(missing_ok=True)
+    def _on_disk(self) -> Path:
+        return self.target
 
 
 @contextmanager
