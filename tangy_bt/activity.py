@@ -4,7 +4,7 @@ The core knows no activity. An activity declares its schema, percepts, options a
 each tick the core hands the game the latest percepts and the robot's state and gets back W;
 the activity encodes W as the schema's features for the policy, binds each chosen behavior to
 the situation, and hears when the behavior started, completed or was interrupted. Nothing here
-is about simulation: simulated participants live in :mod:`tangy_bt.sim`, so a deployment on a
+is about simulation: simulated players live in :mod:`tangy_bt.sim`, so a deployment on a
 real robot needs only this module.
 """
 
@@ -27,7 +27,7 @@ if TYPE_CHECKING:
 
     from tangy_bt.learning.demonstrations import Demonstrations
     from tangy_bt.runtime.clock import Clock
-    from tangy_bt.sim.participants import SimulatedGroup
+    from tangy_bt.sim.players import SimulatedGroup
 
 #: Percepts every game gets, whatever the activity: where the robot is, and the facilitator's
 #: console (emergency stop, pause). An activity lists the others it needs in ``percepts``.
@@ -42,7 +42,9 @@ class Option:
 
     ``kind`` is ``text``, ``int`` or ``float``; ``choices`` (text) or ``minimum``/``maximum``
     (numbers) bound the allowed values. A list option (``many=True``) takes values separated
-    by commas, each checked.
+    by commas, each checked. ``words`` say what it is in a few words ("number of questions"):
+    the app's label and every message about a bad value use them, so nobody reads the code's
+    name ("option questions"); without them, the name's words.
     """
 
     name: str
@@ -53,6 +55,11 @@ class Option:
     minimum: float | None = None
     maximum: float | None = None
     many: bool = False
+    words: str = ""
+
+    @property
+    def what(self) -> str:
+        return self.words or self.name.replace("_", " ")
 
     def __post_init__(self) -> None:
         if self.kind not in _TYPES:
@@ -71,12 +78,12 @@ class Option:
         try:
             value = _TYPES[self.kind](text)
         except ValueError:
-            raise TangyError(f"option {self.name}: {text!r} is not {self.allowed()}") from None
+            raise TangyError(f"{self.what} must be {self.allowed()}, not {text!r}") from None
         if self.choices and value not in self.choices:
             raise TangyError(f"unknown {self.name} {text!r}; choose one of: {self.allowed()}")
         if (self.kind == "float" and not math.isfinite(value)) or (self.minimum is not None and value < self.minimum) \
                 or (self.maximum is not None and value > self.maximum):
-            raise TangyError(f"option {self.name}: {text} is not {self.allowed()}")
+            raise TangyError(f"{self.what} must be {self.allowed()}, not {text}")
         return value
 
     def parse(self, value: Any) -> Any:
@@ -84,13 +91,14 @@ class Option:
         if self.many:
             items = [v.strip() for v in value.split(",")] if isinstance(value, str) else list(value)
             if not items or not all(str(v) for v in items):
-                raise TangyError(f"option {self.name}: give one or more of {self.allowed()}, separated by commas")
+                raise TangyError(f"{self.what}: give one or more of {self.allowed()}, separated by commas")
             return tuple(self._one(str(v)) for v in items)
         return self._one(str(value))
 
     def describe(self) -> dict[str, Any]:
-        return {"name": self.name, "kind": self.kind, "default": self.default, "choices": list(self.choices),
-                "minimum": self.minimum, "maximum": self.maximum, "many": self.many, "help": self.help}
+        return {"name": self.name, "words": self.what, "kind": self.kind, "default": self.default,
+                "choices": list(self.choices), "minimum": self.minimum, "maximum": self.maximum, "many": self.many,
+                "help": self.help}
 
 
 class NotApplicable(Exception):
@@ -106,24 +114,6 @@ class Player:
     name: str
     seat: int
     position: Position
-
-
-def visit_next_asking_for_help(spec: BehaviorSpec, world: WorldState) -> Command:
-    """Bind a behavior that goes to the player who has waited longest for help (not the one the
-    robot is already with): the paper's help-request navigation, for any activity."""
-    focus = world.focus
-    waiting = [u for u in world.help_queue if focus is None or u != focus.id]
-    if not waiting:
-        raise NotApplicable("nobody else is asking for help")
-    target = world.user(waiting[0])
-    return Command.from_spec(spec, destination=target.id, user=target.id, user_name=target.name)
-
-
-def return_to_front(spec: BehaviorSpec, world: WorldState) -> Command:
-    """Bind a behavior that takes the robot back to the front of the room."""
-    if world.robot.place == "front":
-        raise NotApplicable("already at the front")
-    return Command.from_spec(spec, destination="front")
 
 
 class Game(abc.ABC):
@@ -167,6 +157,10 @@ class Game(abc.ABC):
         Raises :class:`NotApplicable` when the behavior's preconditions do not hold: these are
         facts about the behavior (it needs a winning card to celebrate), never a choice between
         behaviors, which is the policy's alone.
+
+        A bind changes nothing in the game (draw the ball in :meth:`started`, not here): a
+        supervised game binds a behavior to check it can be done before the caregiver sees it,
+        and she may skip it.
         """
 
     def started(self, command: Command) -> None:
@@ -220,8 +214,14 @@ class Activity(abc.ABC):
         ``facility`` is the facility's folder, for content it added to the activity (Trivia's
         imported questions); None means the activity's own content only."""
 
+    def option_choices(self, name: str, facility: Path | None = None) -> Mapping[str, str] | None:
+        """The values option ``name`` can take in this facility, each in the words a caregiver
+        chooses by, when they depend on the facility's content (Trivia's categories, from its
+        question bank); None: the option's own ``choices``, or a value typed in."""
+        return None
+
     def simulated_group(self, *, players: int, rng: np.random.Generator, staged: bool) -> SimulatedGroup | None:
-        """Simulated participants for the simulated room (None: the activity cannot be simulated).
+        """Simulated players for the simulated room (None: the activity cannot be simulated).
 
         ``staged`` participants do nothing on their own: a teacher sets up each scenario, as
         the caregivers did in the paper's teaching sessions.

@@ -8,6 +8,7 @@ so that an edited sentence still says the right number.
 
 from __future__ import annotations
 
+import difflib
 import re
 import string
 from collections.abc import Mapping, Sequence
@@ -29,6 +30,15 @@ class Gesture:
 
     name: str
     keyframes: tuple[Mapping[str, float], ...]
+
+    def __post_init__(self) -> None:
+        # A misspelt joint would otherwise stay at rest without a word: the move silently shrinks.
+        for pose in self.keyframes:
+            for joint in pose:
+                if joint not in ARM_JOINTS:
+                    near = difflib.get_close_matches(joint, ARM_JOINTS, n=1)
+                    hint = f" (did you mean {near[0]}?)" if near else f"; its joints are {', '.join(ARM_JOINTS)}"
+                    raise TangyError(f"gesture {self.name!r} moves {joint!r}, which Tangy does not have{hint}")
 
     def poses(self) -> list[tuple[float, ...]]:
         """Rest, each key pose, rest: a gesture always starts and ends with the arms down."""
@@ -64,6 +74,24 @@ class BehaviorSpec:
     interruptible: bool = False
     extras: Mapping[str, Any] = field(default_factory=dict)
     with_player: bool = False
+    gesture_by: str | None = None
+    gestures: Mapping[str, Gesture] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.gestures and not (self.gesture_by and self.gesture_by.isidentifier()):
+            raise TangyError(f"behavior {self.name!r} has gestures per item but no gesture_by naming the value "
+                             f"that picks one, e.g. gesture_by=\"exercise\"")
+
+    @property
+    def items(self) -> tuple[str, ...]:
+        """The items that have a move of their own (the values of ``gesture_by``), in order."""
+        return tuple(self.gestures)
+
+    def gesture_for(self, values: Mapping[str, Any]) -> Gesture | None:
+        """The move for what the game bound: the item's own, else the default ``gesture``."""
+        if self.gesture_by is None:
+            return self.gesture
+        return self.gestures.get(str(values.get(self.gesture_by, "")), self.gesture)
 
     @property
     def names_a_player(self) -> bool:
@@ -143,8 +171,8 @@ class Command:
     gesture: Gesture | None = None
     tablet: str = ""
     destination: str | None = None
-    user: str | None = None
-    user_name: str | None = None
+    player: str | None = None
+    player_name: str | None = None
     details: Mapping[str, Any] = field(default_factory=dict)
     sets_robot_state: bool = True
     wait: float = 0.0
@@ -158,21 +186,21 @@ class Command:
         *,
         values: Mapping[str, Any] | None = None,
         destination: str | None = None,
-        user: str | None = None,
-        user_name: str | None = None,
+        player: str | None = None,
+        player_name: str | None = None,
     ) -> Command:
         values = dict(values or {})
         if spec.to_group:
-            user = user_name = None
-        values.setdefault("name", user_name or "")
+            player = player_name = None
+        values.setdefault("name", player_name or "")
         return cls(
             behavior=spec.name,
             speech=fill(spec.speech, values),
-            gesture=spec.gesture,
+            gesture=spec.gesture_for(values),
             tablet=fill(spec.tablet, values),
             destination=destination,
-            user=user,
-            user_name=user_name,
+            player=player,
+            player_name=player_name,
             details=values,
             sets_robot_state=spec.sets_robot_state,
             wait=spec.wait,
@@ -182,4 +210,5 @@ class Command:
 
 
 def join_labels(labels: Sequence[str]) -> str:
+    """Labels as one spoken list, or ``none``: an empty list said aloud must still be a word."""
     return ", ".join(labels) if labels else "none"

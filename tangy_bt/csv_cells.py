@@ -41,6 +41,7 @@ def unguard(value: str) -> str:
 
 
 def guard_row(row: Iterable[Any]) -> list[Any]:
+    """Every cell of ``row`` guarded (:func:`guard`), for writers other than :func:`writer`."""
     return [guard(value) for value in row]
 
 

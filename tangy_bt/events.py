@@ -18,14 +18,24 @@ demonstrations store, a policy file, a folder or a device named by mistake is re
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import IO, Any
 
 from tangy_bt.atomic_files import AtomicFile, NewFile, WriteError, check_target, write_error
+from tangy_bt.review import summary_line
 
 Event = dict[str, Any]
 Sink = Callable[[Event], None]
+
+#: Why a running behavior was stopped (an ``interrupted`` event's short reason, which records
+#: keep), as the transcript says it to the people in the room.
+REASONS_IN_WORDS = {"preempted": "something more urgent came up", "the room changed": "the room changed"}
+
+
+def reason_in_words(reason: str) -> str:
+    """The reason as the room hears it; a reason without words of its own is said as recorded."""
+    return REASONS_IN_WORDS.get(reason, reason)
 
 
 class EventLog:
@@ -154,21 +164,31 @@ class TranscriptSink:
     """A readable live transcript: what the robot says and does, to whom, and what it sees.
 
     The core formats its own events (behavior, interrupted, behavior_failed, link, console, supervision,
-    navigation, end); ``formatter`` (the
+    supervised, navigation, help, end), naming behaviors by ``labels`` (name to label, as the
+    caregivers see them; a name without one as it is); ``formatter`` (the
     activity's ``format_event``) formats the activity's. An event neither formats, or whose
     formatter fails, is shown generically: never dropped, never a crash. A formatter that
     returns ``""`` hides its event on purpose (it repeats what a behavior line said).
     """
 
-    def __init__(self, stream: IO[str], robot_name: str = "Tangy", formatter: EventFormatter | None = None) -> None:
+    def __init__(self, stream: IO[str], robot_name: str = "Tangy", formatter: EventFormatter | None = None,
+                 labels: Mapping[str, str] | None = None) -> None:
         self.stream = stream
         self.robot = robot_name
         self.formatter = formatter
+        self.labels = dict(labels or {})
+
+    def _label(self, name: str) -> str:
+        return self.labels.get(name, name)
 
     def __call__(self, event: Event) -> None:
         line = self.format(event)
         if line:
-            print(f"[{_clock(event['t'])}] {line}", file=self.stream, flush=True)
+            self.say(event["t"], line)
+
+    def say(self, t: float, line: str) -> None:
+        """One transcript line at game time ``t``."""
+        print(f"[{_clock(t)}] {line}", file=self.stream, flush=True)
 
     def format(self, event: Event) -> str:
         kind = event["type"]
@@ -176,9 +196,12 @@ class TranscriptSink:
             if kind == "behavior":
                 return self._behavior(event)
             if kind == "interrupted":
-                return f"{self.robot} stops {event['name']} ({event['reason']})"
+                return f"{self.robot} stops {self._label(event['name'])}: {reason_in_words(event['reason'])}"
             if kind == "end":
                 return f"Game over: {event['message']}"
+            if kind == "help":  # tangy_bt.help_requests emits it for every activity
+                seat = f" (seat {event['seat']})" if event.get("seat") is not None else ""
+                return f"{event['name']}{seat} pressed the help button"
             if kind == "console":
                 return _console_line(event)
             if kind == "navigation":
@@ -189,12 +212,15 @@ class TranscriptSink:
                     return f"{self.robot} waits for the way to {event['destination']} to clear ({event['reason']})"
                 return f"{self.robot} cannot get to {event['destination']}: {event['reason']}"
             if kind == "behavior_failed":
-                return f"{self.robot} could not carry out {event['name']}: {event['reason']}"
-            if kind == "link":
+                return f"{self.robot} could not carry out {self._label(event['name'])}: {event['reason']}"
+            if kind in ("link", "sensor"):
                 return f"The robot: {event['message']}"
+            if kind == "supervised":
+                return f"Supervised by {event.get('caregiver') or 'a caregiver'}: {summary_line(event)}"
             if kind == "supervision":
-                did = f"picks {event['picked']}" if event["verdict"] == "pick" else "skips it"
-                return f"{event.get('caregiver') or 'The caregiver'} stops {event['drawn']} before it starts and {did}"
+                did = f"picks {self._label(event['picked'])}" if event["verdict"] == "pick" else "skips it"
+                return (f"{event.get('caregiver') or 'The caregiver'} stops {self._label(event['drawn'])} before it "
+                        f"starts and {did}")
             line = self.formatter(event) if self.formatter is not None else None
         except Exception:  # a plugin's formatter or an odd event: show it as it is
             line = None
@@ -212,5 +238,5 @@ class TranscriptSink:
         if event.get("tablet"):
             parts.append(f"[tablet: {' / '.join(event['tablet'].splitlines())}]")  # one event, one line
         if event.get("wait") and not parts:
-            return f"{self.robot} waits and watches the room ({event['name']}, up to {event['wait']:g} s)"
-        return " ".join(parts) or f"{self.robot}: {event['name']}"
+            return f"{self.robot} waits and watches the room ({self._label(event['name'])}, up to {event['wait']:g} s)"
+        return " ".join(parts) or f"{self.robot}: {self._label(event['name'])}"

@@ -103,10 +103,10 @@ def tangy_register_trees(register: Callable[..., None]) -> None:
     """Provide tree definitions (the built-in one lives in the top-level ``trees/``).
 
     Call ``register(name=..., create_root=..., create_facilitation_root=...)``:
-    ``create_root(activity, decide)`` builds the whole tree around the deciding node that
-    ``decide(children)`` makes; ``create_facilitation_root(activity, policy=..., rng=...)``
-    the one whose decisions are sampled from ``policy``. Sessions use the tree named
-    ``activity``.
+    ``create_root(activity, build_chooser)`` builds the whole tree around the node that
+    ``build_chooser(children)`` makes to choose among the behaviors;
+    ``create_facilitation_root(activity, policy=..., rng=...)`` the one whose decisions are
+    sampled from ``policy``. Sessions use the tree named ``activity``.
     """
 
 

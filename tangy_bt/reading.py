@@ -76,6 +76,8 @@ def parse_json(data: bytes | str, *, where: str, max_depth: int = MAX_DEPTH,
 
 def check_depth(document: Any, *, where: str, max_depth: int = MAX_DEPTH,
                 error: type[TangyError] = TangyError) -> None:
+    """Refuse a document nested deeper than ``max_depth`` in one line naming ``where``: a crafted
+    file must not exhaust the stack of whoever walks it later."""
     if _depth_exceeds(document, max_depth):
         raise error(f"{where} nests deeper than {max_depth} levels; no file of ours does")
 

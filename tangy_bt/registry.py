@@ -53,6 +53,9 @@ class Provided:
 
 @dataclass(frozen=True)
 class PluginFailure:
+    """A plugin that failed to load, by name, with why: one broken plugin is reported, never
+    the reason every other one stops working."""
+
     plugin: str
     reason: str
 
@@ -218,6 +221,9 @@ class _Collector:
 
 @dataclass(frozen=True)
 class TreeSpec:
+    """The behavior trees a tree plugin provides: the teaching root and the facilitation root,
+    built by factory functions so a tree can be rendered without a robot."""
+
     create_root: Callable[..., Any]
     create_facilitation_root: Callable[..., Any]
 

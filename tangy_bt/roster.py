@@ -14,23 +14,25 @@ from pathlib import Path
 from tangy_bt import csv_cells
 from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.errors import TangyError
+from tangy_bt.facility_folder import FacilityFolder
 from tangy_bt.names import check_name
 from tangy_bt.reading import MB, read_text
 
 MAX_PLAYERS = 250
 MAX_BYTES = MB  # 250 names of 40 characters fit 200 times over
-RESIDENTS_FILE = "residents.csv"
 
 
 @dataclass(frozen=True)
 class RosterEntry:
+    """One resident of the facility's roster: the name the robot says and the seat it goes to."""
+
     name: str
     seat: int
 
 
 def read_roster(path: Path, *, limit: int = MAX_PLAYERS) -> list[RosterEntry]:
-    """A players file: one ``name,seat`` per line (a header line ``name,seat`` is allowed)."""
-    text = read_text(path, what="players file", max_bytes=MAX_BYTES, bom=True)
+    """A residents file: one ``name,seat`` per line (a header line ``name,seat`` is allowed)."""
+    text = read_text(path, what="residents file", max_bytes=MAX_BYTES, bom=True)
     lines = [line.strip() for line in text.splitlines() if line.strip()]
     if lines and lines[0].lower().replace(" ", "") == "name,seat":
         lines = lines[1:]
@@ -66,7 +68,8 @@ def check_roster(entries: Sequence[RosterEntry], *, limit: int = MAX_PLAYERS) ->
 
 
 def residents_file(facility: Path) -> Path:
-    return Path(facility) / RESIDENTS_FILE
+    """Where the facility keeps its roster, so every reader and writer agrees on one file."""
+    return FacilityFolder(Path(facility)).residents
 
 
 def facility_residents(facility: Path) -> list[RosterEntry] | None:

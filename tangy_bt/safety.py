@@ -39,6 +39,9 @@ class SafetyLimits:
     #: How fast the base may speed up or slow down (m/s²) and turn (rad/s) among residents.
     base_acceleration: float = 0.5
     base_turn_rate: float = 1.0
+    #: A real robot's own arm joint ranges (radians, in Tangy's joints' order and frame), each
+    #: within Tangy's URDF's: what its profile gives; empty: Tangy's URDF's alone.
+    arm_ranges: tuple[tuple[float, float], ...] = ()
 
     def __post_init__(self) -> None:
         if min(self.base_speed, self.joint_speed, self.speed_factor, self.base_acceleration,
@@ -96,6 +99,15 @@ class SafetyLimits:
         if turn > self.base_turn_rate * self.speed_factor + tolerance:
             raise SafetyViolation(f"base turn rate {turn:.3f} rad/s exceeds {self.base_turn_rate * self.speed_factor}")
         return speed
+
+    def arm_within_ranges(self, q: Sequence[float], tolerance: float = 1e-9) -> bool:
+        """Whether an arm pose is within the robot's own joint ranges (Tangy's URDF's are the body's)."""
+        return all(low - tolerance <= v <= high + tolerance for v, (low, high) in zip(q, self.arm_ranges))
+
+    def clip_arm(self, q: Sequence[float]) -> list[float]:
+        """A key pose brought within the robot's own joint ranges."""
+        ranges = self.arm_ranges or [(-math.inf, math.inf)] * len(q)
+        return [min(max(v, low), high) for v, (low, high) in zip(q, ranges)]
 
     def check_joint_step(self, before: Sequence[float], after: Sequence[float], dt: float) -> None:
         """Refuse an arm or neck step faster than the joint speed limit (angles in radians)."""

@@ -8,6 +8,7 @@ message that names the offending feature and the values it allows.
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -31,6 +32,20 @@ class Feature:
     #: The values are "none" and the schema's behaviors (R's b): a behavior a facility creates
     #: becomes one more value (:meth:`Schema.with_behaviors`).
     lists_behaviors: bool = False
+    #: A short plain phrase per value for caregivers' screens ("the card can't be seen"), so a
+    #: situation reads as words, not as programmers' names. Presentation only: two features that
+    #: differ only in labels are the same feature, and policy files do not store them.
+    labels: Mapping[str, str] = field(default_factory=dict, compare=False)
+
+    def __post_init__(self) -> None:
+        unknown = sorted(set(self.labels) - set(self.values))
+        if unknown:
+            raise ValueError(f"feature '{self.name}' labels value(s) it does not have: {', '.join(unknown)}")
+
+    def label(self, value: str) -> str:
+        """The value's phrase; without one, the feature and its value ("round: open"): a bare
+        value ("open") would not say what is open."""
+        return self.labels.get(value, f"{self.name.replace('_', ' ')}: {value.replace('_', ' ')}")
 
     def check(self, value: object) -> str:
         if value not in self.values:
@@ -84,6 +99,12 @@ class Schema:
             raise SchemaError(f"world state for {self.activity} lacks feature(s): {', '.join(missing)}")
         return {f.name: f.check(state[f.name]) for f in self.features}
 
+    def sentence(self, state: Mapping[str, str]) -> str:
+        """A state in the activity's words, features in schema order: "After calling a number ·
+        at the front · nobody is asking for help · the card can't be seen"."""
+        said = " · ".join(f.label(state[f.name]) for f in self.features if f.name in state)
+        return said[:1].upper() + said[1:]
+
     def key(self, state: Mapping[str, object]) -> tuple[str, ...]:
         """A hashable form of a valid state, in schema order."""
         valid = self.validate(state)
@@ -111,16 +132,17 @@ class Schema:
         for values in itertools.product(*(f.values for f in self.features)):
             yield dict(zip(self.feature_names, values))
 
-    def with_behaviors(self, added: Sequence[str]) -> Schema:
+    def with_behaviors(self, added: Sequence[str], labels: Mapping[str, str] | None = None) -> Schema:
         """This schema with a facility's own behaviors added: to the behavior names, and to every
-        feature that lists the behaviors (the robot's current behavior)."""
+        feature that lists the behaviors (the robot's current behavior), with ``labels`` as those
+        values' phrases there."""
         if not added:
             return self
         clash = sorted(set(added) & set(self.behaviors))
         if clash:
             raise SchemaError(f"{self.activity} already has a behavior named {clash[0]!r}")
-        features = tuple(Feature(f.name, (*f.values, *added), f.description, True) if f.lists_behaviors else f
-                         for f in self.features)
+        features = tuple(dataclasses.replace(f, values=(*f.values, *added), labels={**f.labels, **(labels or {})})
+                         if f.lists_behaviors else f for f in self.features)
         return Schema(self.activity, self.version, features, (*self.behaviors, *added))
 
     def narrower(self, stored: Mapping[str, Any]) -> Schema | None:
@@ -130,8 +152,7 @@ class Schema:
         if stored.get("activity") != self.activity or stored.get("version") != self.version:
             return None
         try:
-            features = tuple(Feature(str(f["name"]), tuple(str(v) for v in f["values"]), str(f.get("description", "")),
-                                     self.feature(str(f["name"])).lists_behaviors) for f in stored["features"])
+            features = tuple(_stored_feature(f, self.feature(str(f["name"]))) for f in stored["features"])
             behaviors = tuple(str(b) for b in stored["behaviors"])
         except (KeyError, TypeError, SchemaError):
             return None
@@ -158,40 +179,36 @@ class Schema:
         }
 
 
-def robot_features(behaviors: Sequence[str]) -> tuple[Feature, Feature]:
+def _stored_feature(stored: Mapping[str, Any], current: Feature) -> Feature:
+    """A feature as a policy or store recorded it, with the current feature's kind and phrases
+    (files keep no phrases) for the values it has."""
+    values = tuple(str(v) for v in stored["values"])
+    return Feature(str(stored["name"]), values, str(stored.get("description", "")), current.lists_behaviors,
+                   {v: p for v, p in current.labels.items() if v in values})
+
+
+def robot_features(behaviors: Sequence[str], after: Mapping[str, str] | None = None) -> tuple[Feature, Feature]:
     """R = {b, l_r} as two features an activity's schema can start with: the behavior the robot
-    is carrying out (or last carried out) and whether it is at the front or at a player's seat."""
+    is carrying out (or last carried out) and whether it is at the front or at a player's seat.
+    ``after`` phrases the situation after each behavior ("after calling a number")."""
     return (Feature("robot_behavior", ("none", *behaviors), "the behavior the robot is executing or last executed",
-                    lists_behaviors=True),
+                    lists_behaviors=True, labels={"none": "before Tangy has done anything", **(after or {})}),
             Feature("robot_location", ("front", "at_user"),
-                    "at the front of the room, or at the seat of the player it is helping"))
-
-
-#: s_h, a player asking for help, as a feature: at a seat, that player; at the front, anyone.
-HELP_FEATURE = Feature("help", ("requested", "not_requested"),
-                       "whether a player (at the front: any player) is asking for help")
-
-
-def robot_and_help_values(world: WorldState) -> dict[str, str]:
-    """The values of :func:`robot_features` and :data:`HELP_FEATURE` in ``world``."""
-    focus = world.focus
-    asking = focus.help_requested if focus is not None else bool(world.help_queue)
-    return {"robot_behavior": world.robot.behavior or "none",
-            "robot_location": "at_user" if focus is not None else "front",
-            "help": "requested" if asking else "not_requested"}
+                    "at the front of the room, or at the seat of the player it is helping",
+                    labels={"front": "at the front", "at_user": "at a resident's seat"}))
 
 
 @dataclass(frozen=True)
 class RobotState:
     """R = {b, l_r}: the behavior the robot is executing (or last executed) and where it is.
 
-    ``user`` is the player whose seat the robot stands at, ``place`` a named place it is at
+    ``player`` is the player whose seat the robot stands at, ``place`` a named place it is at
     (``"front"``); both None while it is between places.
     """
 
     behavior: str | None
     position: Position
-    user: str | None = None
+    player: str | None = None
     place: str | None = None
 
 
@@ -204,7 +221,7 @@ class Console:
 
 
 @dataclass(frozen=True)
-class UserState:
+class PlayerState:
     """u = {ID, s_ua, s_h, l_u}, plus activity details a behavior may need (e.g. which numbers)."""
 
     id: str
@@ -225,24 +242,24 @@ class WorldState:
 
     t: float
     robot: RobotState
-    users: tuple[UserState, ...]
+    players: tuple[PlayerState, ...]
     activity: Mapping[str, Any] = field(default_factory=dict)
     #: Whom a teacher chose to go to: first in the help queue while they wait (teaching only).
     chosen: str | None = None
 
-    def user(self, user_id: str) -> UserState:
-        for user in self.users:
-            if user.id == user_id:
-                return user
-        raise KeyError(user_id)
+    def player(self, player_id: str) -> PlayerState:
+        for player in self.players:
+            if player.id == player_id:
+                return player
+        raise KeyError(player_id)
 
     @property
-    def focus(self) -> UserState | None:
+    def focus(self) -> PlayerState | None:
         """The player whose seat the robot stands at, if any."""
-        return self.user(self.robot.user) if self.robot.user else None
+        return self.player(self.robot.player) if self.robot.player else None
 
     @property
     def help_queue(self) -> tuple[str, ...]:
         """Users requesting help, the longest-waiting first (the teacher's choice before them)."""
-        waiting = [u for u in self.users if u.help_since is not None]
+        waiting = [u for u in self.players if u.help_since is not None]
         return tuple(u.id for u in sorted(waiting, key=lambda u: (u.id != self.chosen, u.help_since, u.id)))

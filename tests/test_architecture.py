@@ -12,8 +12,10 @@ ROOT = Path(__file__).resolve().parents[1]
 CORE = [*sorted((ROOT / "tangy_bt").rglob("*.py")), *sorted((ROOT / "trees").rglob("*.py"))]
 #: Core words Bingo shares: the paper's R = {b, l_r} and s_h (robot behavior and location,
 #: a player asking for help: features any activity can use), the room's front (the place
-#: every activity starts from) and an option's help text.
+#: every activity starts from), an option's help text, and help requests, which the core
+#: handles for every activity (tangy_bt.help_requests: the percept and the two behaviors).
 SHARED = {"robot_behavior", "robot_location", "front", "at_user", "help", "requested", "not_requested", "none",
+          "help_requests", "navigate_to_player", "navigate_to_front",
           "x"}  # "x" is also a coordinate (the navigation trace's field), not only Bingo's X pattern
 #: Bingo's own words: what the core would use if it were still shaped around Bingo.
 BINGO_WORDS = {*BINGO.behaviors, *BINGO.feature_names, *(v for f in BINGO.features for v in f.values),
@@ -63,19 +65,121 @@ def test_the_activity_api_does_not_import_the_simulation_at_run_time():
     assert not [m for m in runtime_imports if m and m.startswith("tangy_bt.sim")]
 
 
-def test_the_core_packages_import_each_other_in_one_direction():
-    """No two of the core's packages import each other (runtime-time imports, not type hints)."""
-    def runtime_imports(path: Path) -> set[str]:
-        tree = ast.parse(path.read_text(encoding="utf-8"))
-        hidden = {id(m) for n in ast.walk(tree) if isinstance(n, ast.If) and "TYPE_CHECKING" in ast.unparse(n.test)
-                  for m in ast.walk(n)}
-        return {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module and id(n) not in hidden}
+#: The core from the bottom up: a module imports only from its own layer or those below it. An
+#: import upwards (learning naming the activity API, say) would tie a lower layer to what is
+#: built on it. ``tangy_bt`` is the package's ``__init__``, whose plugin API is imported lazily.
+LAYERS = (
+    {"tangy_bt", "errors", "csv_cells", "local_time", "camera", "hookspecs", "robot_model", "templates"},
+    {"reading", "atomic_files", "names", "world", "behavior", "speech_audio", "facility_folder", "review"},
+    {"safety", "events", "roster"},
+    {"learning", "motion", "navigation", "study"},
+    {"activity", "help_requests"},
+    {"nodes", "registry", "sessions"},
+    {"behaviors"},
+    {"runtime"},
+    {"sim"},
+    {"teaching", "ros"},
+    {"facility"},
+    {"app", "cli", "testing"},
+)
 
-    packages = [p for p in (ROOT / "tangy_bt").iterdir() if p.is_dir() and (p / "__init__.py").exists()]
-    uses = {pkg.name: {m.split(".")[1] for f in pkg.rglob("*.py") for m in runtime_imports(f)
-                       if m.startswith("tangy_bt.") and m.split(".")[1] != pkg.name} for pkg in packages}
-    cycles = sorted(f"{a} <-> {b}" for a in uses for b in uses[a] if b in uses and a in uses[b] and a < b)
-    assert cycles == []
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+MODULES = {_module_name(p): p for p in sorted((ROOT / "tangy_bt").rglob("*.py"))}
+
+
+def run_time_imports(path: Path) -> set[str]:
+    """The core modules ``path`` imports when it runs, in functions too (a deferred import is
+    still a dependency), not those only for type hints. ``from package import module`` names the
+    module: the package's ``__init__`` runs first in any case and is not what is depended on."""
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    hidden = {id(m) for n in ast.walk(tree) if isinstance(n, ast.If) and "TYPE_CHECKING" in ast.unparse(n.test)
+              for m in ast.walk(n)}
+    found: set[str] = set()
+    for node in ast.walk(tree):
+        if id(node) in hidden:
+            continue
+        if isinstance(node, ast.Import):
+            found |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and not node.level:
+            submodules = {f"{node.module}.{alias.name}" for alias in node.names} & MODULES.keys()
+            found |= submodules or {node.module}
+    return {m for m in found if m in MODULES} - {_module_name(path)}
+
+
+def _layer_of(module: str) -> int:
+    top = module.split(".")[1] if "." in module else module
+    return next(i for i, layer in enumerate(LAYERS) if top in layer)
+
+
+def test_every_core_package_has_a_layer():
+    tops = {m.split(".")[1] if "." in m else m for m in MODULES}
+    assert tops - set().union(*LAYERS) == set()
+
+
+def test_no_core_module_imports_from_a_layer_above_its_own():
+    upward = sorted(f"{m} -> {used}" for m, path in MODULES.items() for used in run_time_imports(path)
+                    if _layer_of(used) > _layer_of(m))
+    assert upward == []
+
+
+def import_cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """One cycle through each strongly connected part of ``graph`` that has one (Tarjan's
+    algorithm, iterative: the core has hundreds of modules)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on_stack: set[str] = set()
+    parts: list[list[str]] = []
+    for root in graph:
+        if root in index:
+            continue
+        work = [(root, iter(sorted(graph[root])))]
+        index[root] = low[root] = len(index)
+        stack.append(root)
+        on_stack.add(root)
+        while work:
+            node, edges = work[-1]
+            for nxt in edges:
+                if nxt not in index:
+                    index[nxt] = low[nxt] = len(index)
+                    stack.append(nxt)
+                    on_stack.add(nxt)
+                    work.append((nxt, iter(sorted(graph[nxt]))))
+                    break
+                if nxt in on_stack:
+                    low[node] = min(low[node], index[nxt])
+            else:
+                work.pop()
+                if work:
+                    low[work[-1][0]] = min(low[work[-1][0]], low[node])
+                if low[node] == index[node]:
+                    part = []
+                    while True:
+                        member = stack.pop()
+                        on_stack.discard(member)
+                        part.append(member)
+                        if member == node:
+                            break
+                    if len(part) > 1:
+                        parts.append(sorted(part))
+    return parts
+
+
+def test_import_cycles_are_found():
+    assert import_cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+    assert import_cycles({"a": {"b"}, "b": set()}) == []
+
+
+def test_no_two_core_modules_import_each_other_even_through_others():
+    """Module by module, deferred imports included: a cycle hidden inside a function (the
+    navigation grid and room once imported each other so) is still a cycle."""
+    graph = {m: run_time_imports(path) for m, path in MODULES.items()}
+    assert import_cycles(graph) == []
 
 
 ACTIVITIES = ROOT / "plugins" / "activities"

@@ -10,7 +10,7 @@
         ├── Game over?                    the activity ended → the tree succeeds
         ├── Paused                        facilitator paused → hold still
         └── Keep facilitating             a finished behavior means "decide again"
-            └── <decide>                  StochasticSelector (facilitating) or a teacher's choice
+            └── <chooser>                 StochasticSelector (facilitating) or a teacher's choice
                 ├── greet ...             one ExecuteBehavior leaf per schema behavior
 
 The package registers these factories as a plugin (``tangy_register_trees``), so the core
@@ -34,7 +34,8 @@ from tangy_bt.nodes.guards import GameFinished
 from tangy_bt.nodes.sensing import BuildWorldState, SensorToBlackboard, all_percepts
 from tangy_bt.nodes.stochastic_selector import DistributionFn, Review, StochasticSelector
 
-Decider = Callable[[Sequence[py_trees.behaviour.Behaviour]], py_trees.behaviour.Behaviour]
+#: Builds the node that chooses which of the behavior leaves (its children) runs next.
+ChooserBuilder = Callable[[Sequence[py_trees.behaviour.Behaviour]], py_trees.behaviour.Behaviour]
 
 
 def _hold(name: str, flag: str) -> py_trees.behaviour.Behaviour:
@@ -50,13 +51,13 @@ def behavior_leaves(activity: Activity) -> list[py_trees.behaviour.Behaviour]:
     return [ExecuteBehavior(name) for name in activity.schema.behaviors]
 
 
-def create_root(activity: Activity, decide: Decider) -> py_trees.behaviour.Behaviour:
-    """The whole tree; ``decide(children)`` builds the node that picks among the behaviors."""
+def create_root(activity: Activity, build_chooser: ChooserBuilder) -> py_trees.behaviour.Behaviour:
+    """The whole tree; ``build_chooser(children)`` builds the node that picks among the behaviors."""
     sense = py_trees.composites.Sequence(
         "Sense", memory=False, children=[SensorToBlackboard(p) for p in all_percepts(activity)]
     )
     keep_going = py_trees.decorators.SuccessIsRunning(
-        name="Keep facilitating", child=decide(behavior_leaves(activity))
+        name="Keep facilitating", child=build_chooser(behavior_leaves(activity))
     )
     act = py_trees.composites.Selector("Act", memory=False, children=[
         _hold("Emergency stop", "estop"),

@@ -1,9 +1,10 @@
 """A facility's behaviors, kept as readable files so customisations survive upgrades.
 
 The activity ships its defaults (Table 1 for Bingo). What a facility changes — the words, the
-gesture — is written to ``<facility>/behaviors/<activity>/<behavior>.json`` holding only the
-changed parts, so everything else keeps following the defaults of newer versions, and a file
-can be copied to another facility to share a behavior. A behavior the facility *creates*
+gesture, one item's move of a behavior with a move per item (``gestures``) — is written to
+``<facility>/behaviors/<activity>/<behavior>.json`` holding only the changed parts, so
+everything else keeps following the defaults of newer versions, and a file can be copied to
+another facility to share a behavior. A behavior the facility *creates*
 (Sect. 4.3.2: "a behavior name is first given") is a file of the same kind with a ``created``
 part: its label and where it takes the robot. It joins the activity's behavior set for that
 facility (:mod:`tangy_bt.behaviors.created`).
@@ -22,9 +23,8 @@ from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.behavior import BehaviorSpec, Gesture, placeholders
 from tangy_bt.behaviors.created import plugin_activity, with_created
 from tangy_bt.errors import TangyError
-from tangy_bt.facility import default_facility
+from tangy_bt.facility_folder import FacilityFolder
 from tangy_bt.names import check_name
-from tangy_bt.nodes.stochastic_selector import GO, SKIP, WAIT
 from tangy_bt.reading import MB, read_json
 
 if TYPE_CHECKING:
@@ -43,9 +43,19 @@ def gesture_from_json(data: Any, where: Path) -> Gesture | None:
         return Gesture(str(data["name"]), tuple({str(j): float(v) for j, v in k.items()} for k in data["keyframes"]))
     except (KeyError, TypeError, ValueError, AttributeError):
         raise TangyError(f"{where}: 'gesture' needs a name and a list of keyframes") from None
+    except TangyError as wrong:  # a joint Tangy does not have: say which file holds it
+        raise TangyError(f"{where}: {wrong}") from None
+
+
+def _item_gesture(data: Any, where: Path) -> Gesture:
+    gesture = gesture_from_json(data, where)
+    if gesture is None:
+        raise TangyError(f"{where}: each item in 'gestures' needs a gesture (a name and key poses)")
+    return gesture
 
 
 BY = "customised_by"
+GESTURES = "gestures"
 CREATED = "created"
 #: Where a created behavior takes the robot: ``front``, or ``player`` (the player it is with, or
 #: else the one who has waited longest for help); None: it stays where it is.
@@ -66,8 +76,8 @@ def name_for(label: str) -> str:
 class BehaviorLibrary:
     def __init__(self, activity: Activity, facility: Path | None = None) -> None:
         self.activity = plugin_activity(activity)
-        self.facility = facility or default_facility()
-        self.folder = self.facility / "behaviors" / activity.name
+        self.facility = FacilityFolder.at(facility).root
+        self.folder = FacilityFolder(self.facility).behaviors(activity.name)
         self.defaults = {b.name: b for b in self.activity.behaviors()}
 
     # reading ---------------------------------------------------------------------------
@@ -98,9 +108,11 @@ class BehaviorLibrary:
 
     def _read(self, path: Path) -> dict[str, Any]:
         changes = read_json(path, what="behavior file", max_bytes=MAX_FILE_BYTES)
-        allowed = {"speech", "gesture", BY} | ({CREATED} if path.stem not in self.defaults else set())
+        allowed = {"speech", "gesture", GESTURES, BY} | ({CREATED} if path.stem not in self.defaults else set())
         if not isinstance(changes, dict) or not set(changes) <= allowed:
-            raise TangyError(f"{path} may change only 'speech' and 'gesture'")
+            raise TangyError(f"{path} may change only 'speech', 'gesture' and 'gestures' (one move per item)")
+        if not isinstance(changes.get(GESTURES, {}), dict):
+            raise TangyError(f"{path}: 'gestures' maps each item to its gesture")
         if CREATED in changes and not (isinstance(changes[CREATED], dict) and "label" in changes[CREATED]):
             raise TangyError(f"{path}: 'created' needs a label")
         return changes
@@ -133,7 +145,35 @@ class BehaviorLibrary:
             spec = dataclasses.replace(spec, speech=speech)
         if "gesture" in changes:
             spec = dataclasses.replace(spec, gesture=gesture_from_json(changes["gesture"], self._path(name)))
+        if GESTURES in changes:
+            where = self._path(name)
+            moves = {self._check_item(spec, item, where): _item_gesture(data, where)
+                     for item, data in changes[GESTURES].items()}
+            spec = dataclasses.replace(spec, gestures={**spec.gestures, **moves})
         return spec
+
+    def check_item(self, name: str, item: str) -> str:
+        """``item`` if behavior ``name`` has a move of its own for it, else one line naming its items."""
+        return self._check_item(self.base(name), item)
+
+    def _check_item(self, spec: BehaviorSpec, item: str, where: Path | None = None) -> str:
+        """``item`` if it is one the game binds ``spec`` with a move for, else one line naming them."""
+        if item not in spec.items:
+            offer = ", ".join(spec.items) or "none: it has one gesture"
+            prefix = f"{where}: " if where is not None else ""
+            raise TangyError(f"{prefix}{item!r} is not an item of {spec.name} with a move of its own; its items: "
+                             f"{offer}")
+        return item
+
+    def moves(self) -> dict[str, Gesture]:
+        """Every move this facility's behaviors make, by name: what a caregiver can choose for an
+        item instead of demonstrating one."""
+        found: dict[str, Gesture] = {}
+        for spec in self.behaviors().values():
+            for gesture in (spec.gesture, *spec.gestures.values()):
+                if gesture is not None:
+                    found.setdefault(gesture.name, gesture)
+        return found
 
     def behaviors(self) -> dict[str, BehaviorSpec]:
         return {name: self.get(name) for name in self.names()}
@@ -171,16 +211,21 @@ class BehaviorLibrary:
         write_text_atomic(self.folder / f"{name}.json", json.dumps(changes, indent=2))
 
     def save(self, name: str, *, speech: str | None = None, gesture: Gesture | None = None,
-             clear_gesture: bool = False, by: str | None = None) -> BehaviorSpec:
+             clear_gesture: bool = False, item: str | None = None, by: str | None = None) -> BehaviorSpec:
         """Keep a change; ``by`` (the caregiver's name) is kept with it, for the study toolkit's
-        count of behaviors each teacher customised."""
+        count of behaviors each teacher customised. With ``item``, ``gesture`` is that item's move
+        (a behavior with a move per item, :attr:`~tangy_bt.behavior.BehaviorSpec.gestures`)."""
         changes = self.changes(name)
         by = _teacher(by)
+        if item is not None:
+            self.check_item(name, item)
         if by:
             changes[BY] = by
         if speech is not None:
             changes["speech"] = self.check_speech(name, speech)
-        if gesture is not None or clear_gesture:
+        if item is not None and gesture is not None:
+            changes[GESTURES] = {**changes.get(GESTURES, {}), item: gesture_to_json(gesture)}
+        elif gesture is not None or clear_gesture:
             changes["gesture"] = gesture_to_json(gesture)
         self._write(name, changes)
         return self.get(name)
@@ -220,13 +265,13 @@ class BehaviorLibrary:
 
     def _meanings(self) -> dict[str, str]:
         """Names that already mean something where behavior names are stored: a created behavior
-        named ``none`` would be the world state's "no behavior yet", and a supervisor's verdict is
-        go, wait, skip or a behavior's name; a world-state value or feature is ambiguous in files."""
+        named ``none`` would be the world state's "no behavior yet"; a world-state value or feature
+        is ambiguous in files. (A supervisor's verdicts are a type of their own, so "go", "wait" and
+        "skip" are free to be behaviors.)"""
         schema = self.activity.schema
         meanings = {value: f"a value of the world state's {feature.name}" for feature in schema.features
                     for value in feature.values}
         meanings |= {feature.name: "a feature of the world state" for feature in schema.features}
-        meanings |= {word: "a supervisor's verdict" for word in (GO, WAIT, SKIP)}
         return meanings | {"none": "the world state's \"no behavior yet\""}
 
     def check_movable(self, name: str) -> None:

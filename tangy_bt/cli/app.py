@@ -6,8 +6,10 @@ import argparse
 from pathlib import Path
 
 from tangy_bt.cli import numbers
-from tangy_bt.facility import FACILITY_HELP, default_facility
+from tangy_bt.facility import FACILITY_HELP, Facility
 from tangy_bt.registry import PluginRegistry
+from tangy_bt.runtime.supervision import UNTAUGHT_SECONDS
+from tangy_bt.sessions import LIVE_HOST, LIVE_PORT
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -26,6 +28,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     app.add_argument("--contact-seconds", type=numbers.finite_float(0, 3600), default=5.0,
                      help="pause a running game when no page of the app has been in contact this long "
                           "(the dead man's switch; default 5; 0 turns it off)")
+    app.add_argument("--untaught-seconds", type=numbers.finite_float(1, 600), default=UNTAUGHT_SECONDS,
+                     help="how long Tangy waits at the page for an answer about a situation nobody taught, "
+                          f"supervised or not, before it does the safe thing (default {UNTAUGHT_SECONDS:g})")
+    app.add_argument("--foxglove-port", type=numbers.whole_number(0, 65535), default=LIVE_PORT,
+                     help=f"where the Facilitate page's Foxglove switch serves a game live, on {LIVE_HOST} "
+                          f"(default {LIVE_PORT}; 0: any free port, shown on the page)")
 
 
 def cmd_app(args: argparse.Namespace, registry: PluginRegistry) -> int:
@@ -33,11 +41,12 @@ def cmd_app(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.app.server import check, serve
     from tangy_bt.app.state import AppSettings
 
-    facility = args.facility or default_facility()
+    facility = Facility(args.facility, store=args.store)
     passphrase = new_passphrase() if args.passphrase == "generate" else args.passphrase
-    settings = AppSettings(store=args.store or facility / "demonstrations.db", facility=facility, host=args.host,
+    settings = AppSettings(store=facility.store_path, facility=facility.root, host=args.host,
                            port=args.port, passphrase=passphrase, stop_port=args.stop_port,
-                           contact_seconds=args.contact_seconds or None)
+                           contact_seconds=args.contact_seconds or None, untaught_seconds=args.untaught_seconds,
+                           foxglove_port=args.foxglove_port)
     check(settings)
     serve(registry, settings, show=not args.no_browser)
     return 0

@@ -9,9 +9,9 @@ from pathlib import Path
 from tangy_bt.behaviors.library import BehaviorLibrary
 from tangy_bt.cli import numbers
 from tangy_bt.cli.outputs import output_file
-from tangy_bt.motion import bounds
-from tangy_bt.facility import FACILITY_HELP
 from tangy_bt.errors import TangyError
+from tangy_bt.facility import FACILITY_HELP, Facility
+from tangy_bt.motion import bounds
 from tangy_bt.registry import PluginRegistry
 
 
@@ -82,7 +82,7 @@ def _library(args: argparse.Namespace, registry: PluginRegistry) -> BehaviorLibr
             raise TangyError(f"several activities are installed ({', '.join(installed)}); "
                              "choose one with --activity")
         name = installed[0]
-    return BehaviorLibrary(registry.activity(name), args.facility)
+    return Facility(args.facility, registry).library(name)
 
 
 def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
@@ -102,7 +102,7 @@ def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
               f"button in 'tangy app', or 'do {spec.name}' in 'tangy teach'")
         return 0
     if action == "delete":
-        return _delete(library, args)
+        return _delete(library, args, registry)
     if action == "set-speech":
         print(f"{args.name} now says: {library.save(args.name, speech=args.text, by=args.teacher).speech}")
         return 0
@@ -132,6 +132,7 @@ def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
             "name": spec.name, "label": spec.label, "speech": spec.speech, "tablet": spec.tablet,
             "location": spec.location, "customised": library.customised(spec.name),
             "gesture": None if spec.gesture is None else spec.gesture.name,
+            "gesture_by": spec.gesture_by, "gestures": {item: g.name for item, g in spec.gestures.items()},
             "trajectory": None if trajectory is None else trajectory.to_json(),
         }))
         return 0
@@ -140,22 +141,17 @@ def cmd_behavior(args: argparse.Namespace, registry: PluginRegistry) -> int:
     if trajectory is not None and spec.gesture is not None:
         print(f"  gesture: {spec.gesture.name}, {len(spec.gesture.keyframes)} key poses, "
               f"{trajectory.duration:.1f} s at no more than 15 deg/s")
+    for item, move in spec.gestures.items():
+        print(f"  for {spec.gesture_by} {item!r}: {move.name}, {len(move.keyframes)} key poses")
     if spec.location:
         print(f"  goes to: {'the player who asked' if spec.location == 'user' else 'the front of the room'}")
     return 0
 
 
-def _delete(library: BehaviorLibrary, args: argparse.Namespace) -> int:
-    from tangy_bt.learning.store import DemonstrationStore
-
-    library.get(args.name)  # a behavior that does not exist is named before anything is opened
-    store_path = args.store or library.facility / "demonstrations.db"
-    if args.name in library.defaults or not store_path.exists():
-        library.delete(args.name)  # an activity's own: refused with the reason
-        forgotten = 0
-    else:
-        with DemonstrationStore(store_path) as store:
-            forgotten = library.delete(args.name, store, with_demonstrations=args.with_demonstrations)
+def _delete(library: BehaviorLibrary, args: argparse.Namespace, registry: PluginRegistry) -> int:
+    with Facility(library.facility, registry, store=args.store) as facility:
+        forgotten = facility.delete_behavior(library.activity.name, args.name,
+                                             with_demonstrations=args.with_demonstrations)
     also = f", and {forgotten} demonstrations naming it" if forgotten else ""
     print(f"deleted {args.name}{also}; policies trained with it must be trained again")
     return 0

@@ -13,6 +13,7 @@ import argparse
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
+
 def _pair(text: str) -> tuple[str, str]:
     name, sep, value = text.partition("=")
     if not sep or not name:

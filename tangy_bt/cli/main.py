@@ -18,26 +18,26 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from tangy_bt import __version__
+from tangy_bt.atomic_files import write_text_atomic
 from tangy_bt.cli import app as cli_app
 from tangy_bt.cli import behaviors as cli_behaviors
-from tangy_bt.cli import game_options
+from tangy_bt.cli import game_options, numbers
 from tangy_bt.cli import new_activity as cli_new
 from tangy_bt.cli import robot as cli_robot
 from tangy_bt.cli import room as cli_room
 from tangy_bt.cli import sessions as cli_sessions
 from tangy_bt.cli import study as cli_study
+from tangy_bt.cli import supervising as cli_supervising
 from tangy_bt.cli import teaching as cli_teaching
-from tangy_bt.atomic_files import write_text_atomic
-from tangy_bt.behaviors.library import facility_activity
-from tangy_bt.cli import numbers
-from tangy_bt.cli.arguments import add_facility
+from tangy_bt.cli.arguments import add_driver, add_facility
 from tangy_bt.cli.outputs import output_file
 from tangy_bt.errors import PluginFault, TangyError
+from tangy_bt.facility import Facility
 from tangy_bt.registry import PluginRegistry, load_plugins
 
 if TYPE_CHECKING:
+    from tangy_bt.activity import Activity
     from tangy_bt.events import JsonLinesSink, Sink
-    from tangy_bt.roster import RosterEntry
 
 EXIT_USAGE = 2
 EXIT_GAME_FAILED = 1
@@ -59,13 +59,6 @@ class OneLineParser(argparse.ArgumentParser):
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
-def _driver(text: str) -> tuple[str, str]:
-    slot, sep, name = text.partition("=")
-    if not sep or not slot or not name:
-        raise argparse.ArgumentTypeError(f"--driver takes SLOT=NAME (e.g. speech=sim), not {text!r}")
-    return slot, name
-
-
 def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentParser:
     parser = OneLineParser(prog="tangy", description=(
         "Teach Tangy a group activity by demonstration and let it facilitate the activity. "
@@ -81,21 +74,19 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     run.add_argument("--residents", metavar="FILE",
                      help="who takes part: a 'name,seat' file, or 'facility' for the residents saved in the app "
                           "(default: --players residents with default names)")
-    run.add_argument("--room", metavar="FILE",
-                     help="the activity room (a file from 'tangy room template', or 'default'): residents sit at "
-                          "its seats and the robot plans its way around tables and people")
+    cli_room.add_room_argument(run)
     run.add_argument("--seed", type=numbers.seed, default=0, help="seed for residents, cards and the robot's draws")
     game_options.add_option_argument(run)
     run.add_argument("--policy", type=Path,
-                     help="a policy file from 'tangy train' (default: learn from the built-in demonstrations)")
+                     help="a policy file, or 'current' for the facility's current one ('tangy policy list') "
+                          "(default: learn from the built-in demonstrations)")
     run.add_argument("--events", type=output_file, help="write every behavior and game event to this JSON Lines file")
     run.add_argument("--trace", type=output_file,
                      help="with --room: write the base's true and estimated pose at 10 Hz while it moves (JSON Lines)")
     run.add_argument("--realtime", action="store_true", help="run on the wall clock instead of simulated time")
     run.add_argument("--max-minutes", type=numbers.finite_float(0.0, MAX_GAME_MINUTES, above_minimum=True),
                      default=180.0, help=f"give up after this much game time (default 180, at most {MAX_GAME_MINUTES})")
-    run.add_argument("--driver", type=_driver, action="append", default=[], metavar="SLOT=NAME",
-                     help="use a named driver for a modality or percept (see 'tangy plugins')")
+    add_driver(run)
     run.add_argument("--environment", default="sim",
                      help="where the game runs: sim (the simulated room, default), ros (a robot over ROS, with "
                           "--robot FILE), or another installed one")
@@ -108,6 +99,7 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
                      help="perceive with the real detectors (drivers named 'vision') on rendered camera frames")
     run.add_argument("--quiet", action="store_true", help="print only the outcome, not the transcript")
     cli_sessions.add_foxglove_argument(run)
+    cli_supervising.add_arguments(run)
 
     sub.add_parser("plugins", help="list loaded activities, behavior executors and sensors, and where they came from")
 
@@ -121,7 +113,8 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     tree.add_argument("--dot", type=output_file, metavar="FILE", help="also write the tree as Graphviz DOT to FILE")
     add_facility(tree)
 
-    policy_cmd = sub.add_parser("policy", help="show what a policy file learned, or ask it about one state")
+    policy_cmd = sub.add_parser("policy", help="the facility's trained policies; what a policy learned, or its "
+                                               "answer in one state")
     policy_sub = policy_cmd.add_subparsers(dest="policy_command", required=True, parser_class=OneLineParser,
                                            metavar="ACTION")
     show = policy_sub.add_parser("show", help="every demonstrated state with its support and distribution")
@@ -133,16 +126,24 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     query.add_argument("policy", type=Path)
     query.add_argument("--state", nargs="+", required=True, metavar="FEATURE=VALUE")
     query.add_argument("--json", action="store_true", help="as JSON")
-    for action in (show, query):
+    listing = policy_sub.add_parser("list", help="the activity's trained policies, newest first, and the current one")
+    listing.add_argument("activity")
+    listing.add_argument("--json", action="store_true", help="as JSON")
+    use = policy_sub.add_parser("use", help="make a trained policy the one the facility plays")
+    use.add_argument("activity")
+    use.add_argument("name", help="the policy's file name, as 'tangy policy list' shows it")
+    for action in (show, query, listing, use):
         add_facility(action)
 
-    train_cmd = sub.add_parser("train", help="learn a policy file from demonstrations")
+    train_cmd = sub.add_parser("train", help="learn a policy from demonstrations, kept in the facility as its "
+                                             "current one")
     train_cmd.add_argument("activity")
     train_cmd.add_argument("--demos", type=Path,
                            help="a store (.db) or a .csv / .jsonl file of demonstrations (default: the built-in ones)")
     train_cmd.add_argument("--teacher", action="append", metavar="NAME",
                            help="learn only from this teacher's demonstrations (repeat to pool several)")
-    train_cmd.add_argument("--out", type=output_file, required=True, help="where to write the policy file")
+    train_cmd.add_argument("--out", type=output_file,
+                           help="write the policy to this file instead of keeping it in the facility")
     train_cmd.add_argument("--seed", type=numbers.seed, default=0, help="the forest's seed (default 0)")
     add_facility(train_cmd)
     cli_teaching.add_parsers(sub, OneLineParser)
@@ -160,27 +161,38 @@ def build_parser(registry: PluginRegistry | None = None) -> argparse.ArgumentPar
     return parser
 
 
+def _vision_drivers(registry: PluginRegistry, activity: Activity) -> dict[str, str]:
+    """``--vision``'s drivers, saying in one line which percepts have none and stay simulated."""
+    drivers = registry.vision_drivers(activity)
+    simulated = [p for p in activity.percepts if p not in drivers]
+    if simulated:
+        print(f"--vision: no vision driver for {', '.join(simulated)}; simulated instead", file=sys.stderr)
+    return drivers
+
+
 def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
-    from tangy_bt.facility import default_facility
-    from tangy_bt.events import JsonLinesSink, TranscriptSink
+    from tangy_bt.events import JsonLinesSink
     from tangy_bt.runtime.session import Session, SessionSettings, load_policy
 
-    activity = facility_activity(registry, args.activity, args.facility)
+    cli_supervising.check_arguments(args)
+    facility = Facility(args.facility, registry, store=args.store)  # --store: only with --supervise
+    activity = facility.activity(args.activity)
     options = activity.resolve_options(args.activity_options)  # refused before anything is trained
+    args.policy = facility.policy_file(activity.name, args.policy)  # the session record names the file
     policy = load_policy(activity, args.policy)
-    sinks: list[Sink] = [] if args.quiet else [TranscriptSink(sys.stdout, formatter=activity.format_event)]
-    on_robot = cli_robot.ros_session_settings(activity, args.robot, args.environment)  # checked before anything moves
-    room = _room(args.room)
-    drivers = {**on_robot.pop("drivers", {}), **(registry.vision_drivers(activity) if args.vision else {}),
-               **({"navigation": "planned"} if room is not None else {}), **dict(args.driver)}
-    facility = args.facility or default_facility()
-    realtime = args.realtime or on_robot.pop("realtime", False)
+    sinks: list[Sink] = [] if args.quiet else [cli_supervising.transcript(args, activity)]
+    on_robot = cli_robot.ros_session_settings(activity, args.robot, args.environment,  # checked before anything moves
+                                              dict(args.driver))
+    room = cli_room.game_room(args.room, args.environment)
+    drivers = {**on_robot.pop("drivers", {}), **(_vision_drivers(registry, activity) if args.vision else {}),
+               **dict(args.driver)}
+    realtime = args.realtime or on_robot.pop("realtime", False) or args.supervise is not None
     settings = SessionSettings(players=args.players, seed=args.seed, options=options, realtime=realtime,
                                max_minutes=args.max_minutes, drivers=drivers, environment=args.environment,
-                               min_support=args.min_support, facility=facility,
-                               residents=_residents(args.residents, facility), room=room, **on_robot)
+                               min_support=args.min_support, facility=facility.root,
+                               residents=facility.residents_named(args.residents), room=room, **on_robot)
     if args.trace is not None and room is None:
-        raise TangyError("--trace records the base moving in a room: give --room FILE or --room default")
+        raise TangyError("--trace records the base moving in a room: give --room FILE or --room default, not plain")
     with ExitStack() as records:  # each record is put in place when the game ends, however it ends
         if args.events is not None:
             sinks.append(records.enter_context(JsonLinesSink(args.events)))
@@ -188,7 +200,17 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
         recorder = cli_sessions.record_run(args, activity, settings, policy, sinks)  # once the outputs are open
         if recorder is not None:
             records.callback(recorder.close)
-        with Session(activity, policy, registry, settings, sinks) as session:
+        game = recorder.header.id if recorder is not None else f"run-seed-{args.seed}"
+        supervised = cli_supervising.supervised_game(args, facility, activity, policy, records, game)
+        review = supervised.review if supervised is not None else None
+        if supervised is not None:
+            policy = supervised.starting_policy(policy)
+        with Session(activity, policy, registry, settings, sinks, review=review) as session:
+            prompt = None
+            if supervised is not None:
+                prompt = cli_supervising.Prompt(activity, supervised.attach(session),
+                                                running=lambda: not session.events.of_type("end"))
+                prompt.start()
             if trace is not None:
                 session.env.trace = _trace_writer(trace)
             if args.environment != "sim":
@@ -197,6 +219,11 @@ def cmd_run(args: argparse.Namespace, registry: PluginRegistry) -> int:
                 recorder.attach(session.parts)
             succeeded = session.run()
             message = session.events.of_type("end")[-1]["message"]
+            if supervised is not None and prompt is not None:
+                supervised.close()  # every verdict kept; the transcript ends with the tally
+                prompt.join()
+                if args.quiet:
+                    print(f"Supervised by {supervised.caregiver}: {supervised.supervisor.summary()}")
     if succeeded:
         if args.quiet:  # otherwise the transcript's last line already said it
             print(f"Game over: {message.rstrip('.')}.")
@@ -212,28 +239,6 @@ def _trace_writer(out: JsonLinesSink) -> Any:
         out({"t": round(t, 6), "x": round(truth[0], 6), "y": round(truth[1], 6), "theta": round(truth[2], 6),
              "est_x": round(est[0], 6), "est_y": round(est[1], 6), "est_theta": round(est[2], 6)})
     return write
-
-
-def _room(given: str | None) -> Any:
-    if given is None:
-        return None
-    from tangy_bt.navigation.room import named
-
-    return named(given)
-
-
-def _residents(given: str | None, facility: Path) -> list[RosterEntry] | None:
-    from tangy_bt.roster import facility_residents, read_roster, residents_file
-
-    if given is None:
-        return None
-    if given == "facility":
-        found = facility_residents(facility)
-        if found is None:
-            raise TangyError(f"no residents saved for this facility yet ({residents_file(facility)}): "
-                             "list them in the app (tangy app) or give a 'name,seat' file")
-        return found
-    return read_roster(Path(given))
 
 
 def cmd_plugins(registry: PluginRegistry) -> int:
@@ -257,7 +262,7 @@ def cmd_plugins(registry: PluginRegistry) -> int:
 def cmd_schema(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.activity import CORE_PERCEPTS
 
-    activity = facility_activity(registry, args.activity, args.facility)
+    activity = Facility(args.facility, registry).activity(args.activity)
     schema = activity.schema
     if args.json:
         print(json.dumps({**schema.to_dict(), "percepts": list(activity.percepts),
@@ -279,7 +284,7 @@ def cmd_tree(args: argparse.Namespace, registry: PluginRegistry) -> int:
     import numpy as np
     import py_trees
 
-    activity = facility_activity(registry, args.activity, args.facility)
+    activity = Facility(args.facility, registry).activity(args.activity)
     uniform = 1.0 / len(activity.schema.behaviors)
     root = registry.trees().create_facilitation_root(
         activity, policy=lambda state: {b: uniform for b in activity.schema.behaviors}, rng=np.random.default_rng(0))
@@ -293,7 +298,10 @@ def cmd_tree(args: argparse.Namespace, registry: PluginRegistry) -> int:
 def cmd_policy(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.learning import inspection, policy_file
 
-    activity = facility_activity(registry, policy_file.activity_of(args.policy), args.facility)
+    facility = Facility(args.facility, registry)
+    if args.policy_command in ("list", "use"):
+        return _policies(args, facility)
+    activity = facility.activity(policy_file.activity_of(args.policy))
     policy = policy_file.load(args.policy, activity.schema)
     if args.policy_command == "query":
         state = inspection.parse_state(args.state, policy)
@@ -309,15 +317,33 @@ def cmd_policy(args: argparse.Namespace, registry: PluginRegistry) -> int:
             write_text_atomic(args.dot, inspection.tree_dot(policy, args.tree))
             print(f"DOT written to {args.dot}")
         return 0
-    names = policy.schema.feature_names
-    print(f"{policy.schema.activity} policy: {len(policy.demonstrations_)} demonstrations, "
-          f"{policy.n_estimators} trees, seed {policy.random_state}")
+    labels = {b.name: b.label for b in activity.behaviors()}
+    forest = policy.trained
+    print(f"{policy.schema.activity} policy: {len(forest.demonstrations_)} demonstrations, "
+          f"{forest.n_estimators} trees, seed {forest.random_state}")
     for state, support, distribution in inspection.demonstrated_states(policy):
-        situation = ", ".join(f"{n}={state[n]}" for n in names)
-        print(f"  [{support:3d}] {situation}\n        -> {inspection.format_distribution(distribution)}")
+        print(f"  [{support:3d}] {policy.schema.sentence(state)}\n"
+              f"        -> {inspection.format_distribution(distribution, labels=labels)}")
     return 0
 
 
+def _policies(args: argparse.Namespace, facility: Facility) -> int:
+    """``tangy policy list|use``: the facility's trained policies of one activity."""
+    activity = facility.activity(args.activity)
+    if args.policy_command == "use":
+        chosen = facility.use_policy(activity.name, args.name)
+        print(f"{activity.title} now plays {chosen.name}: {chosen.describe()}")
+        return 0
+    kept = facility.policies(activity.name)
+    if args.json:
+        print(json.dumps([{**p.to_json(), "current": p.current} for p in kept], indent=2))
+        return 0
+    if not kept:
+        print(f"no {activity.title} policy trained in this facility yet: games use the built-in demonstrations "
+              f"('tangy train {activity.name}')")
+    for p in kept:
+        print(f"{'*' if p.current else ' '} {p.name:24} {p.describe()}")
+    return 0
 
 
 def _progress_bar():  # noqa: ANN202 - a Progress callback, or None when nobody watches
@@ -333,17 +359,16 @@ def _progress_bar():  # noqa: ANN202 - a Progress callback, or None when nobody 
 
 
 def cmd_train(args: argparse.Namespace, registry: PluginRegistry) -> int:
-    from tangy_bt.learning import policy_file
-    from tangy_bt.learning.policy import ActivityPolicy
-
-    activity = facility_activity(registry, args.activity, args.facility)
-    demos = cli_teaching.demonstrations_arg(activity, args.demos, args.teacher)
-    policy = ActivityPolicy(activity.schema, random_state=args.seed).fit(demos, progress=_progress_bar())
+    facility = Facility(args.facility, registry)
+    activity = facility.activity(args.activity)
+    demos, teachers, source = facility.training_data(activity, args.demos, args.teacher)
+    _, kept = facility.train(demos, teachers=teachers, source=source, seed=args.seed, progress=_progress_bar(),
+                             out=args.out)
     if sys.stderr.isatty():
         print(file=sys.stderr)
-    policy_file.save(policy, args.out)
+    where = f"written to {args.out}" if kept is None else f"kept in the facility as {kept.name}, now the current one"
     print(f"Learned a {activity.title} policy from {len(demos)} demonstrations "
-          f"({len(demos.by_state())} world states); written to {args.out}")
+          f"({len(demos.by_state())} world states); {where}")
     return 0
 
 

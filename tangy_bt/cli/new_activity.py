@@ -1,7 +1,7 @@
 """``tangy new activity NAME``: a pip-installable activity plugin to start from.
 
 The package is written from the templates in :mod:`tangy_bt.templates` (the activity, its
-behaviors, a game engine with simulated participants, a scripted teacher, starter
+behaviors, a game engine with simulated players, a scripted teacher, starter
 demonstrations and a test that plays whole games), so that right after ``pip install DIR``
 ``tangy run NAME`` plays and the package's own ``pytest`` passes.
 """

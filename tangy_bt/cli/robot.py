@@ -10,6 +10,8 @@ from pathlib import Path
 from typing import Any
 
 from tangy_bt.atomic_files import write_text_atomic
+from tangy_bt.cli.arguments import add_driver
+from tangy_bt.cli.numbers import whole_number
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
 
@@ -25,6 +27,18 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     check = actions.add_parser("check", help="connect, and list which of the profile's topics and actions the "
                                              "robot has with the right types")
     check.add_argument("profile", type=Path)
+    check.add_argument("--activity", help="also check the percepts this activity reads from the robot")
+    add_driver(check)
+    fake = actions.add_parser("fake", help="a simulated robot behind rosbridge on 127.0.0.1, and its profile: "
+                                           "try the bridge without a robot (Ctrl-C ends it)")
+    fake.add_argument("--port", type=whole_number(1, 65535), default=9090,
+                      help="the rosbridge port on 127.0.0.1 (default 9090)")
+    fake.add_argument("--ros", type=int, choices=(1, 2), default=2, help="speak ROS 1 or ROS 2 (default 2)")
+    fake.add_argument("--profile-out", type=Path, required=True, metavar="FILE",
+                      help="write the robot's profile here (never overwritten)")
+    fake.add_argument("--activity", help="the activity its simulated room is set for (default: the first installed)")
+    fake.add_argument("--players", type=whole_number(1, 12), default=4,
+                      help="residents in its simulated room (1-12, default 4)")
 
 
 def add_robot_argument(parser: argparse.ArgumentParser) -> None:
@@ -41,16 +55,12 @@ def cmd_robot(args: argparse.Namespace, registry: PluginRegistry) -> int:
         write_text_atomic(args.out, profile.TEMPLATE)
         print(f"Wrote {args.out}: edit it for your robot, then 'tangy robot check {args.out}'")
         return 0
-    from tangy_bt.ros.check import check
-    from tangy_bt.ros.rosbridge import RosbridgeTransport
+    if args.robot_command == "fake":
+        return serve_fake_robot(args, registry)
+    from tangy_bt.ros.check import check_file
 
-    robot = profile.load(args.profile)
-    transport = RosbridgeTransport(robot.url)
-    transport.connect(CHECK_TIMEOUT)
-    try:
-        found = check(robot, transport)
-    finally:
-        transport.close()
+    activity = registry.activity(args.activity) if args.activity else None
+    found = check_file(args.profile, CHECK_TIMEOUT, activity=activity, chosen=dict(args.driver))
     for line in found:
         print(line)
     missing = [line for line in found if not line.startswith("ok")]
@@ -59,22 +69,50 @@ def cmd_robot(args: argparse.Namespace, registry: PluginRegistry) -> int:
     return EXIT_MISSING if missing else 0
 
 
-def ros_session_settings(activity: Any, robot_file: Path | None, environment: str) -> dict[str, Any]:
-    """What a game or a teaching session on a ROS robot needs: the profile (checked, before
-    anything connects or moves), the wall clock, the robot's limits, every slot on ``ros``."""
+def serve_fake_robot(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    """The test robot (:mod:`tangy_bt.ros.fake_robot`) on a port of 127.0.0.1 until Ctrl-C."""
+    try:
+        from tangy_bt.ros import fake_robot
+    except ImportError as missing:
+        raise TangyError(f"the fake robot needs the ros extra ({missing.name} is missing): "
+                         "pip install '.[ros]'") from None
+    if args.profile_out.exists():
+        raise TangyError(f"{args.profile_out} exists; give another --profile-out (nothing was overwritten)")
+    names = registry.activity_names
+    if not names:
+        raise TangyError("no activity is installed for the fake robot's room")
+    activity = registry.activity(args.activity or names[0])
+    robot = fake_robot.SimulatedRobot(ros=args.ros)
+    try:
+        url = robot.start(args.port)
+    except OSError as exc:
+        raise TangyError(f"cannot serve on 127.0.0.1:{args.port}: {exc.strerror or exc}; try another --port") from None
+    robot.attach(fake_robot.standalone_room(activity, players=args.players))
+    write_text_atomic(args.profile_out, robot.profile_toml())
+    print(f"A fake ROS {args.ros} robot ({activity.title}'s room, {args.players} residents) serves rosbridge at "
+          f"{url}; its profile is {args.profile_out}. Ctrl-C ends it.", flush=True)
+    try:
+        threading.Event().wait()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        robot.close()
+    return 0
+
+
+def ros_session_settings(activity: Any, robot_file: Path | None, environment: str,
+                         chosen: dict[str, str] | None = None) -> dict[str, Any]:
+    """``--environment`` and ``--robot`` as a game's or teaching session's settings
+    (:func:`tangy_bt.ros.check.on_robot`); nothing for the simulated room."""
     if environment != "ros":
         if robot_file is not None:
             raise TangyError("--robot goes with --environment ros")
         return {}
     if robot_file is None:
         raise TangyError("--environment ros needs the robot's profile: --robot FILE (see 'tangy robot template')")
-    from tangy_bt.nodes.sensing import all_percepts
-    from tangy_bt.registry import BUILTIN_MODALITIES
-    from tangy_bt.ros import profile
+    from tangy_bt.ros.check import on_robot
 
-    robot = profile.load(robot_file)
-    slots = [*BUILTIN_MODALITIES, *activity.modalities, *all_percepts(activity)]
-    return {"robot": robot, "realtime": True, "limits": robot.limits, "drivers": {slot: "ros" for slot in slots}}
+    return on_robot(activity, robot_file, chosen or {})
 
 
 def console_controls(session: Any) -> None:

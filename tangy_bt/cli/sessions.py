@@ -16,7 +16,7 @@ from tangy_bt.cli import numbers
 from tangy_bt.cli.arguments import add_facility
 from tangy_bt.errors import TangyError
 from tangy_bt.events import EventFormatter, Sink
-from tangy_bt.facility import default_facility
+from tangy_bt.facility_folder import FacilityFolder
 from tangy_bt.registry import PluginRegistry
 
 if TYPE_CHECKING:
@@ -83,8 +83,9 @@ def record_run(args: argparse.Namespace, activity: Activity, settings: Any, poli
             raise TangyError(f"cannot serve Foxglove on port {args.foxglove}: {exc}") from None
         print(f"tangy: Foxglove: open {server.url} (Open connection > Foxglove WebSocket)", file=sys.stderr)
         observers.append(server)
-    recorder = record_game(args.facility or default_facility(), activity.name, settings, policy_file=args.policy,
-                           policy=policy, who=None, warn=_warn, observers=observers)
+    recorder = record_game(FacilityFolder.at(args.facility).root, activity.name, settings, policy_file=args.policy,
+                           policy=policy, who=(getattr(args, "supervise", None) or "").strip() or None, warn=_warn,
+                           observers=observers)
     if recorder is not None:
         sinks.append(recorder)
     return recorder
@@ -117,14 +118,16 @@ def _list(summaries: list[SessionSummary], as_json: bool) -> None:
               f"{_duration(s.game_seconds):>6}  {s.result}")
 
 
-def _formatter(registry: PluginRegistry, activity: str, facility: Path) -> EventFormatter | None:
-    """The activity's own transcript lines; if its plugin is gone, its events are still shown, generically."""
+def _words(registry: PluginRegistry, activity: str, facility: Path) -> tuple[EventFormatter | None, dict[str, str]]:
+    """The activity's own transcript lines and its behaviors' labels; if its plugin is gone, its
+    events are still shown, generically, and its behaviors by name."""
     from tangy_bt.behaviors.library import facility_activity
 
     try:
-        return facility_activity(registry, activity, facility).format_event
+        found = facility_activity(registry, activity, facility)
     except TangyError:
-        return None
+        return None, {}
+    return found.format_event, {b.name: b.label for b in found.behaviors()}
 
 
 def _show(record: SessionRecord, registry: PluginRegistry, facility: Path) -> None:
@@ -135,7 +138,8 @@ def _show(record: SessionRecord, registry: PluginRegistry, facility: Path) -> No
     played = f", policy {policy.get('file') or 'built-in'}" if header.get("kind") == "game" else ""
     print(f"{header['id']}: {header.get('activity')} {header.get('kind')} run by {header.get('who')}, "
           f"started {header.get('started')}, seed {header.get('seed')}{played}")
-    transcript = TranscriptSink(sys.stdout, formatter=_formatter(registry, header["activity"], facility))
+    formatter, labels = _words(registry, header["activity"], facility)
+    transcript = TranscriptSink(sys.stdout, formatter=formatter, labels=labels)
     for event in record.events:
         transcript(event)
     if record.outcome is None:
@@ -146,7 +150,7 @@ def cmd_sessions(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.sessions.archive import SessionArchive
     from tangy_bt.sessions.retention import facility_retention
 
-    facility = args.facility or default_facility()
+    facility = FacilityFolder.at(args.facility).root
     archive = SessionArchive(facility)
     action = args.sessions_command
     if action == "list":
@@ -157,7 +161,7 @@ def cmd_sessions(args: argparse.Namespace, registry: PluginRegistry) -> int:
         from tangy_bt.sessions.mcap_export import export
 
         record = archive.read(args.id)
-        counts = export(record, args.mcap, _formatter(registry, record.header["activity"], facility))
+        counts = export(record, args.mcap, _words(registry, record.header["activity"], facility)[0])
         print(f"{record.header['id']}: {sum(counts.values())} messages on {len(counts)} channels written to "
               f"{args.mcap}")
     elif action == "delete":

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from tangy_bt.cli.outputs import output_file, writing
-from tangy_bt.facility import FACILITY_HELP, default_facility
+from tangy_bt.facility import FACILITY_HELP, Facility
 from tangy_bt.registry import PluginRegistry
 
 SD_HELP = "the standard deviation reported: population (divide by n, as the paper's Table 2; default) or sample"
@@ -117,19 +117,8 @@ def cmd_study(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
 
 def _teachers(args: argparse.Namespace, registry: PluginRegistry) -> list[Any]:
-    from tangy_bt.behaviors.library import BehaviorLibrary
-    from tangy_bt.errors import TangyError
-    from tangy_bt.learning.store import DemonstrationStore
-    from tangy_bt.study import measures
-
-    facility = args.facility or default_facility()
-    path = args.store or facility / "demonstrations.db"
-    if not Path(path).exists():
-        raise TangyError(f"no demonstrations store at {path}")
-    activity = registry.activity(args.activity)
-    with DemonstrationStore(path) as store:
-        pairs = store.pairs(activity.name)
-    return measures.teachers(pairs, BehaviorLibrary(activity, facility).customised_by())
+    with Facility(args.facility, registry, store=args.store) as facility:
+        return facility.teacher_measures(args.activity)
 
 
 def _write_objective_csv(found: list[Any], out: Path) -> None:

@@ -11,20 +11,19 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from tangy_bt.activity import Activity
-from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.cli import numbers
-from tangy_bt.cli.arguments import add_facility
-from tangy_bt.cli.robot import add_robot_argument, ros_session_settings
+from tangy_bt.cli.arguments import add_driver, add_facility
 from tangy_bt.cli.game_options import add_option_argument
 from tangy_bt.cli.outputs import output_file, writing
+from tangy_bt.cli.robot import add_robot_argument, ros_session_settings
+from tangy_bt.cli.room import add_room_argument, game_room
 from tangy_bt.cli.sessions import record_teach
 from tangy_bt.errors import TangyError
-from tangy_bt.facility import default_facility
+from tangy_bt.facility import Facility
 from tangy_bt.registry import PluginRegistry
 
 if TYPE_CHECKING:
     from tangy_bt.learning.demonstrations import Demonstrations
-    from tangy_bt.learning.store import DemonstrationStore
 
 
 #: Simulated games one command plays: about one a second on a care home's laptop, so the most
@@ -34,6 +33,7 @@ GAMES = numbers.whole_number(1, MAX_GAMES)
 EXIT_INTERRUPTED = 130
 #: How often a long run says how far it is.
 PROGRESS_SECONDS = 5.0
+STORE_HELP = "a demonstrations store (.db) other than the facility's own (FACILITY/demonstrations.db)"
 
 
 class GameProgress:
@@ -57,7 +57,7 @@ class GameProgress:
 def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     teach = sub.add_parser("teach", help="demonstrate an activity to the robot (at a prompt, or --auto)")
     teach.add_argument("activity")
-    teach.add_argument("--store", type=Path, required=True, help="the facility's demonstrations store (.db)")
+    teach.add_argument("--store", type=Path, help=STORE_HELP)
     teach.add_argument("--teacher-id", default=None, help="who is teaching (recorded with every pair)")
     teach.add_argument("--players", type=numbers.players, default=None, help="players in the room")
     teach.add_argument("--seed", type=numbers.seed, default=0)
@@ -67,23 +67,26 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     teach.add_argument("--skip-motion", action="store_true", help="do not play arm gestures while teaching")
     teach.add_argument("--auto", action="store_true", help="let a scripted teacher demonstrate whole games")
     teach.add_argument("--teacher", type=Path,
-                       help="with --auto: a teacher model file (JSON), or 'scripted' for the activity's own")
+                       help="with --auto: a teacher model file (JSON), or 'scripted' (the default) for the "
+                            "activity's own")
     teach.add_argument("--games", type=GAMES, default=5,
                        help=f"with --auto: how many games (default 5, at most {MAX_GAMES})")
     teach.add_argument("--environment", default="sim",
                        help="where the robot is: sim (the simulated room, default) or ros (with --robot FILE)")
     add_robot_argument(teach)
+    add_room_argument(teach)
+    add_driver(teach)  # on a robot: one slot off it (--driver user_view=...)
 
     demos = sub.add_parser("demos", help="import, export, list, undo or relabel stored demonstrations")
     demos_sub = demos.add_subparsers(dest="demos_command", required=True, parser_class=parser_class, metavar="ACTION")
     importing = demos_sub.add_parser("import", help="add a .csv or .jsonl file's pairs (all or nothing)")
     importing.add_argument("activity")
     importing.add_argument("file", type=Path)
-    importing.add_argument("--store", type=Path, required=True)
+    importing.add_argument("--store", type=Path, help=STORE_HELP)
     export = demos_sub.add_parser("export", help="write the pairs to a .csv or .jsonl file")
     export.add_argument("activity")
     export.add_argument("--out", type=output_file, required=True, help="the .csv or .jsonl file to write")
-    export.add_argument("--store", type=Path, required=True)
+    export.add_argument("--store", type=Path, help=STORE_HELP)
     export.add_argument("--teacher", action="append", metavar="NAME", help="only this teacher's pairs")
     starter = demos_sub.add_parser(
         "starter", help="an activity's starter demonstrations: its scripted teacher's seeded games, as counts")
@@ -101,7 +104,7 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
     relabel = demos_sub.add_parser("relabel", help="change the behavior a pair teaches")
     for action in (listing, disagree, undo, relabel):
         action.add_argument("activity")
-        action.add_argument("--store", type=Path, required=True)
+        action.add_argument("--store", type=Path, help=STORE_HELP)
     listing.add_argument("--teacher", action="append", metavar="NAME")
     undo.add_argument("id", type=numbers.positive_int)
     relabel.add_argument("id", type=numbers.positive_int)
@@ -132,7 +135,8 @@ def _teacher_model_path(activity: Activity, given: Path) -> Path:
     if str(given) == "scripted" and not given.exists():
         shipped = activity.scripted_teacher()
         if shipped is None:
-            raise TangyError(f"{activity.title} ships no scripted teacher; give a teacher model file")
+            raise TangyError(f"{activity.title} ships no scripted teacher: give --auto one with --teacher FILE "
+                             f"(a teacher model)")
         return shipped
     return given
 
@@ -141,28 +145,18 @@ def _situation(state: dict[str, str]) -> str:
     return ", ".join(f"{k}={v}" for k, v in state.items())
 
 
-def _store(path: Path) -> DemonstrationStore:
-    from tangy_bt.learning.store import DemonstrationStore
-
-    if path.suffix != ".db":
-        raise TangyError(f"a demonstrations store is a .db file, not {path.name}")
-    return DemonstrationStore(path)
-
-
 def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.teaching.prompt import TeachPrompt
     from tangy_bt.teaching.scripted import demonstrate_games
     from tangy_bt.teaching.session import TeachingSession, TeachingSettings
     from tangy_bt.teaching.teacher_model import TeacherModel
 
-    activity = facility_activity(registry, args.activity, args.facility)
-    options = activity.resolve_options(args.activity_options)
-    facility = args.facility or default_facility()
-    with _store(args.store) as store:
+    with Facility(args.facility, registry, store=args.store) as facility:
+        activity = facility.activity(args.activity)
+        options = activity.resolve_options(args.activity_options)
+        store = facility.store
         if args.auto:
-            if args.teacher is None:
-                raise TangyError("--auto needs --teacher FILE, a teacher model")
-            model = TeacherModel.load(_teacher_model_path(activity, args.teacher), activity.schema)
+            model = TeacherModel.load(_teacher_model_path(activity, args.teacher or Path("scripted")), activity.schema)
             finished: list[int] = []
 
             def on_game(index: int, pairs: int) -> None:
@@ -172,23 +166,26 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
                 stored = demonstrate_games(
                     activity, registry, store, model, games=args.games, seed=args.seed,
                     players=args.players or 6, teacher=args.teacher_id, options=options, on_game=on_game,
-                    keep=lambda i, settings: record_teach(facility, activity.name, settings,
+                    keep=lambda i, settings: record_teach(facility.root, activity.name, settings,
                                                           args.teacher_id or model.name,
                                                           teacher_model=str(args.teacher), game=i + 1))
             except KeyboardInterrupt:
                 print(f"tangy: stopped after {len(finished)} of {args.games} games; their {sum(finished)} pairs "
-                      f"are kept in {args.store}", file=sys.stderr)
+                      f"are kept in {facility.store_path}", file=sys.stderr)
                 return EXIT_INTERRUPTED
             games = "1 game" if args.games == 1 else f"{args.games} games"
-            print(f"{model.name} demonstrated {games}: {stored} pairs stored in {args.store}")
+            print(f"{model.name} demonstrated {games}: {stored} pairs stored in {facility.store_path}")
             return 0
-        on_robot = ros_session_settings(activity, args.robot, args.environment)
+        if args.driver and args.environment != "ros":
+            raise TangyError("teach --driver goes with --environment ros: it swaps one slot off the robot")
+        on_robot = ros_session_settings(activity, args.robot, args.environment, dict(args.driver))
         if on_robot and args.speed != 1.0:
             raise TangyError("--speed is for the simulated room: a real robot keeps to its own limits")
         settings = TeachingSettings(players=args.players or 4, seed=args.seed, options=options,
                                     speed_factor=args.speed, skip_motion=args.skip_motion,
-                                    facility=facility, environment=args.environment, **on_robot)
-        kept = record_teach(facility, activity.name, settings, args.teacher_id)
+                                    facility=facility.root, environment=args.environment,
+                                    room=game_room(args.room, args.environment), **on_robot)
+        kept = record_teach(facility.root, activity.name, settings, args.teacher_id)
         try:
             with TeachingSession(activity, registry, store, teacher=args.teacher_id or "teacher", settings=settings,
                                  sinks=[kept] if kept else None) as session:
@@ -205,23 +202,25 @@ def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.learning.disagreements import disagreements
     from tangy_bt.learning.inspection import format_distribution
 
-    activity = facility_activity(registry, args.activity, args.facility)
+    facility = Facility(args.facility, registry, store=args.store)
+    activity = facility.activity(args.activity)
     schema = activity.schema
     if args.demos_command == "starter":
         return _starter(activity, args, registry)
-    with _store(args.store) as store:
+    with facility:
+        store = facility.store
         action = args.demos_command
         if action == "import":
-            print(f"imported {store.import_file(schema, args.file)} pairs into {args.store}")
+            print(f"imported {store.import_file(schema, args.file)} pairs into {facility.store_path}")
         elif action == "export":
             with writing(args.out):
                 exported = store.export_file(schema, args.out, teachers=args.teacher)
             print(f"exported {exported} pairs to {args.out}")
         elif action == "undo":
-            pair = store.delete(activity.name, args.id)
+            pair = facility.undo(activity.name, args.id)
             print(f"removed #{pair.id} ({pair.behavior} by {pair.teacher})")
         elif action == "relabel":
-            pair = store.relabel(schema, args.id, args.behavior)
+            pair = facility.relabel(schema, args.id, args.behavior)
             print(f"#{pair.id} now teaches {pair.behavior}")
         elif action == "list":
             demos = store.demonstrations(schema, teachers=args.teacher)
@@ -265,7 +264,7 @@ def _starter(activity: Activity, args: argparse.Namespace, registry: PluginRegis
 def cmd_coverage(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.teaching.coverage import gaps, reachable_states
 
-    activity = facility_activity(registry, args.activity, args.facility)
+    activity = Facility(args.facility, registry).activity(args.activity)
     options = activity.resolve_options(args.activity_options)
     demos = demonstrations_arg(activity, args.demos)
     reachable: Counter[tuple[str, ...]] = Counter()

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-from numbers import Integral
 from pathlib import Path
 from typing import Any
 
@@ -88,7 +87,7 @@ def _read(path: Path) -> dict[str, Any]:
 
 def _whole(value: Any, low: int, high: int) -> bool:
     """A JSON integer in range: not a string ("3000000"), a float (1e10) or a bool."""
-    return isinstance(value, Integral) and not isinstance(value, bool) and low <= value <= high
+    return isinstance(value, int) and not isinstance(value, bool) and low <= value <= high
 
 
 def _records(records: list[Any], path: Path) -> list[tuple[Any, Any, int]]:
@@ -107,6 +106,20 @@ def _records(records: list[Any], path: Path) -> list[tuple[Any, Any, int]]:
 def activity_of(path: Path) -> str:
     """The activity a policy file is for, read without rebuilding anything."""
     return str(_field(_read(path), "activity", str, path))
+
+
+def facts(path: Path) -> dict[str, int]:
+    """What a list of policies says about one, read without rebuilding its forest: how many
+    demonstrations in how many situations, its seed and its trees."""
+    document = _read(path)
+    estimator = _field(document, "estimator", dict, path)
+    pairs = _records(_field(document, "demonstrations", list, path), path)
+    situations = {orjson.dumps(state, option=orjson.OPT_SORT_KEYS) for state, _, _ in pairs}
+    seed, trees = estimator.get("random_state"), estimator.get("n_estimators")
+    if not (_whole(trees, 1, MAX_TREES) and _whole(seed, 0, MAX_SEED)):
+        raise PolicyError(f"policy file {path} is damaged: bad forest settings")
+    return {"demonstrations": sum(count for _, _, count in pairs), "situations": len(situations), "seed": seed,
+            "trees": trees}
 
 
 def load(path: Path, schema: Schema) -> ActivityPolicy | WidenedPolicy:

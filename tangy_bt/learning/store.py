@@ -4,6 +4,11 @@ Caregivers' teaching time is precious: a pair the teaching call acknowledged mus
 laptop being switched off the next moment. The store runs in WAL mode with ``synchronous=FULL``
 and commits each recorded pair before the call returns. Imports are one transaction: a file
 with one bad row adds nothing.
+
+It also keeps a supervised game's verdicts (let go, skip, pick), each under the *basis* it was
+given against (the policy the game started from: ``built-in`` or a policy file's digest), and
+every refit made from them: which verdicts (all of that basis up to ``last_verdict``) went into
+which policy, and which refit was in play when each verdict was given.
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ from tangy_bt.atomic_files import refuses_writes, write_error
 from tangy_bt.errors import TangyError
 from tangy_bt.learning import files as demo_files
 from tangy_bt.learning.demonstrations import Demonstrations, read_file
+from tangy_bt.learning.verdicts import VerdictKind, VerdictRecord
 from tangy_bt.world import Schema
 
 STORE_VERSION = 1
@@ -41,6 +47,32 @@ CREATE TABLE IF NOT EXISTS pairs (
     recorded_at REAL NOT NULL
 );
 CREATE INDEX IF NOT EXISTS pairs_by_activity ON pairs (activity, teacher);
+CREATE TABLE IF NOT EXISTS verdicts (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    activity TEXT NOT NULL,
+    basis TEXT NOT NULL,
+    game TEXT NOT NULL,
+    caregiver TEXT NOT NULL,
+    state TEXT NOT NULL,
+    drawn TEXT NOT NULL,
+    kind TEXT NOT NULL,
+    picked TEXT,
+    probabilities TEXT NOT NULL,
+    excluded TEXT NOT NULL,
+    untaught INTEGER NOT NULL,
+    policy INTEGER,
+    recorded_at REAL NOT NULL
+);
+CREATE INDEX IF NOT EXISTS verdicts_by_basis ON verdicts (activity, basis);
+CREATE TABLE IF NOT EXISTS refits (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    activity TEXT NOT NULL,
+    basis TEXT NOT NULL,
+    game TEXT NOT NULL,
+    verdicts INTEGER NOT NULL,
+    last_verdict INTEGER NOT NULL,
+    made_at REAL NOT NULL
+);
 """
 
 
@@ -210,6 +242,52 @@ class DemonstrationStore:
 
     def import_file(self, schema: Schema, path: Path) -> int:
         return self.import_rows(schema, demo_files.read(path, schema))
+
+    def record_verdict(self, schema: Schema, verdict: VerdictRecord, *, basis: str, game: str,
+                       policy: int | None) -> VerdictRecord:
+        """Keep one verdict (``policy``: the refit in play when it was given, None: the basis)."""
+        state = schema.validate(verdict.state)
+        cursor = self._db.execute(
+            "INSERT INTO verdicts (activity, basis, game, caregiver, state, drawn, kind, picked, probabilities, "
+            "excluded, untaught, policy, recorded_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+            (schema.activity, basis, game, verdict.caregiver, json.dumps(state), verdict.drawn, verdict.kind.value,
+             verdict.picked, json.dumps(dict(verdict.probabilities)), json.dumps(list(verdict.excluded)),
+             int(verdict.untaught), policy, time.time()))
+        return dataclasses.replace(verdict, state=state, id=int(cursor.lastrowid or 0))
+
+    def verdicts(self, activity: str, *, basis: str | None = None, game: str | None = None) -> list[VerdictRecord]:
+        """Verdicts in the order they were given, of one basis or one game if asked."""
+        query = ("SELECT id, state, drawn, kind, picked, probabilities, excluded, caregiver, untaught, game "
+                 "FROM verdicts WHERE activity=?")
+        args: list[object] = [activity]
+        for column, value in (("basis", basis), ("game", game)):
+            if value is not None:
+                query += f" AND {column}=?"
+                args.append(value)
+        rows = self._db.fetchall(query + " ORDER BY id", args)
+        return [VerdictRecord(json.loads(r[1]), r[2], VerdictKind(r[3]), r[4], json.loads(r[5]),
+                              tuple(json.loads(r[6])), r[7], r[0], bool(r[8]), r[9]) for r in rows]
+
+    def verdict_games(self, activity: str) -> list[str]:
+        """The games verdicts were given in, oldest first."""
+        rows = self._db.fetchall("SELECT game FROM verdicts WHERE activity=? GROUP BY game ORDER BY MIN(id)",
+                                 (activity,))
+        return [r[0] for r in rows]
+
+    def record_refit(self, activity: str, *, basis: str, game: str, verdicts: int, last_verdict: int) -> int:
+        """A policy refitted online from the basis and its verdicts up to ``last_verdict``; its id."""
+        cursor = self._db.execute(
+            "INSERT INTO refits (activity, basis, game, verdicts, last_verdict, made_at) VALUES (?, ?, ?, ?, ?, ?)",
+            (activity, basis, game, verdicts, last_verdict, time.time()))
+        return int(cursor.lastrowid or 0)
+
+    def refits(self, activity: str, *, game: str | None = None) -> list[tuple[int, str, int, int]]:
+        """(id, basis, verdicts, last verdict) of each online refit, oldest first."""
+        query, args = "SELECT id, basis, verdicts, last_verdict FROM refits WHERE activity=?", [activity]
+        if game is not None:
+            query += " AND game=?"
+            args.append(game)
+        return [tuple(r) for r in self._db.fetchall(query + " ORDER BY id", args)]
 
     def export_file(self, schema: Schema, path: Path, *, teachers: Sequence[str] | None = None) -> int:
         return demo_files.write(path, schema, (p.as_row() for p in self.pairs(schema.activity, teachers=teachers)))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -14,10 +15,10 @@ from tangy_bt.motion.body import Body, planning_body
 from tangy_bt.motion.bounds import check_segment
 from tangy_bt.motion.collision import repair
 from tangy_bt.motion.filtering import clean
+from tangy_bt.motion.fit_length import Fitted, budget, errors, fit
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import SkeletonClip
-from tangy_bt.motion.fit_length import Fitted, errors, budget, fit
-from tangy_bt.motion.time_parameterisation import JointTrajectory, time_parameterise
+from tangy_bt.motion.time_parameterisation import JointTrajectory, first_unsafe_step, time_parameterise
 from tangy_bt.safety import ARM_CONTROL_RATE_HZ, SafetyLimits
 
 
@@ -98,7 +99,24 @@ def _gesture(name: str, keys: list[np.ndarray]) -> Gesture:
     return Gesture(name, tuple({j: round(math.degrees(float(v)), 2) for j, v in zip(ARM_JOINTS, q)} for q in keys))
 
 
-def gesture_trajectory(gesture: Gesture, body: Body, limits: SafetyLimits | None = None) -> JointTrajectory:
-    """From rest, through the gesture's key poses, back to rest: checked at every control step."""
+def gesture_trajectory(gesture: Gesture, body: Body, limits: SafetyLimits | None = None,
+                       start: Sequence[float] | None = None) -> JointTrajectory:
+    """From rest, through the gesture's key poses, back to rest: checked at every control step;
+    a refusal names the gesture, whose key poses are numbered from 1 (0 is the rest before them).
+
+    ``start`` (radians, ARM_JOINTS order): where a real arm is now, when that is not rest. The
+    trajectory then begins exactly there, with a move to rest timed like every other segment
+    (a controller told to begin elsewhere would jump). An arm outside the joint limits or in
+    collision is refused rather than clipped, since clipping would be that jump."""
     keys = [np.radians(np.array(p)) for p in gesture.poses()]
-    return time_parameterise(keys, body, limits)
+    if start is not None:
+        here = np.asarray(start, dtype=float)
+        if first_unsafe_step(JointTrajectory(1.0, here[np.newaxis]), body, limits or SafetyLimits()) is not None:
+            raise TangyError("the arm is outside its joint limits or against the body ("
+                             + ", ".join(f"{j} {math.degrees(v):.0f}°" for j, v in zip(ARM_JOINTS, here))
+                             + "): move it back towards rest before a gesture")
+        keys = [here, *keys]
+    try:
+        return time_parameterise(keys, body, limits)
+    except TangyError as exc:
+        raise TangyError(f"gesture {gesture.name!r}: {exc}") from None

@@ -23,9 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from tangy_bt import csv_cells
+from tangy_bt import csv_cells, reading
 from tangy_bt.atomic_files import atomic_writer, write_text_atomic
-from tangy_bt import reading
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.bounds import check_fps, check_frames, check_size
 from tangy_bt.motion.bvh import BvhClip, read_bvh

@@ -119,22 +119,41 @@ def free_path(body: Body, keys: list[np.ndarray]) -> list[np.ndarray]:
 
 
 def first_unsafe_step(trajectory: JointTrajectory, body: Body, limits: SafetyLimits) -> int | None:
-    """The first control step outside the joint limits or colliding; a step faster than the
+    """The first control step outside the joint limits (Tangy's URDF's, and a real robot's own
+    when ``limits`` has them) or colliding; a step faster than the
     joint speed limit raises :class:`tangy_bt.safety.SafetyViolation` (ruckig never plans one)."""
     previous = trajectory.positions[0]
     for i, q in enumerate(trajectory.positions):
         limits.check_joint_step(previous, q, trajectory.dt)
-        if not body.within_limits(q) or body.collides(q):
+        if not body.within_limits(q) or not limits.arm_within_ranges(q) or body.collides(q):
             return i
         previous = q
     return None
 
 
+#: How far (radians) a key pose may stray past a joint's range and be brought back within it:
+#: learned key poses are kept to hundredths of a degree, so rounding may carry one a hair past.
+KEY_POSE_TOLERANCE = math.radians(0.01)
+
+
+def refuse_out_of_range(keys: list[np.ndarray], body: Body) -> None:
+    """One line naming the first key pose that puts a joint outside its range: clamped without a
+    word, a gesture asking for an elbow at -40 degrees would silently do nothing."""
+    for number, key in enumerate(keys):
+        for joint, angle, low, high in zip(ARM_JOINTS, key, body.arm_lower, body.arm_upper):
+            if not low - KEY_POSE_TOLERANCE <= angle <= high + KEY_POSE_TOLERANCE:
+                raise TangyError(f"key pose {number} puts {joint} at {math.degrees(angle):g}°, outside its range "
+                                 f"{math.degrees(low):.0f}° to {math.degrees(high):.0f}° (docs/robot.md, "
+                                 f"\"Tangy's joints\")")
+
+
 def time_parameterise(keys: list[np.ndarray], body: Body, limits: SafetyLimits | None = None,
                       rate: float = ARM_CONTROL_RATE_HZ) -> JointTrajectory:
-    """A checked trajectory through key poses (the first and last must be free, e.g. rest)."""
+    """A checked trajectory through key poses (the first and last must be free, e.g. rest); a key
+    pose outside the joint limits is refused (:func:`refuse_out_of_range`)."""
     limits = limits or SafetyLimits()
-    keys = [body.clip(k) for k in keys]
+    refuse_out_of_range(keys, body)  # Tangy's own ranges: a key pose beyond them is a mistake
+    keys = [body.clip(limits.clip_arm(k)) for k in keys]  # a robot's narrower ones: its arm, clipped
     trajectory = JointTrajectory(1.0 / rate, _segments(free_path(body, keys), limits, 1.0 / rate))
     bad = first_unsafe_step(trajectory, body, limits)
     if bad is not None:

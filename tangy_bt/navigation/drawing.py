@@ -10,14 +10,15 @@ import cv2
 import numpy as np
 
 from tangy_bt.atomic_files import write_image_atomic
+from tangy_bt.navigation.floor_plan import RESIDENT_RADIUS, FloorPlan
 from tangy_bt.navigation.grid import FREE, OCCUPIED, OccupancyGrid
-from tangy_bt.navigation.planner import GlobalPlanner, Path as PlannedPath, approach_pose
-from tangy_bt.navigation.room import RESIDENT_RADIUS, Room
+from tangy_bt.navigation.planner import GlobalPlanner, approach_pose
+from tangy_bt.navigation.planner import Path as PlannedPath
 
 SCALE = 4  # image pixels per map cell
 
 
-def draw(grid: OccupancyGrid, room: Room | None, out: Path, paths: list[PlannedPath] = ()) -> Path:
+def draw(grid: OccupancyGrid, room: FloorPlan | None, out: Path, paths: list[PlannedPath] = ()) -> Path:
     planner = GlobalPlanner(grid)
     inflated = planner.inflated([s.at for s in room.seats] if room else []) < planner.radius + planner.margin
     image = np.full((*grid.shape, 3), (150, 150, 150), dtype=np.uint8)  # unknown: grey

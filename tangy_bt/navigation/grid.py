@@ -1,6 +1,7 @@
 """The room as an occupancy grid, in the ROS ``map_server`` format (a PGM image and a YAML
 file: resolution, origin, thresholds), so a map made here loads in ROS tools and a map made by
-a ROS robot (Gmapping, slam_toolbox) loads here.
+a ROS robot (Gmapping, slam_toolbox) loads here. A room becomes a grid in
+:mod:`tangy_bt.navigation.room_grid`; this module knows no room.
 
 Cells hold 0 (free), 100 (occupied) or -1 (unknown), as a ROS ``OccupancyGrid``; row 0 is the
 smallest y, so ``cells[row, col]`` is at ``origin + (col, row) * resolution``. The PGM is
@@ -18,9 +19,10 @@ import numpy as np
 
 from tangy_bt.atomic_files import write_image_atomic, write_text_atomic
 from tangy_bt.errors import TangyError
-from tangy_bt.navigation.room import RESIDENT_RADIUS, Room
 
 FREE, OCCUPIED, UNKNOWN = 0, 100, -1
+#: How far a seated resident reaches from the seat's centre (m): an obstacle to the robot.
+RESIDENT_RADIUS = 0.3
 DEFAULT_RESOLUTION = 0.05  # m per cell
 #: map_server's defaults: darker than occupied_thresh is occupied, lighter than free_thresh free.
 OCCUPIED_THRESH, FREE_THRESH = 0.65, 0.196
@@ -63,43 +65,6 @@ class OccupancyGrid:
         """Each cell's distance (m) to the nearest blocked cell: inflation and the likelihood field."""
         free = (~self.blocked()).astype(np.uint8)
         return cv2.distanceTransform(free, cv2.DIST_L2, 5) * self.resolution
-
-
-def from_room(room: Room, resolution: float = DEFAULT_RESOLUTION) -> OccupancyGrid:
-    """Rasterise the room: the outline (less its doors), inner walls and tables are occupied
-    (or read the room's ROS map as it is). Residents are not in the map: they move, and the
-    robot sees them with its laser."""
-    if room.map_file is not None:
-        return read_ros(room.map_file)
-    (x0, y0), (width, depth) = room.origin, room.size
-    margin = 2  # cells of wall outside the outline
-    cols, rows = int(round(width / resolution)) + 2 * margin, int(round(depth / resolution)) + 2 * margin
-    origin = (x0 - margin * resolution, y0 - margin * resolution, 0.0)
-    grid = OccupancyGrid(np.full((rows, cols), FREE, dtype=np.int8), resolution, origin)
-    cells = grid.cells
-    thick = max(1, round(room.wall_thickness / resolution))
-
-    def px(point: tuple[float, float]) -> tuple[int, int]:
-        row, col = grid.cell(*point)
-        return (col, row)
-
-    corners = [(x0, y0), (x0 + width, y0), (x0 + width, y0 + depth), (x0, y0 + depth)]
-    outline = list(zip(corners, corners[1:] + corners[:1]))
-    for start, end in [*outline, *room.walls]:
-        cv2.line(cells, px(start), px(end), OCCUPIED, thick)
-    cells[:margin, :] = cells[-margin:, :] = OCCUPIED
-    cells[:, :margin] = cells[:, -margin:] = OCCUPIED
-    for door in room.doors:
-        half = door.width / 2
-        horizontal = min(abs(door.at[1] - y0), abs(door.at[1] - y0 - depth)) < min(abs(door.at[0] - x0),
-                                                                                    abs(door.at[0] - x0 - width))
-        a = (door.at[0] - half, door.at[1]) if horizontal else (door.at[0], door.at[1] - half)
-        b = (door.at[0] + half, door.at[1]) if horizontal else (door.at[0], door.at[1] + half)
-        cv2.line(cells, px(a), px(b), FREE, thick + 2)  # a doorway is open to the corridor beyond
-    for table in room.tables:
-        (cx, cy), (w, d) = table.centre, table.size
-        cv2.rectangle(cells, px((cx - w / 2, cy - d / 2)), px((cx + w / 2, cy + d / 2)), OCCUPIED, -1)
-    return grid
 
 
 # the ROS map_server format ------------------------------------------------------------------

@@ -24,6 +24,15 @@ BEAM_STRIDE = 5  # use every 5th beam: enough to localise, a fifth of the work
 TRANSLATION_NOISE, ROTATION_NOISE, DRIFT_NOISE = 0.05, 0.05, 0.02
 
 
+def odometry_step(before: tuple[float, float, float], after: tuple[float, float, float]) -> tuple[float, float, float]:
+    """The motion between two poses in the robot's frame at the first: forward, sideways, turn
+    (what :meth:`ParticleFilter.predict` takes), whatever frame the poses were given in."""
+    dx, dy = after[0] - before[0], after[1] - before[1]
+    forward = dx * math.cos(before[2]) + dy * math.sin(before[2])
+    sideways = -dx * math.sin(before[2]) + dy * math.cos(before[2])
+    return forward, sideways, math.remainder(after[2] - before[2], math.tau)
+
+
 class ParticleFilter:
     def __init__(self, grid: OccupancyGrid, pose: tuple[float, float, float], rng: np.random.Generator,
                  particles: int = 200, spread: tuple[float, float, float] = (0.03, 0.03, 0.03)) -> None:

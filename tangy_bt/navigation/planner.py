@@ -18,8 +18,8 @@ from importlib import resources
 import numpy as np
 
 from tangy_bt.errors import TangyError
+from tangy_bt.navigation.floor_plan import RESIDENT_RADIUS, FloorPlan, Seat
 from tangy_bt.navigation.grid import OccupancyGrid
-from tangy_bt.navigation.room import RESIDENT_RADIUS, Room, Seat
 
 Point = tuple[float, float]
 MARGIN = 0.08  # m kept between the robot's edge and anything, on top of its radius
@@ -56,7 +56,7 @@ class Path:
         return sum(math.dist(a, b) for a, b in zip(self.points, self.points[1:]))
 
 
-def approach_pose(seat: Seat, room: Room) -> tuple[float, float, float]:
+def approach_pose(seat: Seat, room: FloorPlan) -> tuple[float, float, float]:
     """Behind-beside the resident (away from the front), on the side nearer the room's wall,
     facing them at a comfortable distance: where the robot looks at a card or helps."""
     x, y = seat.at

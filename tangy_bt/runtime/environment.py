@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
 from tangy_bt.activity import Activity, Game, Player
@@ -28,8 +29,7 @@ from tangy_bt.world import Position
 if TYPE_CHECKING:
     import numpy as np
 
-    from tangy_bt.navigation.room import Room
-
+    from tangy_bt.navigation.floor_plan import FloorPlan
     from tangy_bt.runtime.clock import Clock
 
 
@@ -46,13 +46,15 @@ class EnvironmentRequest:
     #: Who takes part, by name and seat (the facility's residents); None: ``players`` unnamed ones.
     residents: Sequence[RosterEntry] | None = None
     #: The activity room (walls, tables, seats, front); None: the 2-D room model without furniture.
-    room: Room | None = None
+    room: FloorPlan | None = None
     #: The robot's profile for a hardware environment (``--robot FILE``: a path or a parsed profile).
     robot: Any = None
+    #: The facility's folder (its own room file, for a robot's room); None: no facility.
+    facility: Path | None = None
 
 
 class Environment(Protocol):
-    """One room for one session. ``tangy_bt.sim.room.SimRoom`` is the simulated one."""
+    """One room for one session. ``tangy_bt.sim.simulated_room.SimulatedRoom`` is the simulated one."""
 
     def players(self) -> Sequence[Player]:
         """Who takes part, at which seat (a hardware room reads the facility's roster)."""

@@ -16,7 +16,7 @@ import numpy as np
 import py_trees
 
 from tangy_bt.activity import Activity, Game
-from tangy_bt.behaviors.created import playing
+from tangy_bt.behaviors.created import created_binders
 from tangy_bt.behaviors.library import BehaviorLibrary
 from tangy_bt.events import EventLog, Sink
 from tangy_bt.nodes.sensing import all_percepts
@@ -26,6 +26,13 @@ from tangy_bt.runtime.clock import Clock, SimClock, WallClock
 from tangy_bt.runtime.environment import Environment, EnvironmentRequest
 from tangy_bt.runtime.robot import Robot
 from tangy_bt.safety import SafetyLimits
+
+
+def default_game_room() -> Any:
+    """The room of a game that names none: the default room (two tables of six)."""
+    from tangy_bt.navigation.floor_plan import default_room  # imported where used: it loads OpenCV
+
+    return default_room()
 
 
 @dataclass
@@ -44,14 +51,21 @@ class GameSettings:
     environment: str = "sim"
     #: Who takes part by name and seat (the facility's residents); None: ``players`` default ones.
     residents: Sequence[RosterEntry] | None = None
-    #: The activity room to seat them in and navigate (``tangy run --room``); None: no furniture.
-    room: Any = None
+    #: The activity room to seat them in and navigate (``tangy run --room``): the default room
+    #: unless one is given; None: the plain 2-D model, no furniture (``--room plain``).
+    room: Any = field(default_factory=default_game_room)
     #: The robot's profile (``--robot FILE``) for a hardware environment such as ``ros``.
     robot: Any = None
 
     @property
     def player_count(self) -> int:
         return len(self.residents) if self.residents else self.players
+
+    def chosen_drivers(self) -> dict[str, str]:
+        """The drivers by slot. In a simulated room with furniture the base plans its way around
+        it (``planned``) unless another navigation driver is named; a robot navigates itself."""
+        planned = {"navigation": "planned"} if self.room is not None and self.environment == "sim" else {}
+        return {**planned, **self.drivers}
 
 
 class GameParts:
@@ -74,7 +88,7 @@ class GameParts:
         self.events = EventLog(sinks)
         request = EnvironmentRequest(activity=activity, players=settings.player_count, rng=rng, clock=self.clock,
                                      staged=settings.staged, residents=settings.residents, room=settings.room,
-                                     robot=settings.robot)
+                                     robot=settings.robot, facility=settings.facility)
         self.env: Environment = registry.environment(settings.environment)(request)
         library = BehaviorLibrary(activity, settings.facility) if settings.facility is not None else None
         behaviors = ({name: library.get(name) for name in activity.schema.behaviors} if library
@@ -83,20 +97,21 @@ class GameParts:
                                             clock=self.clock, options=options, behaviors=behaviors,
                                             facility=settings.facility)
         self.env.begin(self.game)
-        #: What the tree drives: the game, and the facility's created behaviors.
-        self.playing: Game = playing(self.game, activity, behaviors)
+        #: The facility's created behaviors, bound by the runtime: the game binds all others.
+        self.created = created_binders(activity, behaviors)
         self.robot = Robot.from_registry(registry, clock=self.clock, env=self.env, percepts=all_percepts(activity),
                                          modalities=activity.modalities, limits=settings.limits,
-                                         choose=settings.drivers)
+                                         choose=settings.chosen_drivers())
         self.robot.events = self.events
         self.decider_rng = np.random.default_rng(decider_seed)
         self.tree: py_trees.trees.BehaviourTree | None = None
 
     def build_tree(self, root: py_trees.behaviour.Behaviour) -> py_trees.trees.BehaviourTree:
-        """A tree over these parts, set up with the robot, the game and the event log."""
+        """A tree over these parts, set up with the robot, the game, the event log and how to bind
+        the created behaviors."""
         py_trees.blackboard.Blackboard.clear()
         self.tree = py_trees.trees.BehaviourTree(root)
-        self.tree.setup(robot=self.robot, game=self.playing, events=self.events)
+        self.tree.setup(robot=self.robot, game=self.game, events=self.events, created=self.created)
         return self.tree
 
     def advance_if_waiting(self, root: py_trees.behaviour.Behaviour) -> None:

@@ -27,15 +27,16 @@ from tangy_bt.activity import Activity
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Sink
 from tangy_bt.learning.support_guard import DEFAULT_MIN_SUPPORT, AskCaregiver, SupportGuard
-from tangy_bt.nodes.stochastic_selector import DistributionFn, Review
+from tangy_bt.nodes.stochastic_selector import DistributionFn
 from tangy_bt.registry import PluginRegistry
+from tangy_bt.review import Review
 from tangy_bt.runtime.parts import GameParts, GameSettings
 from tangy_bt.runtime.stopping import Confirmation, Operation
 from tangy_bt.safety import CONTROL_RATE_HZ
 from tangy_bt.world import Console
 
 if TYPE_CHECKING:
-    from tangy_bt.learning.policy import ActivityPolicy
+    from tangy_bt.learning.policy import ActivityPolicy, Policy
 
 REALTIME_TICK_MS = int(1000 / CONTROL_RATE_HZ)
 #: How long a stop waits for the current tick to end before it says the robot is not stopped yet.
@@ -56,7 +57,7 @@ def default_policy(activity: Activity) -> ActivityPolicy:
     return train(activity.default_demonstrations(), seed=0)
 
 
-def load_policy(activity: Activity, path: Path | None) -> ActivityPolicy:
+def load_policy(activity: Activity, path: Path | None) -> Policy:
     from tangy_bt.learning import policy_file
 
     return default_policy(activity) if path is None else policy_file.load(path, activity.schema)
@@ -73,23 +74,24 @@ class SessionSettings(GameSettings):
 class Session:
     """A facilitated game, built and wired; :meth:`run` plays it to the end.
 
-    ``decide`` replaces the guarded forest as the source of distributions (a scripted teacher,
+    ``draw_from`` replaces the guarded forest as the source of distributions (a scripted teacher,
     an exploring policy); by default the forest decides, guarded by :class:`SupportGuard`.
     ``review`` supervises every draw before it starts (:mod:`tangy_bt.runtime.supervision`).
     A session is a context manager: leaving it closes the robot's drivers and the room.
     """
 
-    def __init__(self, activity: Activity, policy: ActivityPolicy | None, registry: PluginRegistry,
+    def __init__(self, activity: Activity, policy: Policy | None, registry: PluginRegistry,
                  settings: SessionSettings, sinks: list[Sink] | None = None,
-                 decide: DistributionFn | None = None, review: Review | None = None) -> None:
+                 draw_from: DistributionFn | None = None, review: Review | None = None) -> None:
         if settings.limits.speed_factor != 1.0 or settings.staged:
             raise TangyError("faster motion and staged players are for teaching only, never with residents")
-        if decide is None:
+        if draw_from is None:
             if policy is None:
-                raise ValueError("a session needs a policy or a decide function")
-            decide = SupportGuard(policy, activity, min_support=settings.min_support, ask=settings.ask)
+                raise ValueError("a session needs a policy or a draw_from function")
+            draw_from = SupportGuard(policy, activity, min_support=settings.min_support, ask=settings.ask)
         self.activity = activity
         self.policy = policy
+        self._guard = draw_from if isinstance(draw_from, SupportGuard) else None
         self.settings = settings
         self.parts = GameParts(activity, registry, settings, sinks)
         self.clock, self.events, self.env = self.parts.clock, self.parts.events, self.parts.env
@@ -100,7 +102,7 @@ class Session:
             self.robot.sensors["console"] = _HeldConsole(console, self)
         trees = registry.trees()
         extra = {"review": review} if review is not None else {}  # a tree plugin without supervision still works
-        self.root = trees.create_facilitation_root(activity, policy=decide, rng=self.parts.decider_rng, **extra)
+        self.root = trees.create_facilitation_root(activity, policy=draw_from, rng=self.parts.decider_rng, **extra)
         self.tree = self.parts.build_tree(self.root)
         self.timed_out = False
         self._between_ticks: queue.SimpleQueue[Callable[[], None]] = queue.SimpleQueue()
@@ -116,6 +118,21 @@ class Session:
         """Run ``action`` in the tree's thread right after the current tick. Another thread (the
         app) changes the game only this way, so a tick never sees half a change."""
         self._between_ticks.put(action)
+
+    def use_policy(self, policy: ActivityPolicy, then: Callable[[], None] | None = None) -> None:
+        """Decide with ``policy`` from the next draw on (a policy refitted while supervised). It is
+        swapped in between ticks, so no tick sees half a change and none waits for it; a draw
+        is only made when a behavior ends, so the swap always falls between behaviors. ``then``
+        runs right after the swap, in the tree's thread."""
+        if self._guard is None:
+            raise TangyError("this game does not decide with a policy, so it cannot take a new one")
+        guard = self._guard
+
+        def swap() -> None:
+            self.policy = guard.policy = policy
+            if then is not None:
+                then()
+        self.between_ticks(swap)
 
     def stop(self) -> None:
         """End the game from another thread (the app's "End game"): after the current tick the
@@ -153,7 +170,7 @@ class Session:
             setattr(self._switches, name, on)
         result = self._operate(name, operation)
         if changed:
-            fields = {k: v for k, v in why.items() if v}
+            fields: dict[str, str | list[str]] = {k: v for k, v in why.items() if v}
             if not result.confirmed:
                 fields["unconfirmed"] = list(result.unconfirmed)
             self.events.emit(self.clock.now(), "console", action=action, confirmed=result.confirmed, **fields)

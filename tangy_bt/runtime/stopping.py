@@ -28,10 +28,13 @@ class Confirmation:
     confirmed: bool
     #: One line per part that did not confirm ("navigation: still busy after cancel").
     unconfirmed: tuple[str, ...] = ()
+    #: What was done, when a part can say ("no goal was running"): "confirmed" alone would let
+    #: a caregiver think something was halted when nothing was moving.
+    done: tuple[str, ...] = ()
 
     @classmethod
-    def yes(cls) -> Confirmation:
-        return cls(True)
+    def yes(cls, *done: str) -> Confirmation:
+        return cls(True, (), done)
 
     @classmethod
     def no(cls, why: str) -> Confirmation:
@@ -44,11 +47,13 @@ class Confirmation:
         missing = tuple(line for r in results for line in r.unconfirmed)
         if not results:
             return cls.no("nothing answered")
-        return cls(all(r.confirmed for r in results) and not missing, missing)
+        done = tuple(line for r in results for line in r.done)
+        return cls(all(r.confirmed for r in results) and not missing, missing, done)
 
     def words(self) -> str:
-        """For the caregiver: "confirmed", or what did not confirm."""
-        return "confirmed" if self.confirmed else "not confirmed: " + "; ".join(self.unconfirmed or ("no answer",))
+        """For the caregiver: "confirmed", or what did not confirm; and what was done."""
+        said = "confirmed" if self.confirmed else "not confirmed: " + "; ".join(self.unconfirmed or ("no answer",))
+        return f"{said} ({'; '.join(self.done)})" if self.done else said
 
 
 def _named(name: str, result: Any, operation: Operation) -> Confirmation:
@@ -56,7 +61,7 @@ def _named(name: str, result: Any, operation: Operation) -> Confirmation:
     a driver that broke the contract, and not a confirmation."""
     if not isinstance(result, Confirmation):
         return Confirmation.no(f"{name}: {operation}() returned {type(result).__name__}, not a Confirmation")
-    return Confirmation(result.confirmed, tuple(f"{name}: {line}" for line in result.unconfirmed))
+    return Confirmation(result.confirmed, tuple(f"{name}: {line}" for line in result.unconfirmed), result.done)
 
 
 def executor_operation(name: str, executor: Any, operation: Operation) -> Confirmation:

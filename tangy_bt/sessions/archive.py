@@ -17,15 +17,16 @@ from typing import Any
 
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event
-from tangy_bt.sessions.record import FORMAT, HEADER, OUTCOME, POSE, SCENE, SUFFIX, TREE, TREE_SHAPE
+from tangy_bt.facility_folder import FacilityFolder
+from tangy_bt.sessions.camera_frames import FRAME, frames_folder, remove_frames
+from tangy_bt.sessions.record import FORMAT, HEADER, JOINTS, OUTCOME, POSE, SCENE, SUFFIX, TREE, TREE_SHAPE
 
-SESSIONS_FOLDER = "sessions"
 _TAIL_BYTES = 64 * 1024
 _STAMP = "%Y-%m-%dT%H%M%SZ"
 
 
 def sessions_folder(facility: Path) -> Path:
-    return facility / SESSIONS_FOLDER
+    return FacilityFolder(facility).sessions
 
 
 @dataclass(frozen=True)
@@ -67,10 +68,16 @@ class SessionRecord:
     scene: dict[str, Any] | None = None
     events: list[Event] = field(default_factory=list)
     poses: list[dict[str, Any]] = field(default_factory=list)
+    #: The arms' joint states, one line per gesture: ``{"t", "end", "dt", "positions", "after"}``.
+    joints: list[dict[str, Any]] = field(default_factory=list)
     #: The tree's shape, and ``{"t", "status", "selectors"}`` each time it changed
     #: (:mod:`tangy_bt.sessions.tree_snapshot`).
     tree_shape: dict[str, Any] | None = None
     trees: list[dict[str, Any]] = field(default_factory=list)
+    #: Each camera frame kept: ``{"t", "camera", "file", "width", "height", "caption", "found"}``
+    #: (:mod:`tangy_bt.sessions.camera_frames`); the JPEGs are in ``frames_folder``.
+    frames: list[dict[str, Any]] = field(default_factory=list)
+    frames_folder: Path | None = None
     outcome: dict[str, Any] | None = None
 
 
@@ -119,13 +126,17 @@ def read_record(path: Path) -> SessionRecord:
             if record is None:
                 if kind != HEADER:
                     break
-                record = SessionRecord(header=line)
+                record = SessionRecord(header=line, frames_folder=frames_folder(path))
             elif kind == SCENE:
                 record.scene = line
             elif kind == POSE:
                 record.poses.append(line)
             elif kind == TREE:
                 record.trees.append(line)
+            elif kind == JOINTS:
+                record.joints.append(line)
+            elif kind == FRAME:
+                record.frames.append(line)
             elif kind == TREE_SHAPE:
                 record.tree_shape = line["tree"]
             elif kind == OUTCOME:
@@ -180,8 +191,9 @@ class SessionArchive:
         summary = self.find(given)
         try:
             summary.path.unlink()
+            remove_frames(summary.path)
         except OSError as exc:
-            raise TangyError(f"cannot delete {summary.path}: {exc.strerror}") from None
+            raise TangyError(f"cannot delete {exc.filename or summary.path}: {exc.strerror}") from None
         return summary
 
     def prune(self, *, keep_days: int | None = None, keep_sessions: int | None = None,
@@ -200,6 +212,7 @@ class SessionArchive:
             doomed |= {path for path, _ in newest_first[kept:]}
         for path in sorted(doomed):
             path.unlink(missing_ok=True)
+            remove_frames(path)
         return sorted(doomed)
 
 

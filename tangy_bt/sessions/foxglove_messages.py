@@ -9,23 +9,32 @@ WebSocket too. It is 50 MB of compiled code a game does not need, so it is the `
 
 Topics (every timestamp is the game's clock, the events' ``t``, in nanoseconds from 0):
 
-=====================  ======================  =============================================
-``/robot/pose``        ``PoseInFrame``         where the base really is (``map`` frame)
-``/robot/estimate``    ``PoseInFrame``         where the particle filter believes it is
-``/tf``                ``FrameTransform``      ``map`` → ``base_link`` (the true pose)
-``/laser``             ``LaserScan``           the base laser, in ``base_link`` (5 Hz)
-``/map``               ``Grid``                the room's occupancy grid, once, at 0
-``/scene``             ``SceneUpdate``         the residents and tables, once, at 0
-``/transcript``        ``Log``                 each transcript line, as ``tangy sessions show``
-``/decisions``         JSON                    each behavior started: state, distribution,
-                                               chosen, source
-``/events``            JSON                    every event exactly as recorded
-=====================  ======================  =============================================
+===========================  ======================  =============================================
+``/robot/pose``              ``PoseInFrame``         where the base really is (``map`` frame)
+``/robot/estimate``          ``PoseInFrame``         where the particle filter believes it is
+``/tf``                      ``FrameTransform``      ``map`` → ``base_link`` (the true pose)
+``/laser``                   ``LaserScan``           the base laser, in ``base_link`` (5 Hz)
+``/map``                     ``Grid``                the room's occupancy grid, once, at 0
+``/scene``                   ``SceneUpdate``         the residents and tables, once, at 0
+``/transcript``              ``Log``                 each transcript line, as ``tangy sessions show``
+``/joint_states``            JSON                    the arms' angles (radians) through each gesture,
+                                                     10 Hz: ``sensor_msgs/JointState``'s fields
+``/decisions``               JSON                    each behavior started: state, distribution,
+                                                     chosen, source
+``/events``                  JSON                    every event exactly as recorded
+``/cameras/C/image``         ``CompressedImage``     camera C's frames as its reader saw them (JPEG,
+                                                     frame ``C_camera``), e.g. ``user_view`` (the
+                                                     card), ``paddles``, ``help_requests`` (infrared)
+``/cameras/C/annotations``   ``ImageAnnotations``    what the reader found in each frame, at its time:
+                                                     outlines (the card, marked cells, paddle markers),
+                                                     points (help triangles), their labels, the caption
+===========================  ======================  =============================================
 
-Pose, laser and map come only from a game in a room with navigation (``--room``). Not
-converted, because the record does not hold them: camera frames and what the card and paddle
-readers found in them (``CompressedImage``, ``ImageAnnotations``), and the arms' joint states
-(a ``behavior`` event names its gesture, not the trajectory played).
+Pose, laser and map come only from a game in a room with navigation (``--room``); camera topics
+only from a game with vision (``--vision``; :mod:`.camera_frames`). Foxglove has no schema of
+its own for joint states; ``/joint_states`` is JSON with ROS's ``sensor_msgs/JointState``
+fields (``header.stamp``, ``name``, ``position``, ``velocity``, ``effort``), which Foxglove's
+plot and raw-message panels read.
 """
 
 from __future__ import annotations
@@ -37,7 +46,9 @@ from typing import Any
 
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, EventFormatter, TranscriptSink
-from tangy_bt.sessions.record import POSE, SCENE, decode_cells, decode_ranges
+from tangy_bt.learning.decision import Decision
+from tangy_bt.sessions.camera_frames import FRAME
+from tangy_bt.sessions.record import JOINTS, POSE, SCENE, decode_cells, decode_ranges
 
 MAP_FRAME, BASE_FRAME = "map", "base_link"
 RESIDENT_HEIGHT, RESIDENT_DIAMETER, TABLE_HEIGHT = 1.2, 0.45, 0.75
@@ -50,7 +61,16 @@ DECISION_SCHEMA = {
 }
 EVENT_SCHEMA = {"type": "object", "title": "tangy.Event",
                 "properties": {"t": {"type": "number"}, "type": {"type": "string"}}}
-JSON_SCHEMAS = {"/decisions": DECISION_SCHEMA, "/events": EVENT_SCHEMA}
+JOINT_STATE_SCHEMA = {
+    "type": "object", "title": "sensor_msgs/JointState",
+    "properties": {"header": {"type": "object", "properties": {"stamp": {"type": "object"},
+                                                               "frame_id": {"type": "string"}}},
+                   "name": {"type": "array", "items": {"type": "string"}},
+                   "position": {"type": "array", "items": {"type": "number"}},
+                   "velocity": {"type": "array", "items": {"type": "number"}},
+                   "effort": {"type": "array", "items": {"type": "number"}}},
+}
+JSON_SCHEMAS = {"/decisions": DECISION_SCHEMA, "/events": EVENT_SCHEMA, "/joint_states": JOINT_STATE_SCHEMA}
 
 Message = tuple[float, str, Any]  # game time, topic, message
 
@@ -66,8 +86,26 @@ def foxglove_sdk() -> Any:
 
 def decision(event: Event) -> dict[str, Any]:
     """A ``behavior`` event as a ``/decisions`` message."""
-    return {"t": event["t"], "state": event.get("state", {}), "distribution": event.get("probabilities"),
-            "chosen": event["name"], "source": event.get("source", "")}
+    taken = Decision.from_event(event)
+    return {"t": event["t"], "state": dict(taken.state),
+            "distribution": None if taken.distribution is None else dict(taken.distribution),
+            "chosen": taken.behavior, "source": taken.source.value}
+
+
+def joint_states(line: dict[str, Any], names: list[str]) -> list[Message]:
+    """A record's ``joints`` line (one gesture) as ``/joint_states`` messages with
+    sensor_msgs/JointState's fields: each sample at its time, then the rest after it at its end;
+    ``names``: the scene's ``arm_joints``."""
+    def state(t: float, position: list[float]) -> Message:
+        nanoseconds = round(t * 1e9)
+        return t, "/joint_states", {
+            "header": {"stamp": {"sec": nanoseconds // 1_000_000_000, "nsec": nanoseconds % 1_000_000_000},
+                       "frame_id": ""},
+            "name": names, "position": position, "velocity": [], "effort": []}
+
+    start, dt = line["t"], line["dt"]
+    return [*(state(round(start + i * dt, 6), row) for i, row in enumerate(line["positions"])),
+            state(line["end"], line["after"])]
 
 
 def _stamp(m: Any, t: float) -> Any:
@@ -130,6 +168,48 @@ def _scene(m: Any, scene: dict[str, Any]) -> Any:
     return m.SceneUpdate(entities=entities)
 
 
+def camera_topics(camera: str) -> tuple[str, str]:
+    """Camera ``camera``'s image and annotation topics (Foxglove's Image panel pairs them)."""
+    return f"/cameras/{camera}/image", f"/cameras/{camera}/annotations"
+
+
+WHITE, FOUND_COLOUR, LABEL_BACKGROUND = (1.0, 1.0, 1.0, 1.0), (0.1, 0.9, 0.3, 1.0), (0.0, 0.0, 0.0, 0.6)
+
+
+def _annotations(m: Any, line: dict[str, Any], stamp: Any) -> Any:
+    """What the reader found, drawn as Foxglove draws it on the image: each outline closed, each
+    point a dot, each label at its shape's first corner, and the caption at the top left."""
+    def colour(rgba: tuple[float, ...]) -> Any:
+        return m.Color(r=rgba[0], g=rgba[1], b=rgba[2], a=rgba[3])
+
+    def text(x: float, y: float, said: str) -> Any:
+        return m.TextAnnotation(timestamp=stamp, position=m.Point2(x=x, y=y), text=said, font_size=18.0,
+                                text_color=colour(WHITE), background_color=colour(LABEL_BACKGROUND))
+
+    shapes, texts = [], [text(8.0, 24.0, line.get("caption", ""))]
+    for found in line.get("found", []):
+        corners = [(float(x), float(y)) for x, y in found["points"]]
+        outline = len(corners) >= 3
+        shapes.append(m.PointsAnnotation(
+            timestamp=stamp, type=m.PointsAnnotationType.LineLoop if outline else m.PointsAnnotationType.Points,
+            points=[m.Point2(x=x, y=y) for x, y in corners], outline_color=colour(FOUND_COLOUR),
+            thickness=3.0 if outline else 12.0))
+        if found.get("label") and corners:
+            texts.append(text(*corners[0], found["label"]))
+    return m.ImageAnnotations(points=shapes, texts=texts)
+
+
+def _frame_messages(m: Any, line: dict[str, Any]) -> Iterator[Message]:
+    """A frame line: its image (when its JPEG is at hand) and what its reader found."""
+    t, camera = line["t"], line["camera"]
+    stamp = _stamp(m, t)
+    image, annotations = camera_topics(camera)
+    if line.get("jpeg") is not None:
+        yield t, image, m.CompressedImage(timestamp=stamp, frame_id=f"{camera}_camera", data=line["jpeg"],
+                                          format="jpeg")
+    yield t, annotations, _annotations(m, line, stamp)
+
+
 def _scene_messages(m: Any, scene: dict[str, Any]) -> Iterator[Message]:
     if scene.get("map") is not None:
         yield 0.0, "/map", _grid(m, scene["map"])
@@ -142,13 +222,19 @@ class Converter:
     def __init__(self, formatter: EventFormatter | None = None) -> None:
         self.m = foxglove_sdk().messages
         self._transcript = TranscriptSink(None, formatter=formatter)  # type: ignore[arg-type] - only format()
+        self._joints: list[str] = []  # from the scene, which comes first
 
     def __call__(self, line: dict[str, Any]) -> list[Message]:
         kind = line.get("record")
         if kind == SCENE:
+            self._joints = line.get("arm_joints", [])
             return list(_scene_messages(self.m, line))
         if kind == POSE:
             return list(_base_messages(self.m, line))
+        if kind == JOINTS:
+            return joint_states(line, self._joints)
+        if kind == FRAME:
+            return list(_frame_messages(self.m, line))
         return self._event(line) if kind is None else []
 
     def _event(self, event: Event) -> list[Message]:
@@ -172,7 +258,9 @@ class Channels:
         self._typed = {"PoseInFrame": fox.channels.PoseInFrameChannel,
                        "FrameTransform": fox.channels.FrameTransformChannel,
                        "LaserScan": fox.channels.LaserScanChannel, "Grid": fox.channels.GridChannel,
-                       "SceneUpdate": fox.channels.SceneUpdateChannel, "Log": fox.channels.LogChannel}
+                       "SceneUpdate": fox.channels.SceneUpdateChannel, "Log": fox.channels.LogChannel,
+                       "CompressedImage": fox.channels.CompressedImageChannel,
+                       "ImageAnnotations": fox.channels.ImageAnnotationsChannel}
         self._channels: dict[str, Any] = {}
         self.counts: Counter[str] = Counter()
 

@@ -12,6 +12,7 @@ from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.errors import TangyError
 from tangy_bt.events import EventFormatter
 from tangy_bt.sessions.archive import SessionRecord
+from tangy_bt.sessions.camera_frames import with_jpeg
 from tangy_bt.sessions.foxglove_messages import Channels, Converter, Message, foxglove_sdk
 
 
@@ -19,7 +20,9 @@ def messages(record: SessionRecord, formatter: EventFormatter | None = None) -> 
     """Every message, in game-time order (the sort is stable: same-time messages keep the
     order they happened in)."""
     convert = Converter(formatter)
-    lines = [*([record.scene] if record.scene is not None else []), *record.poses, *record.events]
+    frames = [with_jpeg(line, record.frames_folder) for line in record.frames]
+    lines = [*([record.scene] if record.scene is not None else []), *record.poses, *record.joints, *frames,
+             *record.events]
     return sorted((message for line in lines for message in convert(line)), key=lambda message: message[0])
 
 

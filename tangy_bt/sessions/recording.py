@@ -26,9 +26,11 @@ def game_settings(settings: Any) -> dict[str, Any]:
     a setting the kind of session has not got is left out."""
     room = getattr(settings, "room", None)
     residents = getattr(settings, "residents", None)
+    chosen = getattr(settings, "chosen_drivers", None)  # a game's: with the navigation its room implies
     kept = {"players": len(residents) if residents else settings.players,
             "residents": [r.name for r in residents] if residents else None,
-            "room": room.name if room is not None else None, "drivers": dict(settings.drivers)}
+            "room": room.name if room is not None else None,
+            "drivers": chosen() if chosen is not None else dict(settings.drivers)}
     optional = ("environment", "realtime", "max_minutes", "min_support", "speed_factor", "skip_motion")
     return {**kept, **{name: getattr(settings, name) for name in optional if hasattr(settings, name)}}
 
@@ -57,16 +59,17 @@ def start_recording(facility: Path, header: SessionHeader, warn: Warn,
 def record_game(facility: Path, activity: str, settings: Any, *, policy_file: Path | None, policy: Any,
                 who: str | None, warn: Warn, observers: Sequence[Observer] = ()) -> SessionRecorder | None:
     """Start keeping a facilitated game (``tangy run``, the app's Facilitate page)."""
-    header = SessionHeader(kind="game", activity=activity, who=who_ran(who), seed=settings.seed,
+    header = SessionHeader(kind="game", activity=activity, who=who_ran(who), named=bool(who), seed=settings.seed,
                            options=dict(settings.options), policy=policy_identity(policy_file, policy),
                            settings=game_settings(settings))
     return start_recording(facility, header, warn, observers)
 
 
 def record_teaching(facility: Path, activity: str, settings: Any, *, teacher: str | None, warn: Warn,
-                    **details: Any) -> SessionRecorder | None:
-    """Start keeping a teaching session (``tangy teach``; ``details`` such as the scripted
-    teacher's model file and game number go into the header's settings)."""
-    header = SessionHeader(kind="teaching", activity=activity, who=who_ran(teacher), seed=settings.seed,
-                           options=dict(settings.options), settings={**game_settings(settings), **details})
-    return start_recording(facility, header, warn)
+                    observers: Sequence[Observer] = (), **details: Any) -> SessionRecorder | None:
+    """Start keeping a teaching session (``tangy teach``, the app's Teach page; ``details`` such
+    as the scripted teacher's model file and game number go into the header's settings)."""
+    header = SessionHeader(kind="teaching", activity=activity, who=who_ran(teacher), named=bool(teacher),
+                           seed=settings.seed, options=dict(settings.options),
+                           settings={**game_settings(settings), **details})
+    return start_recording(facility, header, warn, observers)

@@ -17,8 +17,7 @@ from pathlib import Path
 
 from tangy_bt import reading
 from tangy_bt.errors import TangyError
-
-SETTINGS_FILE = "settings.toml"
+from tangy_bt.facility_folder import FacilityFolder
 
 
 @dataclass(frozen=True)
@@ -42,7 +41,7 @@ MAX_SETTINGS_BYTES = 2**20
 
 def facility_retention(facility: Path) -> Retention:
     """The facility's retention setting (keep everything when it has none)."""
-    path = facility / SETTINGS_FILE
+    path = FacilityFolder(facility).settings
     if not path.exists():
         return Retention()
     try:

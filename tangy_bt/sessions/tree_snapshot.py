@@ -24,6 +24,7 @@ from typing import Any
 
 import py_trees
 
+from tangy_bt.learning.decision import Decision
 from tangy_bt.nodes import DECISION
 from tangy_bt.nodes.stochastic_selector import StochasticSelector
 
@@ -47,14 +48,14 @@ def _decision_key(node: StochasticSelector) -> str:
     return client.remappings.get(absolute, absolute)
 
 
-def _decision(node: StochasticSelector, key: str | None = None) -> dict[str, Any] | None:
+def _decision(node: StochasticSelector, key: str | None = None) -> Decision | None:
     """The last draw, read from the blackboard's storage: a client's ``get`` costs more than a
     tick's worth of everything else here."""
     return py_trees.blackboard.Blackboard.storage.get(key or _decision_key(node))
 
 
-def _distribution(decision: dict[str, Any] | None) -> dict[str, float] | None:
-    return dict(decision["probabilities"]) if decision is not None else None
+def _distribution(decision: Decision | None) -> dict[str, float] | None:
+    return dict(decision.distribution) if decision is not None and decision.distribution is not None else None
 
 
 def _current(node: StochasticSelector) -> str | None:
@@ -92,13 +93,23 @@ def expand(tree_shape: Snapshot, status: str, selectors: dict[str, dict[str, Any
     return build(tree_shape)
 
 
+Selectors = dict[str, dict[str, Any]]
+
+
+def carry(carried: Mapping[str, Mapping[str, Any]], selectors: Mapping[str, Mapping[str, Any]]) -> Selectors:
+    """The selectors after a tree line: each one's distribution carried forward from the line
+    that last gave it (a line gives it only when it changed). A new dict: ``carried`` is kept."""
+    after = {index: dict(entry) for index, entry in carried.items()}
+    for index, entry in selectors.items():
+        after.setdefault(index, {"distribution": None}).update(entry)
+    return after
+
+
 def replay(tree_shape: Snapshot, changes: Iterable[Mapping[str, Any]]) -> Iterator[tuple[float, Snapshot]]:
-    """A session record's tree lines as ``(t, snapshot)``, each selector's distribution carried
-    forward from the line that last gave it: what a replay shows at each moment."""
-    carried: dict[str, dict[str, Any]] = {}
+    """A session record's tree lines as ``(t, snapshot)``: what a replay shows at each moment."""
+    carried: Selectors = {}
     for change in changes:
-        for index, entry in change["selectors"].items():
-            carried.setdefault(index, {"distribution": None}).update(entry)
+        carried = carry(carried, change["selectors"])
         yield change["t"], expand(tree_shape, change["status"], carried)
 
 

@@ -19,10 +19,9 @@ from typing import Any
 
 from tangy_bt import reading
 from tangy_bt.errors import TangyError
+from tangy_bt.navigation.grid import RESIDENT_RADIUS, read_ros
 
 Point = tuple[float, float]
-#: How far a seated resident reaches from the seat's centre (m): an obstacle to the robot.
-RESIDENT_RADIUS = 0.3
 #: No activity room is larger (m, either side); it bounds every length and the map made from it.
 MAX_ROOM_METRES = 100.0
 #: Seats are numbered 1 to this.
@@ -54,7 +53,7 @@ class Seat:
 
 
 @dataclass(frozen=True)
-class Room:
+class FloorPlan:
     name: str
     origin: Point  # the corner with the smallest x and y
     size: Point  # width (x) and depth (y)
@@ -107,7 +106,7 @@ def _heading(value: Any) -> float:
     return float(value)
 
 
-def parse(document: dict[str, Any], where: str) -> Room:
+def parse(document: dict[str, Any], where: str) -> FloorPlan:
     """A room from its TOML document; every mistake names ``where`` and the entry."""
     map_file = None
     try:
@@ -137,21 +136,19 @@ def parse(document: dict[str, Any], where: str) -> Room:
         raise TangyError(f"{where}: an entry is incomplete ({exc})") from None
     except TangyError as exc:
         raise TangyError(f"{where}: {exc}") from None
-    room = Room(str(document.get("name", Path(where).stem)), origin, size, front, tables, walls, doors, seats,
+    room = FloorPlan(str(document.get("name", Path(where).stem)), origin, size, front, tables, walls, doors, seats,
                 map_file=map_file)
     check(room, where)
     return room
 
 
 def _map_extent(map_file: Path) -> tuple[Point, Point]:
-    from tangy_bt.navigation.grid import read_ros
-
     grid = read_ros(map_file)
     rows, cols = grid.shape
     return (cols * grid.resolution, rows * grid.resolution), (grid.origin[0], grid.origin[1])
 
 
-def check(room: Room, where: str) -> None:
+def check(room: FloorPlan, where: str) -> None:
     """What would make the room unusable, refused before any map is made."""
     numbers = [s.number for s in room.seats]
     if len(set(numbers)) != len(numbers):
@@ -172,10 +169,8 @@ def check(room: Room, where: str) -> None:
             raise TangyError(f"{where}: the front position {list(front)} is in table {i + 1}")
 
 
-def _check_on_map(room: Room, where: str) -> None:
+def _check_on_map(room: FloorPlan, where: str) -> None:
     """A map's walls and furniture are cells: seats and the front must be on free ones."""
-    from tangy_bt.navigation.grid import read_ros
-
     assert room.map_file is not None
     grid = read_ros(room.map_file)
     places = [(f"seat {s.number} at", s.at) for s in room.seats] + [("the front position", room.front[:2])]
@@ -185,7 +180,7 @@ def _check_on_map(room: Room, where: str) -> None:
             raise TangyError(f"{where}: {name} {list(at)} is in a wall or furniture of {room.map_file.name}")
 
 
-def load(path: Path) -> Room:
+def load(path: Path) -> FloorPlan:
     text = reading.read_text(path, what="room file", max_bytes=MAX_ROOM_FILE_BYTES)
     try:
         document = tomllib.loads(text)
@@ -203,11 +198,25 @@ def default_room_text() -> str:
     return (resources.files("tangy_bt.navigation") / DEFAULT_ROOM).read_text(encoding="utf-8")
 
 
-def named(given: str | Path | None) -> Room:
+def named(given: str | Path | None) -> FloorPlan:
     """The room a command names: a room file, or the default room for None or ``default``."""
     return default_room() if given is None or str(given) == "default" else load(Path(given))
 
 
-def default_room() -> Room:
+#: The name that plays a game without a room file: the plain 2-D model, no furniture.
+PLAIN = "plain"
+
+
+def for_game(given: str | Path | None, *, on_robot: bool = False) -> FloorPlan | None:
+    """The room a game is played in: the default room when none is named (``tangy run`` without
+    ``--room``), a room file, or None for ``plain`` (residents in rows, the base driving straight).
+    A robot plays in the room it is given (its facility's, on its own map), never in the
+    simulation's by default: localising on a room that is not there would mislead its base."""
+    if given is None and on_robot:
+        return None
+    return None if given is not None and str(given) == PLAIN else named(given)
+
+
+def default_room() -> FloorPlan:
     """The simulation's room: two tables of six, an aisle behind each row, a door at the back."""
     return parse(tomllib.loads(default_room_text()), DEFAULT_ROOM)

@@ -4,7 +4,7 @@ The room is the simulated :class:`~tangy_bt.runtime.environment.Environment`. It
 ground truth a real robot would have to sense — where the robot is, who sits where, which help
 buttons are lit, what the tablet shows — which simulated sensor drivers read and simulated
 executors change (the base only through the safety limits). The people in it come from the
-activity (:class:`~tangy_bt.sim.participants.SimulatedGroup`) and hear what the robot does.
+activity (:class:`~tangy_bt.sim.players.SimulatedGroup`) and hear what the robot does.
 """
 
 from __future__ import annotations
@@ -21,11 +21,11 @@ from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.clock import Clock
 from tangy_bt.runtime.environment import EnvironmentRequest
 from tangy_bt.runtime.stopping import Confirmation
-from tangy_bt.sim.participants import SimulatedGroup
+from tangy_bt.sim.players import SimulatedGroup
 from tangy_bt.world import Console, Position
 
 if TYPE_CHECKING:
-    from tangy_bt.navigation.room import Room
+    from tangy_bt.navigation.floor_plan import FloorPlan
 
 FRONT: Position = (0.0, 0.0)
 SEATS_PER_TABLE_ROW = 6
@@ -55,11 +55,13 @@ def seat_positions(count: int) -> list[Position]:
 
 
 def default_residents(count: int) -> list[RosterEntry]:
+    """``count`` residents with everyday names and seats 1, 2 ...: a facility that lists none
+    still plays with people the transcript can name."""
     return [RosterEntry(DEFAULT_NAMES[i] if i < len(DEFAULT_NAMES) else f"Player {i + 1}", i + 1)
             for i in range(count)]
 
 
-def seat_people(residents: Sequence[RosterEntry], plan: Room | None = None) -> list[Player]:
+def seat_people(residents: Sequence[RosterEntry], plan: FloorPlan | None = None) -> list[Player]:
     """The people of the room in the roster's order (ids ``p1``, ``p2`` ...), each at the
     position of their seat number: the room file's seat, else rows of six from the front."""
     if plan is not None:
@@ -73,7 +75,7 @@ def seat_people(residents: Sequence[RosterEntry], plan: Room | None = None) -> l
             for i, r in enumerate(residents)]
 
 
-def place_pose(name: str, players: Sequence[Player], plan: Room | None = None) -> tuple[float, float, float]:
+def place_pose(name: str, players: Sequence[Player], plan: FloorPlan | None = None) -> tuple[float, float, float]:
     """Where the robot stands for a place (``"front"`` or a player's id), and its heading there
     (radians): the room file's front and approach poses, else in front of the seat. A real room
     and the simulated one share it, so both send the robot to the same spots."""
@@ -93,7 +95,7 @@ def place_pose(name: str, players: Sequence[Player], plan: Room | None = None) -
     return (x, y - APPROACH, math.radians(90.0))
 
 
-def user_at(position: Position, players: Sequence[Player], plan: Room | None = None) -> Player | None:
+def player_at(position: Position, players: Sequence[Player], plan: FloorPlan | None = None) -> Player | None:
     """Whose seat a robot at ``position`` stands at (within :data:`AT_TOLERANCE`)."""
     for p in players:
         if math.dist(place_pose(p.id, players, plan)[:2], position) <= AT_TOLERANCE:
@@ -101,17 +103,22 @@ def user_at(position: Position, players: Sequence[Player], plan: Room | None = N
     return None
 
 
-def place_at(position: Position, plan: Room | None = None) -> str | None:
+def place_at(position: Position, plan: FloorPlan | None = None) -> str | None:
+    """The named place at ``position`` (``"front"``), or None between places."""
     front = plan.front[:2] if plan is not None else FRONT
     return "front" if math.dist(front, position) <= AT_TOLERANCE else None
 
 
-class SimRoom:
+class SimulatedRoom:
     """``people`` are who the simulated group seats (``seats[i]`` is where ``people[i]`` sits):
     the facility's residents by name and seat, or default names in seats 1, 2, 3 ..."""
 
+    #: What the simulation-only drivers look for (:func:`simulated_room_of`); a wrapper that
+    #: forwards to this room has it too, a robot's environment does not.
+    simulated = True
+
     def __init__(self, clock: Clock, people: Sequence[Player], group: SimulatedGroup,
-                 plan: Room | None = None) -> None:
+                 plan: FloorPlan | None = None) -> None:
         self.clock = clock
         self.people = list(people)
         self.seats = [p.position for p in self.people]
@@ -128,6 +135,7 @@ class SimRoom:
         self.trace: Callable[[float, tuple[float, float, float], tuple[float, float, float] | None], None] | None = None
         #: The laser's latest scan (a :class:`~tangy_bt.navigation.laser.Scan`), for the session record.
         self.last_scan: Any = None
+        #: Who presses a help button, since when (the ``help_requests`` percept's drivers read it).
         self.help_since: dict[str, float] = {}
         self.tablet = ""
         self.console = Console()
@@ -193,9 +201,9 @@ class SimRoom:
         for observe in self.motion_observers:
             observe(self.clock.now(), before, position)
 
-    def user_at_robot(self, position: Position | None = None) -> Player | None:
+    def player_at_robot(self, position: Position | None = None) -> Player | None:
         """Whose seat the robot stands at: really (the default), or at ``position``."""
-        return user_at(self.robot_position if position is None else position, self._players, self.plan)
+        return player_at(self.robot_position if position is None else position, self._players, self.plan)
 
     def place_at_robot(self, position: Position | None = None) -> str | None:
         return place_at(self.robot_position if position is None else position, self.plan)
@@ -209,22 +217,36 @@ class SimRoom:
         return [p for p in (w.position(t) for w in self.walkers) if p is not None]
 
     def press_help(self, user_id: str) -> None:
+        """A simulated player presses their help button (pressing again keeps the first time)."""
         self.help_since.setdefault(user_id, self.clock.now())
 
     def clear_help(self, user_id: str) -> None:
+        """The player's help light goes off (they were helped, or changed their mind)."""
         self.help_since.pop(user_id, None)
 
 
-def simulated_room(request: EnvironmentRequest) -> SimRoom:
-    """The simulated environment: the activity's simulated participants, seated."""
+def simulated_room(request: EnvironmentRequest) -> SimulatedRoom:
+    """The simulated environment: the activity's simulated players, seated."""
     residents = request.residents or default_residents(request.players)
     people = seat_people(residents, request.room)
     group = request.activity.simulated_group(players=len(people), rng=request.rng, staged=request.staged)
     if group is None:
-        raise TangyError(f"{request.activity.title} cannot be simulated: it provides no simulated participants")
-    return SimRoom(request.clock, people, group, request.room)
+        raise TangyError(f"{request.activity.title} cannot be simulated: it provides no simulated players")
+    return SimulatedRoom(request.clock, people, group, request.room)
 
 
 @hookimpl
 def tangy_register_environments(register: Callable[..., None]) -> None:
+    """The simulated room is an environment plugin like any robot's (``--environment sim``)."""
     register(name="sim", factory=simulated_room)
+
+
+def simulated_room_of(robot: Any, driver: str) -> Any:
+    """The room a simulation-only driver (``driver``: ``SLOT=NAME``) reads or moves. Chosen on a
+    robot (``--environment ros``) it would reach for what only the simulation has, mid-game; one
+    line says so before the game starts instead."""
+    if not getattr(robot.env, "simulated", False):
+        raise TangyError(f"--driver {driver} works only in the simulated room (--environment sim): on a robot "
+                         f"choose the slot's robot driver ({driver.partition('=')[0]}=ros) or another one "
+                         "('tangy plugins' lists them)")
+    return robot.env
