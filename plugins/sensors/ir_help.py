@@ -8,7 +8,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
-from tangy_bt.camera import CameraView
+from tangy_bt.camera import CameraView, Found
+from tangy_bt.help_requests import HELP_PERCEPT
 from tangy_bt.hookspecs import hookimpl
 
 if TYPE_CHECKING:
@@ -18,6 +19,13 @@ Point = tuple[float, float]
 MIN_AREA, MAX_AREA = 60, 4000
 MAX_SEAT_DISTANCE = 40.0  # pixels between a triangle and a seat's device
 IR_SIZE = (480, 640)
+
+
+def device_at(position: Point) -> Point:
+    """Where the device of a seat at ``position`` (room metres) appears in the rear IR camera's
+    image: the camera is mounted fixed, looking over the room."""
+    x, y = position
+    return IR_SIZE[1] / 2 + x * 70, IR_SIZE[0] - 60 - (y - 2.0) * 60
 
 
 def find_triangles(ir: np.ndarray) -> list[Point]:
@@ -43,16 +51,21 @@ def find_triangles(ir: np.ndarray) -> list[Point]:
     return found
 
 
-def seats_requesting(ir: np.ndarray, devices: Mapping[str, Point]) -> set[str]:
-    """The players whose device shows a triangle."""
+def requests_seen(ir: np.ndarray, devices: Mapping[str, Point]) -> dict[str, Point]:
+    """The players whose device shows a triangle, and where the triangle is."""
     import numpy as np
 
-    seats = set()
+    seats = {}
     for x, y in find_triangles(ir):
         nearest = min(devices, key=lambda u: (devices[u][0] - x) ** 2 + (devices[u][1] - y) ** 2, default=None)
         if nearest is not None and np.hypot(devices[nearest][0] - x, devices[nearest][1] - y) <= MAX_SEAT_DISTANCE:
-            seats.add(nearest)
+            seats[nearest] = (x, y)
     return seats
+
+
+def seats_requesting(ir: np.ndarray, devices: Mapping[str, Point]) -> set[str]:
+    """The players whose device shows a triangle."""
+    return set(requests_seen(ir, devices))
 
 
 def render_ir(devices: Mapping[str, Point], lit: set[str], rng: np.random.Generator,
@@ -89,22 +102,20 @@ class InfraredHelp:
         self.camera_view: CameraView | None = None
 
     def devices(self) -> dict[str, tuple[float, float]]:
-        """Where each seat's device appears in the rear IR camera's image (fixed mounting)."""
-        out = {}
-        for p in self.room.players():
-            x, y = p.position
-            out[p.id] = (IR_SIZE[1] / 2 + x * 70, IR_SIZE[0] - 60 - (y - 2.0) * 60)
-        return out
+        """Where each seat's device appears in the rear IR camera's image."""
+        return {p.id: device_at(p.position) for p in self.room.players()}
 
     def read(self) -> dict[str, float]:
         lit = frozenset(self.room.help_since)
         if lit != self._last:
             self._last = lit
             frame = render_ir(self.devices(), set(lit), self.rng, IR_SIZE)
-            seen = seats_requesting(frame, self.devices())
+            seen = requests_seen(frame, self.devices())
             names = {p.id: p.name for p in self.room.players()}
             asking = ", ".join(names.get(u, u) for u in sorted(seen))
-            self.camera_view = CameraView("Help camera (infrared)", frame, f"Asking for help: {asking or 'nobody'}")
+            found = tuple(Found((seen[u],), names.get(u, u)) for u in sorted(seen))
+            self.camera_view = CameraView("Help camera (infrared)", frame, f"Asking for help: {asking or 'nobody'}",
+                                          found)
             now = self.room.clock.now()
             self.since = {u: self.since.get(u, now) for u in seen}
         return dict(self.since)
@@ -112,4 +123,4 @@ class InfraredHelp:
 
 @hookimpl
 def tangy_register_sensors(register: Any) -> None:
-    register(percept="help_requests", name="vision", factory=InfraredHelp)
+    register(percept=HELP_PERCEPT, name="vision", factory=InfraredHelp)

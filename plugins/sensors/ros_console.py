@@ -32,6 +32,9 @@ class RosConsole:
         for news, up in self.env.link_news():
             if self.robot.events is not None:
                 self.robot.events.emit(self.robot.clock.now(), "link", message=news, connected=up)
+        for news in self.env.sensor_news():
+            if self.robot.events is not None:
+                self.robot.events.emit(self.robot.clock.now(), "sensor", message=news)
         estop = bool(self.estop.get()) if self.estop is not None else False
         return Console(estop=estop, paused=self.env.held)
 

@@ -8,6 +8,7 @@ import json
 import threading
 from typing import Any
 
+from tangy_bt.help_requests import HELP_PERCEPT
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.ros import environment
 from tangy_bt.ros.latest import Latest
@@ -54,4 +55,4 @@ class RosHelpButtons:
 
 @hookimpl
 def tangy_register_sensors(register: Any) -> None:
-    register(percept="help_requests", name="ros", factory=RosHelpButtons)
+    register(percept=HELP_PERCEPT, name="ros", factory=RosHelpButtons)

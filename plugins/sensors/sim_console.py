@@ -10,7 +10,9 @@ from tangy_bt.world import Console
 
 class SimConsole:
     def __init__(self, robot: Any) -> None:
-        self.room = robot.env
+        from tangy_bt.sim.simulated_room import simulated_room_of  # numpy: only when chosen
+
+        self.room = simulated_room_of(robot, "console=sim")
 
     def read(self) -> Console:
         console = self.room.console

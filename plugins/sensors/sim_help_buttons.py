@@ -5,12 +5,15 @@ from __future__ import annotations
 
 from typing import Any
 
+from tangy_bt.help_requests import HELP_PERCEPT
 from tangy_bt.hookspecs import hookimpl
 
 
 class SimHelpButtons:
     def __init__(self, robot: Any) -> None:
-        self.room = robot.env
+        from tangy_bt.sim.simulated_room import simulated_room_of  # numpy: only when chosen
+
+        self.room = simulated_room_of(robot, f"{HELP_PERCEPT}=sim")
 
     def read(self) -> dict[str, float]:
         return dict(self.room.help_since)
@@ -18,4 +21,4 @@ class SimHelpButtons:
 
 @hookimpl
 def tangy_register_sensors(register: Any) -> None:
-    register(percept="help_requests", name="sim", factory=SimHelpButtons)
+    register(percept=HELP_PERCEPT, name="sim", factory=SimHelpButtons)

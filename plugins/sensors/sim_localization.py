@@ -11,11 +11,13 @@ from tangy_bt.hookspecs import hookimpl
 
 class SimLocalization:
     def __init__(self, robot: Any) -> None:
-        self.room = robot.env
+        from tangy_bt.sim.simulated_room import simulated_room_of  # numpy: only when chosen
+
+        self.room = simulated_room_of(robot, "robot_location=sim")
 
     def read(self) -> dict[str, Any]:
         position = self.room.localised_position()
-        at = self.room.user_at_robot(position)
+        at = self.room.player_at_robot(position)
         return {"position": position, "user": at.id if at else None, "place": self.room.place_at_robot(position)}
 
 

@@ -89,6 +89,11 @@ class GoalTracker:
                 if not outcome.succeeded:
                     self._failure = f"{self.endpoint.name}: {outcome.reason()}"
 
+    def refuse(self, reason: str) -> None:
+        """Send nothing: the command ends as failed with ``reason`` (e.g. the arm's start is unknown)."""
+        self.cancel()
+        self._fail(reason)
+
     def _fail(self, reason: str) -> None:
         with self._lock:
             self._goal, self._failure = None, f"{self.endpoint.name}: {reason}"
@@ -214,3 +219,35 @@ class Ros1Goals:
             found[1](ActionOutcome(GoalStatus.UNKNOWN, status.get("text", ""), rejected=True))
         else:
             found[1](ActionOutcome(ROS1_STATUS.get(code, GoalStatus.UNKNOWN), msg.get("result", {})))
+
+
+class GoalGroup:
+    """Several action endpoints that carry parts of one command (each arm's controller its
+    part of one timed trajectory): busy while any part runs, failed when one fails, and then,
+    like on a cancel, every other part is cancelled too, so the arms never run apart."""
+
+    def __init__(self, trackers: dict[str, GoalTracker]) -> None:
+        self.trackers = trackers
+
+    def send(self, goals: dict[str, dict[str, Any]], expected: float = 0.0) -> None:
+        for key, goal in goals.items():
+            self.trackers[key].send(goal, expected)
+
+    def busy(self) -> bool:
+        running = [tracker.busy() for tracker in self.trackers.values()]  # each looks at its own timeout
+        if self.failure() is not None:
+            for tracker in self.trackers.values():
+                if tracker.failure() is None:  # (a cancel clears a failure: keep the one that says why)
+                    tracker.cancel()
+            return False
+        return any(running)
+
+    def failure(self) -> str | None:
+        return next((f for f in (t.failure() for t in self.trackers.values()) if f is not None), None)
+
+    def cancel(self) -> bool:
+        return any([tracker.cancel() for tracker in self.trackers.values()])
+
+    def refuse(self, reason: str) -> None:
+        self.cancel()
+        next(iter(self.trackers.values())).refuse(reason)

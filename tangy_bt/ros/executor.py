@@ -10,8 +10,8 @@ from tangy_bt.errors import TangyError
 from tangy_bt.ros import environment
 from tangy_bt.ros.actions import GoalTracker
 from tangy_bt.ros.environment import reached
-from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.ros.profile import Endpoint
+from tangy_bt.runtime.stopping import Confirmation
 
 
 class ActionExecutor:

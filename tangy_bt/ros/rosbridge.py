@@ -4,6 +4,8 @@ connection is made, so nothing else needs the ``ros`` extra."""
 
 from __future__ import annotations
 
+import logging
+import os
 import threading
 import time
 from collections.abc import Callable
@@ -19,11 +21,20 @@ MAX_RECONNECT_DELAY = 2.0
 LINK_POLL = 0.01  # s: how often a waiting call looks whether the link is still up
 
 
+def _quiet_libraries() -> None:
+    """autobahn warns once per failed handshake (five lines for a web server on the port) and
+    roslibpy per retry; the transport says what went wrong in one line, so their chatter is
+    shown only with TANGY_DEBUG."""
+    if not os.environ.get("TANGY_DEBUG"):
+        for name in ("autobahn", "roslibpy", "txaio"):
+            logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
 def _roslibpy() -> Any:
     try:
         import roslibpy
     except ImportError:
-        raise TangyError("the ROS bridge needs roslibpy: pip install 'tangy-bt[ros]'") from None
+        raise TangyError("the ROS bridge needs roslibpy: pip install '.[ros]' in tangy's clone") from None
     return roslibpy
 
 
@@ -40,11 +51,14 @@ class RosbridgeTransport:
         self._link_callbacks: list[Callable[[bool], None]] = []
         self._lock = threading.Lock()
         self._up = threading.Event()
+        self._link_lock = threading.Lock()
         self._generation = 0  # connections made so far: a call that spans a reconnection lost its answer
 
     def connect(self, timeout: float) -> None:
         roslibpy = _roslibpy()
         from roslibpy.comm.comm_asyncio import AsyncioRosBridgeClientFactory
+
+        _quiet_libraries()
 
         AsyncioRosBridgeClientFactory.set_initial_delay(RECONNECT_DELAY)
         AsyncioRosBridgeClientFactory.set_max_delay(MAX_RECONNECT_DELAY)
@@ -52,15 +66,22 @@ class RosbridgeTransport:
                                  transport=roslibpy.comm.TRANSPORT_ASYNCIO)
         self._ros.on("ready", lambda _proto: self._link(True))
         self._ros.on("close", lambda _proto: self._link(False))
+        # Ros starts connecting in its constructor: a fast handshake can be over before the
+        # listeners above exist, and its "ready" is then never heard.
+        if self._ros.is_connected:
+            self._link(True)
         self._ros.connect()
         if not self._up.wait(timeout):
             self.close()
             raise TangyError(f"no rosbridge answers at {self.url} (is rosbridge_server running on the robot?)")
 
     def _link(self, up: bool) -> None:
-        if up:
-            self._generation += 1
-        (self._up.set if up else self._up.clear)()
+        with self._link_lock:
+            if up == self._up.is_set():  # heard twice (the check above and the event): one change
+                return
+            if up:
+                self._generation += 1
+            (self._up.set if up else self._up.clear)()
         for callback in list(self._link_callbacks):
             callback(up)
 

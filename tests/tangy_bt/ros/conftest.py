@@ -1,29 +1,16 @@
-"""The rosbridge robot for tests (``rosbridge_robot.py``), loaded by path (tests are not a package)."""
+"""The fake robot (:mod:`tangy_bt.ros.fake_robot`) that the bridge's tests play against."""
 
 from __future__ import annotations
 
-import importlib.util
-import sys
-from pathlib import Path
-
 import pytest
 
-HERE = Path(__file__).resolve().parent
-
-
-def _load() -> object:
-    if "rosbridge_robot" not in sys.modules:
-        spec = importlib.util.spec_from_file_location("rosbridge_robot", HERE / "rosbridge_robot.py")
-        module = importlib.util.module_from_spec(spec)
-        sys.modules["rosbridge_robot"] = module
-        spec.loader.exec_module(module)
-    return sys.modules["rosbridge_robot"]
+from tangy_bt.ros import fake_robot
 
 
 @pytest.fixture(scope="session")
 def rosbridge_robot():
     """The module: SimulatedRobot, RosbridgeServer, standalone_room."""
-    return _load()
+    return fake_robot
 
 
 @pytest.fixture

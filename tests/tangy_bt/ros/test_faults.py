@@ -112,3 +112,22 @@ def test_ros1_actionlib_faults_fail_the_behavior_too(rosbridge_robot, bingo, fau
     finally:
         robot.close()
     assert failed and failed[0]["reason"] == reason
+
+
+def test_a_stop_with_nothing_running_says_what_it_did(robot, bingo):
+    import tomllib
+
+    import numpy as np
+
+    from tangy_bt.ros.environment import connect
+    from tangy_bt.ros.profile import parse
+    from tangy_bt.runtime.clock import WallClock
+    from tangy_bt.runtime.environment import EnvironmentRequest
+
+    request = EnvironmentRequest(activity=bingo, players=4, rng=np.random.default_rng(0), clock=WallClock())
+    env = connect(request, parse(tomllib.loads(robot.profile_toml())))
+    try:
+        stopped = env.stop()
+    finally:
+        env.close()
+    assert stopped.words() == "confirmed (no goal was running; a zero velocity sent on /cmd_vel)"

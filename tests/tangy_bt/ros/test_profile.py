@@ -43,6 +43,15 @@ def test_the_template_parses_with_its_comments_saying_what_each_part_is():
     ({"tablet__topic": "tablet"}, "tablet.topic must be an absolute ROS name"),
     ({"percepts.robot_location__type": "nav_msgs/Odometry"}, "percepts.robot_location.type must be"),
     ({"timeouts__speech": 0}, "timeouts.speech must be a positive number"),
+    ({"speech__foo": 1}, "speech.foo: no such key in a robot profile; speech takes: topic, action, type"),
+    ({"joints.right_elbow__controller": "arm"}, "joints.right_elbow.controller: no such key"),
+    ({"tablett__topic": "/tablet"}, "[tablett]: no such table in a robot profile; tables: bridge, speech"),
+    ({"timeouts__gesturee": 5}, "timeouts.gesturee: no such key"),
+    ({"bridge__port": 9090}, "bridge.port: no such key"),
+    ({"joints.right_elbow__offset": 90}, "joints.right_elbow.offset = 90 is beyond ±2π: offsets are radians "
+                                         "(90° would be 1.5708)"),
+    ({"joints.right_elbow__name": "arm_1_joint"},
+     "joints.right_elbow: joints.right_shoulder_pitch already maps onto the robot's joint 'arm_1_joint'"),
 ])
 def test_a_profile_mistake_is_one_line_naming_the_key(changes, message):
     with pytest.raises(TangyError) as caught:
@@ -77,3 +86,49 @@ def test_a_device_given_as_the_profile_is_not_read(tmp_path):
     (tmp_path / "robot.toml").symlink_to("/dev/zero")
     with pytest.raises(TangyError, match="is not a regular file"):
         profile.load(tmp_path / "robot.toml")
+
+
+def test_an_activity_percept_may_be_a_camera_image_topic_which_tangy_reads_itself():
+    data = template()
+    data["percepts"]["user_view"] = {"topic": "/camera/color/image_raw/compressed",
+                                     "type": "sensor_msgs/msg/CompressedImage"}
+    data["percepts"]["paddles"] = {"topic": "/tangy/paddles", "type": "std_msgs/msg/String"}
+    robot = profile.parse(data)
+    assert robot.carries_images("user_view") and not robot.carries_images("paddles")
+    data["percepts"]["user_view"]["type"] = "sensor_msgs/msg/PointCloud2"
+    with pytest.raises(TangyError, match="percepts.user_view.type must be std_msgs/String or .*sensor_msgs/Image"):
+        profile.parse(data)
+
+
+def test_a_stamped_velocity_topic_takes_the_stop_and_gets_a_stamped_zero():
+    from tangy_bt.ros.messages import zero_velocity
+
+    robot = profile.parse(template(stop__type="geometry_msgs/msg/TwistStamped"))
+    assert robot.stop_stamped
+    zero = zero_velocity(robot.stop_stamped, robot.ros, 1700000000.25)
+    assert zero["header"]["stamp"] == {"sec": 1700000000, "nanosec": 250000000}
+    assert zero["twist"]["linear"] == {"x": 0.0, "y": 0.0, "z": 0.0}
+    assert not profile.parse(template()).stop_stamped
+
+
+def test_the_template_leaves_the_behavior_topic_out_since_only_tangy_publishes_it():
+    assert profile.parse(template()).behavior_topic is None
+    assert "# [behavior_topic]" in profile.TEMPLATE
+def test_every_profile_snippet_in_the_robot_docs_parses():
+    import re
+    from pathlib import Path
+
+    doc = (Path(__file__).resolve().parents[3] / "docs" / "robot.md").read_text()
+    blocks = re.findall(r"```toml\n(.*?)```", doc, re.S)
+    assert len(blocks) >= 3
+    for block in blocks:
+        data = tomllib.loads('[bridge]\nurl = "ws://robot:9090"\nros = 2\n' + block)
+        if "joints" in data:
+            data["gesture"] = {"action": "/arm", "type": "control_msgs/action/FollowJointTrajectory"}
+        profile.parse(data)
+
+
+def test_a_joint_range_upside_down_is_one_line():
+    data = tomllib.loads(profile.TEMPLATE.replace("# lower = -2.3\n# upper = 0.0", "lower = 0.5\nupper = -0.5"))
+    with pytest.raises(TangyError, match=r"joints.right_elbow: lower \(0.5\) must be below upper \(-0.5\)"):
+        profile.parse(data)

@@ -5,9 +5,12 @@
 unsubscribe / call_service / send_action_goal / cancel_action_goal and answers with publish,
 service_response, action_feedback, action_result and status messages. :class:`SimulatedRobot`
 is the robot behind it: its speech, arms, base, tablet and sensors are the simulated room's
-(``tangy_bt.sim.room``), ROS 2 actions through the bridge's action operations and ROS 1
+(``tangy_bt.sim.simulated_room``), ROS 2 actions through the bridge's action operations and ROS 1
 actionlib through its goal / cancel / feedback / result / status topics, and rosapi's
-services. Faults are scripted per action (reject, abort, silence, stall) and for the link
+services. Its cameras (``cameras``: percept → the activity's scenes, e.g. Bingo's
+``CardScenes``) publish what they see as JPEG ``sensor_msgs/CompressedImage`` on
+``/camera/<percept>/compressed`` whenever it changes. Faults are scripted per action (reject,
+abort, silence, stall) and for the link
 (drop every connection and refuse new ones until told).
 
 In lockstep with a session's simulated clock the robot's work runs on that clock; before it
@@ -18,6 +21,8 @@ is a barrier. Alone (protocol tests, the benchmark) it runs its own wall clock o
 from __future__ import annotations
 
 import asyncio
+import base64
+import functools
 import json
 import math
 import threading
@@ -26,20 +31,38 @@ from collections.abc import Callable
 from types import SimpleNamespace
 from typing import Any
 
+import cv2
+import numpy as np
 import websockets
 from websockets.http11 import Response
 
-from tangy_bt.behavior import Command
+from tangy_bt.behavior import ARM_JOINTS, Command
+from tangy_bt.ros.messages import seconds as seconds_of
 from tangy_bt.runtime.clock import WallClock
 from tangy_bt.safety import CONTROL_RATE_HZ, SafetyLimits
-from tangy_bt.sim.room import SimRoom
-from tangy_bt.speech_audio import Espeak
-from tangy_plugins.behaviors.sim_speech import spoken_seconds
+from tangy_bt.sim.simulated_room import SimulatedRoom
+from tangy_bt.speech_audio import Espeak, spoken_seconds
 
 SUCCEEDED, CANCELED, ABORTED, UNKNOWN = 4, 5, 6, 0  # action_msgs/GoalStatus
 ROS1 = {"active": 1, "preempted": 2, "succeeded": 3, "aborted": 4, "rejected": 5}  # actionlib_msgs/GoalStatus
 FAULTS = ("reject", "abort", "silence", "stall")
+#: Tangy's arm joints; the robot's are ``robot_<joint>`` (its /joint_states and the fitting profile).
+ARM_JOINT_NAMES = ("right_shoulder_pitch", "right_shoulder_roll", "right_shoulder_yaw", "right_elbow",
+                   "left_shoulder_pitch", "left_shoulder_roll", "left_shoulder_yaw", "left_elbow")
 GESTURE_FEEDBACK_EVERY = 1.0  # s
+#: Where the robot's arm joints are at Tangy's rest (the profile's offsets, radians).
+ARM_OFFSET = 0.1
+#: What a camera sees when nothing it reads is in view (no card held up, not at the front).
+NOTHING_IN_VIEW = np.full((720, 1280, 3), 128, np.uint8)
+JPEG_QUALITY = 90
+LASER_EVERY = 0.1  # s: the base's laser and odometry at 10 Hz, on the room's clock
+
+
+def compressed_image(frame: np.ndarray) -> dict[str, Any]:
+    """A ``sensor_msgs/CompressedImage`` as rosbridge sends it (its data as base64)."""
+    ok, jpeg = cv2.imencode(".jpg", frame, (cv2.IMWRITE_JPEG_QUALITY, JPEG_QUALITY))
+    assert ok
+    return {"header": {"frame_id": "camera"}, "format": "jpeg", "data": base64.b64encode(jpeg.tobytes()).decode()}
 
 
 class RosbridgeServer:
@@ -64,15 +87,16 @@ class RosbridgeServer:
         self._thread = threading.Thread(target=self.loop.run_forever, daemon=True, name="rosbridge-robot")
 
     # running ----------------------------------------------------------------------------
-    def start(self) -> str:
+    def start(self, port: int = 0) -> str:
+        """Serve on 127.0.0.1 (``port`` 0: any free one); returns the URL."""
         self._thread.start()
-        asyncio.run_coroutine_threadsafe(self._serve(), self.loop).result(5)
+        asyncio.run_coroutine_threadsafe(self._serve(port), self.loop).result(5)
         port = self._server.sockets[0].getsockname()[1]
         self.url = f"ws://127.0.0.1:{port}"
         return self.url
 
-    async def _serve(self) -> None:
-        self._server = await websockets.serve(self._connection, "127.0.0.1", 0, process_request=self._admit)
+    async def _serve(self, port: int) -> None:
+        self._server = await websockets.serve(self._connection, "127.0.0.1", port, process_request=self._admit)
 
     def _admit(self, connection: Any, request: Any) -> Response | None:
         if not self.online.is_set():  # the robot is gone: the handshake fails, as for an unreachable host
@@ -249,19 +273,42 @@ class SimulatedRobot:
     """
 
     SPEECH, GESTURE, NAVIGATION = "/say", "/arm_controller/follow_joint_trajectory", "/navigate_to_pose"
+    #: ROS 2: a controller per arm as well, for a profile's [gesture.left] and [gesture.right].
+    ARM_GESTURES = {arm: f"/{arm}_arm_controller/follow_joint_trajectory" for arm in ("left", "right")}
 
-    def __init__(self, *, ros: int = 2, lockstep: bool = False, speech_topic: bool = False) -> None:
+    def __init__(self, *, ros: int = 2, lockstep: bool = False, speech_topic: bool = False,
+                 cameras: dict[str, Callable[[Any], Any]] | None = None) -> None:
+        """``cameras``: percept → a factory of the activity's simulated scenes (given what a sim
+        driver is given: :attr:`driver_robot`), whose frames the robot publishes as images."""
         self.ros = ros
         self.lockstep = lockstep
         self.speech_topic = speech_topic
+        self.camera_factories = dict(cameras or {})
         self.server = RosbridgeServer()
-        self.room: SimRoom | None = None
+        self.room: SimulatedRoom | None = None
+        #: What the activity's sim drivers and scenes are given as their robot: this room.
+        self.driver_robot: Any = None
         self.percept_drivers: dict[str, Any] = {}
+        self.cameras: dict[str, Any] = {}
+        self.images_published: dict[str, int] = {}
+        self.scans = 0
+        self._scanned_at = -math.inf
+        self._grid: Any = None
+        self._laser_rng = np.random.default_rng(20262)
         self.faults: dict[str, str] = {}
         self.goals: dict[str, Goal] = {}
         self.joint_names: list[str] = []
         self.trajectories: list[dict[str, Any]] = []
+        #: The arm's joints (the robot's names, radians), at Tangy's rest as the profile maps it;
+        #: published on /joint_states, and moved by the trajectories the robot is sent.
+        self.arm = {f"robot_{j}": ARM_OFFSET for j in ARM_JOINTS}
+        #: The trajectories moving the arm now (one per arm controller): goal, start, joints, times, positions.
+        self._arm_motions: list[tuple[Goal, float, list[str], np.ndarray, np.ndarray]] = []
         self.cmd_vel: list[dict[str, Any]] = []
+        #: Whether the room's residents were handed the game (in-process, :func:`bridged_registry`):
+        #: a robot alone on the wire (``tangy robot fake``) does what it is told, and its residents
+        #: sit it out, since the game's state does not cross the wire.
+        self.residents_play = False
         self.tablet: list[str] = []
         self.behaviors: list[dict[str, Any]] = []
         self.limits = SafetyLimits()
@@ -274,8 +321,8 @@ class SimulatedRobot:
         self.gesture = "/arm_controller/follow_joint_trajectory"
 
     # setting up ----------------------------------------------------------------------
-    def start(self) -> str:
-        url = self.server.start()
+    def start(self, port: int = 0) -> str:
+        url = self.server.start(port)
         s = self.server
         s.before_each = self.sense
         s.on_subscribe = self._latched
@@ -284,6 +331,8 @@ class SimulatedRobot:
             "/rosapi/topics": ("rosapi/Topics", lambda a: {"topics": list(s.topics), "types": list(s.topics.values())}),
             "/rosapi/topic_type": ("rosapi/TopicType", lambda a: {"type": s.topics.get(a.get("topic", ""), "")}),
             "/rosapi/action_servers": ("rosapi/GetActionServers", lambda a: {"action_servers": list(s.actions)}),
+            "/rosapi/interfaces": ("rosapi/Interfaces", lambda a: {"interfaces": sorted(
+                {*s.topics.values(), *(kind for kind, _ in s.actions.values())})}),
         })
         for topic, kind in self.topic_types().items():
             s.topics[topic] = kind
@@ -295,7 +344,9 @@ class SimulatedRobot:
             s.actions[self.SPEECH] = ("tangy_msgs/action/Say", self._ros2(self._speak))
             s.actions[self.GESTURE] = ("control_msgs/action/FollowJointTrajectory", self._ros2(self._gesture))
             s.actions[self.NAVIGATION] = ("nav2_msgs/action/NavigateToPose", self._ros2(self._drive))
-            for action in (self.SPEECH, self.GESTURE, self.NAVIGATION):
+            for action in self.ARM_GESTURES.values():
+                s.actions[action] = ("control_msgs/action/FollowJointTrajectory", self._ros2(self._gesture))
+            for action in (self.SPEECH, self.GESTURE, self.NAVIGATION, *self.ARM_GESTURES.values()):
                 s.cancels[action] = self._ros2_cancel
         else:
             self._ros1(self.gesture, "control_msgs/FollowJointTrajectory", self._gesture)
@@ -307,18 +358,25 @@ class SimulatedRobot:
         known = {"/tablet/text": f"std_msgs/{suffix}String", "/cmd_vel": f"geometry_msgs/{suffix}Twist",
                  "/tangy/behavior": f"std_msgs/{suffix}String", "/speech": f"std_msgs/{suffix}String",
                  "/speech_done": f"std_msgs/{suffix}String", "/estop": f"std_msgs/{suffix}Bool",
-                 "/amcl_pose": f"geometry_msgs/{suffix}PoseWithCovarianceStamped"}
+                 "/amcl_pose": f"geometry_msgs/{suffix}PoseWithCovarianceStamped",
+                 "/scan": f"sensor_msgs/{suffix}LaserScan", "/odom": f"nav_msgs/{suffix}Odometry",
+                 "/map": f"nav_msgs/{suffix}OccupancyGrid", "/joint_states": f"sensor_msgs/{suffix}JointState"}
         for seat in range(1, 25):
             known[f"/seat_{seat}/help"] = f"std_msgs/{suffix}Bool"
-        for percept in ("user_view", "paddles"):
+        for percept in activity_percepts():
             known[f"/tangy/{percept}"] = f"std_msgs/{suffix}String"
+            known[f"/camera/{percept}/compressed"] = f"sensor_msgs/{suffix}CompressedImage"
         return known
 
-    def attach(self, room: SimRoom, percept_drivers: dict[str, Any] | None = None) -> None:
-        """The room behind the robot; ``percept_drivers``: the activity's own sim sensors to
-        publish as JSON on ``/tangy/<percept>``. Alone, the robot runs the room's wall clock."""
+    def attach(self, room: SimulatedRoom, percept_drivers: Callable[[Any], dict[str, Any]] | None = None) -> None:
+        """The room behind the robot; ``percept_drivers(driver_robot)``: the activity's own sim
+        sensors to publish as JSON on ``/tangy/<percept>``. Alone, the robot runs the room's
+        wall clock."""
         self.room = room
-        self.percept_drivers = dict(percept_drivers or {})
+        self.driver_robot = SimpleNamespace(env=room, clock=room.clock, limits=self.limits, events=None,
+                                            behaviors_started=0)
+        self.percept_drivers = percept_drivers(self.driver_robot) if percept_drivers else {}
+        self.cameras = {p: make(self.driver_robot) for p, make in self.camera_factories.items()}
         if not self.lockstep:
             async def run_clock() -> None:
                 while True:
@@ -327,9 +385,8 @@ class SimulatedRobot:
                     await asyncio.sleep(0.002)
             asyncio.run_coroutine_threadsafe(run_clock(), self.server.loop)
 
-    def sim_driver_robot(self) -> Any:
-        """What a simulated sensor driver is given as its robot: this room."""
-        return SimpleNamespace(env=self.room, clock=self.room.clock, limits=self.limits, events=None)
+    def camera_topic(self, percept: str) -> str:
+        return f"/camera/{percept}/compressed"
 
     def profile_toml(self, **overrides: str) -> str:
         """The robot profile that fits this robot (``overrides``: whole tables by name)."""
@@ -346,15 +403,19 @@ class SimulatedRobot:
             "tablet": f'topic = "/tablet/text"\ntype = "std_msgs/{suffix}String"',
             "stop": f'topic = "/cmd_vel"\ntype = "geometry_msgs/{suffix}Twist"',
             "behavior_topic": f'topic = "/tangy/behavior"\ntype = "std_msgs/{suffix}String"',
-            "percepts.robot_location": f'topic = "/amcl_pose"\ntype = "geometry_msgs/{suffix}PoseWithCovarianceStamped"',
+            "laser": f'topic = "/scan"\ntype = "sensor_msgs/{suffix}LaserScan"',
+            "odometry": f'topic = "/odom"\ntype = "nav_msgs/{suffix}Odometry"',
+            "percepts.robot_location": (f'topic = "/amcl_pose"\n'
+                                        f'type = "geometry_msgs/{suffix}PoseWithCovarianceStamped"'),
             "percepts.console": f'topic = "/estop"\ntype = "std_msgs/{suffix}Bool"',
             **{f"percepts.help_requests.seats.{seat}": f'topic = "/seat_{seat}/help"\ntype = "std_msgs/{suffix}Bool"'
                for seat in range(1, 13)},
             **{f"percepts.{p}": f'topic = "/tangy/{p}"\ntype = "std_msgs/{suffix}String"'
-               for p in ("user_view", "paddles")},
-            **{f"joints.{j}": f'name = "robot_{j}"\nsign = -1\noffset = 0.1'
-               for j in ("right_shoulder_pitch", "right_shoulder_roll", "right_shoulder_yaw", "right_elbow",
-                         "left_shoulder_pitch", "left_shoulder_roll", "left_shoulder_yaw", "left_elbow")},
+               for p in activity_percepts()},
+            **{f"percepts.{p}": f'topic = "{self.camera_topic(p)}"\ntype = "sensor_msgs/{suffix}CompressedImage"'
+               for p in self.camera_factories},
+            "joint_states": f'topic = "/joint_states"\ntype = "sensor_msgs/{suffix}JointState"',
+            **{f"joints.{j}": f'name = "robot_{j}"\nsign = -1\noffset = {ARM_OFFSET}' for j in ARM_JOINT_NAMES},
         }
         tables.update(overrides)
         return "\n".join(f"[{name}]\n{body}\n" for name, body in tables.items() if body)
@@ -380,12 +441,13 @@ class SimulatedRobot:
         found = {"/amcl_pose": {"header": {"frame_id": "map"}, "pose": {"pose": {
             "position": {"x": x, "y": y, "z": 0.0},
             "orientation": {"x": 0.0, "y": 0.0, "z": math.sin(heading / 2), "w": math.cos(heading / 2)}}}},
-            "/estop": {"data": room.console.estop}}
+            "/estop": {"data": room.console.estop}, "/joint_states": self.joint_states()}
         lit = set(room.help_since)
         for p in room.players():
             found[f"/seat_{p.seat}/help"] = {"data": p.id in lit}
         for percept, driver in self.percept_drivers.items():
-            found[f"/tangy/{percept}"] = {"data": json.dumps(driver.read())}
+            if percept not in self.cameras:
+                found[f"/tangy/{percept}"] = {"data": json.dumps(driver.read())}
         return found
 
     def sense(self) -> None:
@@ -397,6 +459,54 @@ class SimulatedRobot:
             if self._published.get(topic) != text:
                 self._published[topic] = text
                 self.server.publish(topic, msg)
+        self._scan()
+        for percept, scenes in self.cameras.items():
+            new = scenes.next_frame()
+            if new is not None:
+                frame = new[-1]
+                msg = compressed_image(NOTHING_IN_VIEW if frame is None else frame)
+                topic = self.camera_topic(percept)
+                self._published[topic] = json.dumps(msg)
+                self.images_published[percept] = self.images_published.get(percept, 0) + 1
+                self.server.publish(topic, msg)
+
+    def _scan(self) -> None:
+        """The base's laser (ray-cast on the room's map, residents and all) and its odometry
+        (the true pose: the wheels do not slip here), when the room has a map."""
+        from tangy_bt.navigation.floor_plan import RESIDENT_RADIUS
+        from tangy_bt.navigation.laser import MAX_RANGE, cast
+        from tangy_bt.navigation.room_grid import from_room
+
+        room, now = self.room, self.room.clock.now()
+        if room.plan is None or now < self._scanned_at + LASER_EVERY:
+            return
+        self._scanned_at = now
+        if self._grid is None:
+            self._grid = from_room(room.plan)
+        pose = (*room.robot_position, room.robot_heading)
+        scan = cast(self._grid, pose, [p.position for p in room.players()], RESIDENT_RADIUS, self._laser_rng)
+        self.scans += 1
+        step = float(scan.angles[1] - scan.angles[0])
+        self.server.publish("/scan", {"header": {"frame_id": "base_laser"}, "angle_min": float(scan.angles[0]),
+                                      "angle_max": float(scan.angles[-1]), "angle_increment": step,
+                                      "range_min": 0.05, "range_max": MAX_RANGE,
+                                      "ranges": [float(r) for r in scan.ranges]})
+        self.server.publish("/odom", {"header": {"frame_id": "odom"}, "pose": {"pose": {
+            "position": {"x": pose[0], "y": pose[1], "z": 0.0},
+            "orientation": {"x": 0.0, "y": 0.0, "z": math.sin(pose[2] / 2), "w": math.cos(pose[2] / 2)}}}})
+
+    def latch_map(self, grid: Any) -> None:
+        """Publish ``grid`` (a :class:`tangy_bt.navigation.grid.OccupancyGrid`) on ``/map`` as
+        map_server does: latched, so every new subscriber gets it."""
+        rows, cols = grid.shape
+        x, y, yaw = grid.origin
+        msg = {"header": {"frame_id": "map"},
+               "info": {"resolution": grid.resolution, "width": cols, "height": rows,
+                        "origin": {"position": {"x": x, "y": y, "z": 0.0},
+                                   "orientation": {"x": 0.0, "y": 0.0, "z": math.sin(yaw / 2),
+                                                   "w": math.cos(yaw / 2)}}},
+               "data": [int(v) for v in grid.cells.ravel()]}
+        self._published["/map"] = json.dumps(msg)
 
     def _latched(self, topic: str) -> None:
         if self.room is not None and topic in self._published:
@@ -491,6 +601,22 @@ class SimulatedRobot:
     def _cancel(self, goal: Goal) -> None:
         for entry in goal.entries:
             self.room.clock.cancel(entry)
+        if any(motion[0] is goal for motion in self._arm_motions):  # the arm stops where it is
+            self.arm.update(self._arm_now())
+            self._arm_motions = [m for m in self._arm_motions if m[0] is not goal]
+
+    def joint_states(self) -> dict[str, Any]:
+        """A ``sensor_msgs/JointState`` of the arm as it is now."""
+        arm = {**self.arm, **self._arm_now()}
+        return {"header": {"frame_id": ""}, "name": list(arm), "position": list(arm.values())}
+
+    def _arm_now(self) -> dict[str, float]:
+        """Where the running trajectory has the joints it names now (a controller interpolates)."""
+        found = {}
+        for _, started, names, times, positions in self._arm_motions:
+            t = self.room.clock.now() - started
+            found.update({n: float(np.interp(t, times, positions[:, k])) for k, n in enumerate(names)})
+        return found
 
     def _speak(self, goal: Goal, args: dict[str, Any]) -> None:
         _, seconds = spoken_seconds(self.engine, args.get("text", ""))
@@ -505,8 +631,13 @@ class SimulatedRobot:
         self.joint_names = list(trajectory["joint_names"])
         self.trajectories.append(trajectory)
         points = trajectory["points"]
-        stamp = points[-1]["time_from_start"]
-        seconds = stamp.get("sec", stamp.get("secs", 0)) + stamp.get("nanosec", stamp.get("nsecs", 0)) / 1e9
+        self.arm.update(self._arm_now())
+        names = self.joint_names
+        self._arm_motions = [m for m in self._arm_motions if not set(m[2]) & set(names)]
+        self._arm_motions.append((goal, self.room.clock.now(), names,
+                                  np.array([seconds_of(p["time_from_start"]) for p in points]),
+                                  np.array([p["positions"] for p in points], dtype=float)))
+        seconds = seconds_of(points[-1]["time_from_start"])
         self._later(goal, seconds, lambda: goal.finish(SUCCEEDED))
         for k in range(1, int(seconds / GESTURE_FEEDBACK_EVERY) + 1):  # the controller reports as it goes
             self._later(goal, k * GESTURE_FEEDBACK_EVERY, lambda: goal.feedback({"joint_names": self.joint_names}))
@@ -539,8 +670,10 @@ class SimulatedRobot:
     def _behavior(self, msg: dict[str, Any]) -> None:
         news = json.loads(msg.get("data", "{}"))
         self.behaviors.append(news)
-        if "command" not in news:
+        if "command" not in news or not self.residents_play:
             return
+        if news["event"] == "started":  # a new moment for the cameras, as the sim's robot counts them
+            self.driver_robot.behaviors_started += 1
         fields = dict(news["command"])
         fields["gesture"] = None  # the residents watch what the robot does, not its key poses
         command = Command(**fields)
@@ -549,12 +682,23 @@ class SimulatedRobot:
          "interrupted": group.robot_interrupted}[news["event"]](command)
 
 
-def standalone_room(activity: Any, players: int = 4, seed: int = 0) -> SimRoom:
+@functools.cache
+def activity_percepts() -> tuple[str, ...]:
+    """The installed activities' own percepts (each a reader's JSON, or a camera's images)."""
+    from tangy_bt.activity import CORE_PERCEPTS
+    from tangy_bt.registry import load_plugins
+
+    registry = load_plugins()
+    return tuple(sorted({p for name in registry.activity_names for p in registry.activity(name).percepts
+                         if p not in CORE_PERCEPTS and p != "help_requests"}))
+
+
+def standalone_room(activity: Any, players: int = 4, seed: int = 0) -> SimulatedRoom:
     """A simulated room on its own wall clock, for a robot with no session in front of it."""
     import numpy as np
 
     from tangy_bt.runtime.environment import EnvironmentRequest
-    from tangy_bt.sim.room import simulated_room
+    from tangy_bt.sim.simulated_room import simulated_room
 
     return simulated_room(EnvironmentRequest(activity=activity, players=players, rng=np.random.default_rng(seed),
                                              clock=WallClock()))
@@ -571,7 +715,7 @@ def bridged_registry(robot: SimulatedRobot, profile_text: str, *, lockstep: bool
     from tangy_bt.registry import load_plugins
     from tangy_bt.ros import environment
     from tangy_bt.ros.profile import parse
-    from tangy_bt.sim.room import simulated_room
+    from tangy_bt.sim.simulated_room import simulated_room
 
     profile = parse(tomllib.loads(profile_text))
 
@@ -579,13 +723,13 @@ def bridged_registry(robot: SimulatedRobot, profile_text: str, *, lockstep: bool
         def begin(self, game: Any) -> None:
             super().begin(game)
             robot.room.begin(game)  # the residents are handed their cards, not over the wire
+            robot.residents_play = True
 
     def factory(request: Any) -> Any:
         room = simulated_room(request)
-        sims = {p: registry.driver("sensor", p, "sim").value(SimpleNamespace(env=room, clock=room.clock,
-                                                                             limits=robot.limits, events=None))
-                for p in request.activity.percepts if p not in CORE_PERCEPTS and p != "help_requests"}
-        robot.attach(room, sims)
+        robot.attach(room, lambda driver_robot: {
+            p: registry.driver("sensor", p, "sim").value(driver_robot)
+            for p in request.activity.percepts if p not in CORE_PERCEPTS and p != "help_requests"})
         return environment.connect(request, profile, lockstep=lockstep, kind=BridgedRoom)
 
     class Plugin:
@@ -601,4 +745,5 @@ def ros_drivers(activity: Any) -> dict[str, str]:
     """Every modality and percept on the ``ros`` drivers."""
     from tangy_bt.nodes.sensing import all_percepts
 
-    return {**{m: "ros" for m in ("speech", "gesture", "tablet", "navigation")}, **{p: "ros" for p in all_percepts(activity)}}
+    return {**{m: "ros" for m in ("speech", "gesture", "tablet", "navigation")},
+            **{p: "ros" for p in all_percepts(activity)}}
