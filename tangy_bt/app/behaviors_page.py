@@ -1,46 +1,38 @@
 """The Behaviors page: the paper's five steps to customise a behavior or create a new one
 (Sect. 4.3.2, Fig. 4), as a guided page.
 
-1 choose or create a behavior → 2 choose what to change (speech, gesture, where Tangy goes) →
-3 demonstrate the gesture (upload a recording, trim it, see it retargeted onto Tangy) → 4 type
-the speech (the activity's placeholders offered and checked) → 5 preview — Tangy performs it
-in 3-D at its real speed, the speech played as audio — then save, or redo. The page drives a
-:class:`~tangy_bt.behaviors.editor.BehaviorEditor`; nothing is written until Save.
+1 choose or create a behavior → 2 choose what to change (speech, gesture — or, for a behavior
+that moves differently per item, one item's move — where Tangy goes) → 3 demonstrate the
+gesture (upload a recording, trim it, see it retargeted onto Tangy) or choose a move Tangy
+already makes → 4 type the speech (the activity's placeholders offered and checked) → 5
+preview — Tangy performs it in 3-D at its real speed, the speech played as audio — then save,
+or redo. The page drives a :class:`~tangy_bt.behaviors.editor.BehaviorEditor`; nothing is
+written until Save.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
 
 import numpy as np
-from nicegui import events, ui
+from nicegui import ui
 
-from tangy_bt.app.pages import header, notify_error
+from tangy_bt.app.frame import BEHAVIORS, header
+from tangy_bt.app.gesture_step import GestureStep
 from tangy_bt.app.robot_view import RobotView
+from tangy_bt.app.speech_step import speech_step
 from tangy_bt.app.state import AppState
-from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, keep_upload, received
-from tangy_bt.app.workers import reports_errors
-from tangy_bt.behavior import fill
+from tangy_bt.app.workers import notify_error, reports_errors
+from tangy_bt.behavior import BehaviorSpec, fill
 from tangy_bt.behaviors.editor import BehaviorEditor
 from tangy_bt.behaviors.library import BehaviorLibrary, name_for
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.body import planning_body
-from tangy_bt.motion.learn import LearnedGesture
-from tangy_bt.motion.time_parameterisation import JointTrajectory
-from tangy_bt.safety import ARM_CONTROL_RATE_HZ
 
 PLACES = {"": "Stays where it is", "front": "Goes to the front of the room",
           "player": "Goes to the player (the one it is with, else the one asking for help)"}
-RECORDINGS = (".bvh", ".json", ".csv")
-VIDEOS = (".mp4", ".mov", ".avi", ".mkv")
-
-
-def recording_suffixes(state: AppState) -> tuple[str, ...]:
-    """What a demonstration can be uploaded as: the skeleton sources installed (videos with the
-    camera extra)."""
-    found = {s for p in state.registry.of_kind("skeleton") for s in p.slot.split(",") if s != "live"}
-    return tuple(s for s in (*RECORDINGS, *VIDEOS) if s in found)
+def register(state: AppState) -> None:
+    BEHAVIORS.register(lambda: behaviors_page(state))
 
 
 def behaviors_page(state: AppState) -> None:
@@ -56,9 +48,7 @@ class BehaviorsPage:
         self.activity_name = names[0]
         self.library: BehaviorLibrary = state.library(self.activity_name)
         self.editor = BehaviorEditor(self.library, planning_body())
-        self.clip: Any = None
-        self.seconds = 0.0  # the recording's length, as the timeline was drawn for it
-        self.learned: LearnedGesture | None = None
+        self.gesture = GestureStep(self)
 
     # layout ------------------------------------------------------------------------------
     def build(self) -> None:
@@ -94,7 +84,7 @@ class BehaviorsPage:
 
     def _restart(self) -> None:
         self.editor.redo()
-        self.clip = self.learned = None
+        self.gesture.forget()
         self.view.stop()
         self.view.pose(np.zeros(8))
         self.view_caption.text = "Arms at rest"
@@ -116,11 +106,13 @@ class BehaviorsPage:
             chosen = ui.select(labels, value=shown or self.editor.name or next(iter(labels)), label="Behavior",
                                with_input=True).classes("tangy-field")
             said = ui.label().classes("tangy-muted")
+            moves = ui.column().classes("gap-0")
 
             def describe() -> None:
                 spec = self.library.get(chosen.value)
-                gesture = f"; gesture: {spec.gesture.name}" if spec.gesture else ""
+                gesture = f"; gesture: {spec.gesture.name}" if spec.gesture and not spec.items else ""
                 said.text = f"Says: {spec.speech or '(nothing)'}{gesture}"
+                _show_moves(moves, spec)
                 reset.visible = self.library.customised(chosen.value) and not self.library.is_created(chosen.value)
                 delete.visible = self.library.is_created(chosen.value)
 
@@ -181,7 +173,8 @@ class BehaviorsPage:
 
     def _delete(self, name: str) -> None:
         label = self.library.get(name).label
-        forgotten = self.library.delete(name, self.state.store, with_demonstrations=True)  # the dialog said so
+        forgotten = self.state.facility.delete_behavior(self.library.activity.name, name,
+                                                        with_demonstrations=True)  # the dialog said so
         also = f" and its {forgotten} demonstrations" if forgotten else ""
         ui.notify(f"Deleted {label}{also}", type="positive")
         self._restart()
@@ -197,6 +190,9 @@ class BehaviorsPage:
             ui.label(f"Changing: {self.library.get(name).label}").classes("text-subtitle1")
             speech = ui.checkbox("Speech (what Tangy says)", value=True)
             gesture = ui.checkbox("Gesture (how Tangy moves its arms)")
+            spec = self.library.get(name)
+            item = ui.select(_item_choices(spec), value="", label=f"Which {_item_word(spec)}'s move") \
+                .classes("tangy-field").bind_visibility_from(gesture, "value") if spec.items else None
             place = ui.checkbox("Where Tangy goes", value=False)
             where = ui.select(PLACES, value=_place_of(self.library.get(name).location), label="Goes") \
                 .classes("tangy-field").bind_visibility_from(place, "value")
@@ -207,11 +203,13 @@ class BehaviorsPage:
             with ui.row().classes("gap-2"):
                 ui.button("Back", on_click=self.stepper.previous).props("flat")
                 ui.button("Next", on_click=lambda: self._choose(bool(speech.value), bool(gesture.value),
-                                                                bool(place.value), where.value)).props("color=primary")
+                                                                bool(place.value), where.value,
+                                                                item.value if item and gesture.value else "")) \
+                    .props("color=primary")
 
-    def _choose(self, speech: bool, gesture: bool, place: bool, where: str) -> None:
+    def _choose(self, speech: bool, gesture: bool, place: bool, where: str, item: str = "") -> None:
         try:
-            self.editor.choose(speech=speech, gesture=gesture, location=place)
+            self.editor.choose(speech=speech, gesture=gesture, location=place, item=item or None)
             if place:
                 self.editor.go(where or None)
         except TangyError as exc:
@@ -219,140 +217,20 @@ class BehaviorsPage:
             return
         self._step_three()
         self._step_four()
-        self._step_five()
+        self.preview_step()
         self.stepper.set_value("3. Demonstrate the gesture" if gesture else
                                "4. Type what Tangy says" if speech else "5. Preview, then save or redo")
 
     # step 3 --------------------------------------------------------------------------------
     def _step_three(self) -> None:
-        box = self.step_three
-        box.clear()
-        with box:
-            if not self.editor.change_gesture:
-                ui.label("The gesture stays as it is.").classes("tangy-muted")
-                ui.button("Next", on_click=self.stepper.next).props("color=primary")
-                return
-            suffixes = recording_suffixes(self.state)
-            kinds = ", ".join(suffixes)
-            ui.label(f"Upload a recording of someone doing the gesture ({kinds}; up to "
-                     f"{MAX_UPLOAD_BYTES // 2**20} MB).").classes("tangy-muted")
-            if not set(VIDEOS) & set(suffixes):
-                ui.label("Videos need the camera extra: pip install 'tangy-bt[camera]'.").classes("tangy-muted")
-            elif any(Path("/dev").glob("video*")):
-                ui.button("Record from the camera", on_click=self._record).props("outline")
-            ui.upload(label="Upload a recording", auto_upload=True, max_file_size=MAX_UPLOAD_BYTES,
-                      on_upload=self._uploaded, on_rejected=self._rejected) \
-                .props(f'accept="{",".join(suffixes)}"').classes("tangy-field")
-            self.recording = ui.label("No recording yet").classes("text-lg")
-            self.timeline_box = ui.column().classes("w-full gap-2")
-
-    def _rejected(self) -> None:
-        notify_error(TangyError(f"that file is larger than {MAX_UPLOAD_BYTES // 2**20} MB or not a "
-                                f"{', '.join(recording_suffixes(self.state))} recording: nothing was changed"))
-
-    @reports_errors
-    async def _uploaded(self, event: events.UploadEventArguments) -> None:
-        name, data = await received(event)
-        self._use(await self.state.workers.in_thread(read_recording, self.state, name, data), name)
-
-    @reports_errors
-    async def _record(self) -> None:
-        """A few seconds of the live camera (the camera extra's source), then the same timeline."""
-        ui.notify("Recording: do the gesture in front of the camera now")
-        reader = self.state.registry.skeleton_reader(Path("camera:0"))
-        self._use(await self.state.workers.in_thread(reader, Path("camera:0"), None), "the camera")
-
-    def _use(self, clip: Any, source: str) -> None:
-        self.clip = clip
-        seconds = (clip.frames - 1) / clip.fps
-        self.recording.text = f"{source}: {seconds:.1f} s, {clip.frames} frames at {clip.fps:g} per second"
-        self._timeline(seconds)
-
-    def _timeline(self, seconds: float) -> None:
-        box = self.timeline_box
-        box.clear()
-        self.seconds = seconds
-        with box:
-            ui.label("Part of the recording to learn from (seconds)")
-            part = ui.range(min=0.0, max=round(seconds, 1), step=0.1, value={"min": 0.0, "max": round(seconds, 1)}) \
-                .props('label-always aria-label="Part of the recording to learn from"').classes("tangy-field q-mt-lg")
-            longest = ui.number("Longest on Tangy (seconds)", min=2, max=120).classes("tangy-field")
-            ui.label("Empty: twice the part used, or 10 s if that is longer.").classes("tangy-muted")
-            with ui.row().classes("gap-2"):
-                ui.button("Learn the gesture", on_click=lambda: self._learn(part.value, longest.value)) \
-                    .props("color=primary")
-                ui.button("Back", on_click=self.stepper.previous).props("flat")
-            self.learned_box = ui.column().classes("w-full gap-2")
-
-    @reports_errors
-    async def _learn(self, part: dict[str, float], longest: float | None) -> None:
-        # retargeting, ruckig and collision checks: numpy and C, so a thread (it shares the editor)
-        learned = await self.state.workers.in_thread(
-            # the slider shows tenths: its top is the recording's end, not a tenth past it
-            self.editor.demonstrate, self.clip, start=float(part["min"]), end=min(float(part["max"]), self.seconds),
-            max_seconds=float(longest) if longest else None)
-        self.learned = learned
-        box = self.learned_box
-        box.clear()
-        with box:
-            ui.label(learned.summary()).classes("text-lg")
-            with ui.row().classes("gap-2"):
-                ui.button("Show the demonstration on Tangy", on_click=self._show_demonstration).props("outline")
-                ui.button("Next", on_click=self.stepper.next).props("color=primary")
-        self._step_five()
-
-    def _show_demonstration(self) -> None:
-        """The retargeted demonstration as the person did it: faster than the robot may move."""
-        assert self.learned is not None
-        shown = JointTrajectory(1.0 / ARM_CONTROL_RATE_HZ, self.learned.demonstration)
-        self.view_caption.text = "The demonstration, retargeted to Tangy's arms, at the person's speed"
-        self.view.play(shown, on_done=lambda: setattr(self.view_caption, "text", "Arms at rest"))
+        self.gesture.build(self.step_three)
 
     # step 4 --------------------------------------------------------------------------------
     def _step_four(self) -> None:
-        box = self.step_four
-        box.clear()
-        name = self.editor.name
-        assert name is not None
-        with box:
-            if not self.editor.change_speech:
-                ui.label("The speech stays as it is.").classes("tangy-muted")
-                ui.button("Next", on_click=self.stepper.next).props("color=primary")
-                return
-            allowed = self.library.allowed_placeholders(name)
-            text = ui.textarea("What Tangy says", value=self.library.get(name).speech).classes("w-full")
-            checked = ui.label().classes("tangy-muted")
-            if allowed:
-                ui.label("Tangy fills these in when it speaks:").classes("tangy-muted")
-                with ui.row().classes("gap-2"):
-                    for field in allowed:
-                        ui.button(f"Insert {{{field}}}", on_click=lambda f=field: _insert(text, f)).props("outline")
-
-            def check() -> None:
-                try:
-                    self.library.check_speech(name, text.value or "")
-                    checked.text = "Ready."
-                except TangyError as exc:
-                    checked.text = str(exc)
-
-            text.on_value_change(lambda _: check())
-            check()
-
-            def keep() -> None:
-                try:
-                    self.editor.enter_speech(text.value or "")
-                except TangyError as exc:
-                    notify_error(exc)
-                    return
-                self._step_five()
-                self.stepper.next()
-
-            with ui.row().classes("gap-2"):
-                ui.button("Back", on_click=self.stepper.previous).props("flat")
-                ui.button("Next: preview", on_click=keep).props("color=primary")
+        speech_step(self, self.step_four)
 
     # step 5 --------------------------------------------------------------------------------
-    def _step_five(self) -> None:
+    def preview_step(self) -> None:
         box = self.step_five
         box.clear()
         with box:
@@ -384,6 +262,8 @@ class BehaviorsPage:
         residents = self.state.residents()[0]
         examples = {"name": residents[0].name if residents else "Margaret", "number": "B 7", "numbers": "B 7, N 42"}
         name = self.editor.name or ""
+        if self.editor.item is not None:  # the preview of one item's move says that item
+            examples[self.library.get(name).gesture_by or ""] = self.editor.item
         return {f: examples.get(f, f.replace("_", " ")) for f in self.library.allowed_placeholders(name)}
 
     def _save(self) -> None:
@@ -396,24 +276,30 @@ class BehaviorsPage:
         self._restart()
 
 
-def read_recording(state: AppState, name: str, data: bytes) -> Any:
-    """The skeleton clip in an uploaded recording; errors name the file as the caregiver knows it.
-    The recording is kept only while it is read: the gesture learned from it is what is saved."""
-    path = keep_upload(state.settings.facility, name, data, recording_suffixes(state))
-    try:
-        return state.registry.skeleton_reader(path)(path, None)
-    except TangyError as exc:
-        raise TangyError(str(exc).replace(str(path), Path(name).name)) from None
-    finally:
-        path.unlink(missing_ok=True)
+def _item_word(spec: BehaviorSpec) -> str:
+    """What the items are called, in caregivers' words: the binding's name ("topic", "exercise")."""
+    return (spec.gesture_by or "item").replace("_", " ")
+
+
+def _item_choices(spec: BehaviorSpec) -> dict[str, str]:
+    """Each item by its name, then the default move (every item without a move of its own)."""
+    return {**{item: item for item in spec.items}, "": f"Any other {_item_word(spec)} (the usual move)"}
+
+
+def _show_moves(box: ui.column, spec: BehaviorSpec) -> None:
+    """A behavior that moves per item: each item's move by name, then the usual one."""
+    box.clear()
+    if not spec.items:
+        return
+    with box:
+        ui.label(f"Moves by {_item_word(spec)}:").classes("tangy-muted")
+        for item, label in _item_choices(spec).items():
+            move = spec.gestures.get(item, spec.gesture) if item else spec.gesture
+            ui.label(f"{label}: {move.name if move else 'no move'}").classes("tangy-muted")
 
 
 def _place_of(location: str | None) -> str:
     return {"front": "front", "user": "player"}.get(location or "", "")
-
-
-def _insert(text: ui.textarea, field: str) -> None:
-    text.value = f"{(text.value or '').rstrip()} {{{field}}}".strip()
 
 
 def _speech_audio(speech: str) -> Path | None:

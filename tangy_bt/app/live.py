@@ -23,84 +23,38 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from tangy_bt.activity import Activity, Player
+from tangy_bt.activity import Activity
+from tangy_bt.app.foxglove_serving import serve as serve_foxglove
+from tangy_bt.app.room_plan import RoomView, room_view
+from tangy_bt.app.shown_decision import ShownDecision
 from tangy_bt.behaviors.library import facility_activity
 from tangy_bt.camera import CameraView
 from tangy_bt.errors import TangyError
-from tangy_bt.events import Event, JsonLinesSink, TranscriptSink
-from tangy_bt.learning.policy import ActivityPolicy
-from tangy_bt.facility import default_facility
+from tangy_bt.events import Event, TranscriptSink
+from tangy_bt.facility import Facility
+from tangy_bt.learning.decision import Decision
+from tangy_bt.learning.online import Submit, basis_of
+from tangy_bt.learning.policy import Policy
+from tangy_bt.learning.store import DemonstrationStore
+from tangy_bt.navigation.floor_plan import default_room
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.roster import RosterEntry
+from tangy_bt.runtime.autonomy import Autonomy
 from tangy_bt.runtime.session import Session, SessionSettings, load_policy
-from tangy_bt.sessions.recording import record_game
-from tangy_bt.nodes.stochastic_selector import GO, SKIP
 from tangy_bt.runtime.stopping import Confirmation
-from tangy_bt.runtime.supervision import Supervisor
+from tangy_bt.runtime.supervised import SupervisedGame
+from tangy_bt.runtime.supervision import UNTAUGHT_SECONDS, Supervisor
+from tangy_bt.sessions.live_tree import LiveTree
+from tangy_bt.sessions.recording import record_game
 from tangy_bt.world import Console
 
 TRANSCRIPT_LINES = 400
-EVENTS_FOLDER = "events"
-
-
-def events_file(facility: Path, activity: str) -> Path:
-    """A new file for a game's events, ``FACILITY/events/<date>-<time>-<activity>.jsonl``: the
-    app only writes inside the facility's own folders, never onto a path typed in a page (one
-    such path, the store's, was once overwritten by a game's events)."""
-    stem = f"{time.strftime('%Y%m%d-%H%M%S')}-{activity}"
-    folder = Path(facility) / EVENTS_FOLDER
-    path, number = folder / f"{stem}.jsonl", 1
-    while path.exists():  # two games started within a second: each keeps its own
-        number += 1
-        path = folder / f"{stem}-{number}.jsonl"
-    return path
+#: Whose an answer to an untaught question is when nobody supervises and no name was typed.
+AT_THE_PAGE = "caregiver at the page"
 
 
 #: How often the dead man's switch looks at the last contact.
 WATCH_EVERY_SECONDS = 0.2
-
-
-@dataclass
-class Decision:
-    """Why the robot is doing what it does: the state it decided in and how."""
-
-    behavior: str
-    label: str
-    state: dict[str, str]
-    probabilities: dict[str, float] | None
-    source: str
-    support: int
-    speech: str = ""
-    #: Who taught this situation, from the facility's store (empty for the built-in policy).
-    teachers: Mapping[str, int] = field(default_factory=dict)
-
-
-@dataclass
-class RoomView:
-    seats: list[tuple[str, str, tuple[float, float]]]  # (id, name, position)
-    robot: tuple[float, float]
-    asking: list[str]
-    tablet: str
-    #: Where the robot is, in words: "at the front", "at Dorothy's seat", "on its way".
-    robot_at: str = "on its way"
-    #: The room's tables as (centre, size) and its outline (origin, size), when a room file is used.
-    tables: list[tuple[tuple[float, float], tuple[float, float]]] = field(default_factory=list)
-    outline: tuple[tuple[float, float], tuple[float, float]] | None = None
-
-
-def room_view(env: Any, players: Sequence[Player]) -> RoomView | None:
-    """The room plan's data, from any environment that says where the robot is (the simulated
-    room does; a hardware room without a position gives no plan)."""
-    if not hasattr(env, "robot_position"):
-        return None
-    beside = env.user_at_robot() if hasattr(env, "user_at_robot") else None
-    front = hasattr(env, "place_at_robot") and env.place_at_robot() == "front"
-    at = f"at {beside.name}'s seat" if beside else "at the front" if front else "on its way"
-    plan = getattr(env, "plan", None)
-    tables = [(t.centre, t.size) for t in plan.tables] if plan is not None else []
-    return RoomView([(p.id, p.name, p.position) for p in players], tuple(env.robot_position),
-                    sorted(getattr(env, "help_since", {})), getattr(env, "tablet", ""), at, tables,
-                    (plan.origin, plan.size) if plan is not None else None)
 
 
 @dataclass
@@ -112,12 +66,22 @@ class GameRequest:
     options: Mapping[str, Any] = field(default_factory=dict)
     policy: Path | None = None
     vision: bool = False
-    #: Play in an activity room (walls, tables, seats; the base plans around them): a loaded room.
-    room: Any = None
-    #: Where the game's events go: :func:`events_file`, inside the facility (None: not kept).
-    events: Path | None = None
+    #: The activity room (walls, tables, seats; the base plans around them), loaded: the default
+    #: room unless the caregiver picks another; None: the plain 2-D model, no furniture.
+    room: Any = field(default_factory=default_room)
     #: Supervised: each draw waits a few seconds for the caregiver, whose picks are saved as theirs.
     supervised_by: str | None = None
+    #: How much a supervised game asks (every draw, when unsure, never; untaught situations always).
+    autonomy: Autonomy = Autonomy.ASK_ALL
+    #: On the facility's robot over ROS: its profile (None: the simulated room).
+    robot: Path | None = None
+    #: Who is at the page when nobody supervises: an untaught situation's question is answered
+    #: there, and the pick is saved as theirs (blank: :data:`AT_THE_PAGE`).
+    caregiver: str = ""
+    #: How long an untaught situation's question waits before the safe behavior runs.
+    untaught_seconds: float = UNTAUGHT_SECONDS
+    #: Serve the game live to Foxglove on 127.0.0.1 at this port (0: any free one); None: not.
+    foxglove_port: int | None = None
 
 
 class _Lines(io.TextIOBase):
@@ -135,34 +99,60 @@ class LiveGame:
     """A game running on the wall clock in a thread of its own."""
 
     def __init__(self, registry: PluginRegistry, request: GameRequest, facility: Path | None,
-                 drivers: Mapping[str, str], save_pick: Callable[[Activity, dict[str, str], str, str], None]
+                 drivers: Mapping[str, str], save_pick: Callable[[Mapping[str, str], str, float], Any]
                  | None = None, teachers: Mapping[tuple[str, ...], Mapping[str, int]] | None = None,
-                 policy: ActivityPolicy | None = None, contact_seconds: float | None = None) -> None:
+                 policy: Policy | None = None, contact_seconds: float | None = None,
+                 store: DemonstrationStore | None = None, submit: Submit | None = None) -> None:
         """``policy``: ``request.policy`` already loaded (the app loads it in a worker process);
-        ``contact_seconds``: the dead man's switch (None: off)."""
+        ``save_pick(state, behavior, t)``: writes a caregiver's pick (supervising, or answering
+        an untaught question) as her demonstration (:meth:`tangy_bt.facility.Facility.writer`);
+        ``contact_seconds``: the dead man's switch (None: off); ``store``: where the game's
+        verdicts and refits are kept; ``submit``: where its refits run."""
         self.registry = registry
         self.request = request
         self.activity: Activity = facility_activity(registry, request.activity, facility)
         options = self.activity.resolve_options(request.options)  # a bad option: refused before starting
         self.activity.check_players(len(request.residents) or 6)
         self.policy = policy if policy is not None else load_policy(self.activity, request.policy)
-        drivers = {**drivers, **({"navigation": "planned"} if request.room is not None else {})}
+        # the profile checked before anything moves; on the robot the facility's room (its seats on
+        # the robot's map) replaces the form's room, which is a simulation's
+        on_robot = robot_settings(self.activity, request.robot)
+        drivers = on_robot.pop("drivers", None) or drivers
         self.settings = SessionSettings(seed=request.seed, options=options, realtime=True, drivers=drivers,
                                         facility=facility, residents=list(request.residents) or None,
-                                        room=request.room)
+                                        room=None if on_robot else request.room, **on_robot)
         self.labels = {b.name: b.label for b in self.activity.behaviors()}
         self._lines = _Lines()
-        self._transcript = TranscriptSink(self._lines, formatter=self.activity.format_event)
-        self._jsonl, self.events_note = self._events_sink(request.events)
-        self._record = record_game(facility or default_facility(), self.activity.name, self.settings,
+        self._transcript = TranscriptSink(self._lines, formatter=self.activity.format_event, labels=self.labels)
+        #: The running tree as the record last saw it (the Tree panel's).
+        self.tree = LiveTree()
+        unkept: list[str] = []
+
+        def warn(line: str) -> None:
+            unkept.append(line)
+            self._lines.write(line)
+        #: The game served live to Foxglove (None: not asked): the record closes its server.
+        self.foxglove = serve_foxglove(request.foxglove_port, self.activity.format_event)
+        watching = self.foxglove.observers if self.foxglove is not None else []
+        #: The one record of the game (``FACILITY/sessions/``), also what the History page replays.
+        self._record = record_game(Facility(facility).root, self.activity.name, self.settings,
                                    policy_file=request.policy, policy=self.policy, who=request.supervised_by,
-                                   warn=self._lines.write)
-        self.decision: Decision | None = None
+                                   warn=warn, observers=[self.tree, *watching])
+        kept = self._record.path if self._record is not None else None
+        #: What the page says about the record: where it is kept, or why it is not.
+        self.events_note = ("it is kept on the History page" if kept is not None
+                            else unkept[0] if unkept else "this session is not kept")
+        self.decision: ShownDecision | None = None
         self.status = "starting"
         self.outcome = ""
         self.session: Session | None = None
         self.supervisor: Supervisor | None = None
+        self._store, self._submit = store, submit
         self._save_pick = save_pick
+        self.supervised = self._supervision()
+        # what earlier supervised games taught this policy, from the start (a game nobody
+        # supervises has no store here: its answered questions are kept as demonstrations only)
+        self.policy = self.supervised.starting_policy(self.policy)
         self._teachers = teachers if request.policy is not None else None  # the built-in policy has none
         self._ready = threading.Event()
         self._sink_lock = threading.Lock()
@@ -172,17 +162,6 @@ class LiveGame:
         self._last_contact = time.monotonic()
         #: Why the game is paused when the app paused it (the page and the transcript say so).
         self.pause_reason: str | None = None
-
-    @staticmethod
-    def _events_sink(path: Path | None) -> tuple[JsonLinesSink | None, str]:
-        """The game's record, and what the page says about it. A facility folder that cannot be
-        written (read-only) does not stop a game the residents are waiting for: it is said."""
-        if path is None:
-            return None, "its events are not kept"
-        try:
-            return JsonLinesSink(path), f"its events are kept in {path}"
-        except TangyError as exc:
-            return None, f"its events are not kept: {exc}"
 
     def start(self) -> None:
         self._thread.start()
@@ -215,43 +194,44 @@ class LiveGame:
         with self._sink_lock:
             event["wall"] = round(time.time(), 4)  # a live game's events also say when, for studies and latency
             self._transcript(event)
-            if self._jsonl is not None:
-                self._jsonl(event)
             if self._record is not None:
                 self._record(event)
         if event["type"] == "behavior":
-            state = dict(event["state"])
-            taught = (self._teachers or {}).get(self.activity.schema.key(state), {})
-            self.decision = Decision(event["name"], self.labels.get(event["name"], event["name"]), state,
-                                     event.get("probabilities"), event.get("source", ""),
-                                     self.policy.support(state), event.get("speech", ""), dict(taught))
+            decision = Decision.from_event(event)
+            taught = (self._teachers or {}).get(self.activity.schema.key(decision.state), {})
+            self.decision = ShownDecision(decision, self.labels.get(decision.behavior, decision.behavior),
+                                          event.get("speech") or "", dict(taught))
         elif event["type"] == "end":
             self.outcome = event.get("message", "")
 
-    def _review(self, decision: Mapping[str, Any]) -> str:
-        assert self.supervisor is not None
-        return self.supervisor.review(decision)
-
     def _picked(self, state: Mapping[str, str], behavior: str) -> None:
-        if self._save_pick is not None and self.request.supervised_by:
-            self._save_pick(self.activity, dict(state), behavior, self.request.supervised_by)
-
-    def _verdict(self, verdict: str, decision: Mapping[str, Any]) -> None:
-        """Skips and picks go into the event log (a let-go is just the behavior that follows)."""
         session = self.session
-        if session is None or verdict == GO:
-            return
-        fields = {"verdict": "skip"} if verdict == SKIP else {"verdict": "pick", "picked": verdict}
-        session.events.emit(session.clock.now(), "supervision", drawn=decision["behavior"],
-                            caregiver=self.request.supervised_by, **fields)
+        if self._save_pick is not None and session is not None:
+            self._save_pick(state, behavior, session.clock.now())
+
+    def _supervision(self) -> SupervisedGame:
+        """The game's supervisor and learner (refits in the app's process pool). A game nobody
+        supervises still has a caregiver at the page: it asks there about the situations nobody
+        taught (and only those), rather than falling back silently."""
+        request = self.request
+        game = self._record.header.id if self._record is not None else time.strftime("%Y%m%d-%H%M%S")
+        autonomy = request.autonomy if request.supervised_by else Autonomy.DONT_ASK
+        return SupervisedGame(self.activity, self.answered_by(request), autonomy=autonomy, store=self._store,
+                              basis=basis_of(request.policy, self.policy), game=game, submit=self._submit,
+                              untaught_seconds=request.untaught_seconds, on_pick=self._picked,
+                              supervising=bool(request.supervised_by))
+
+    @staticmethod
+    def answered_by(request: GameRequest) -> str:
+        """Whose the picks are: the supervising caregiver's, else the name typed at the page."""
+        return request.supervised_by or request.caregiver.strip() or AT_THE_PAGE
 
     def _run(self) -> None:
-        review = self._review if self.request.supervised_by else None
+        supervised = self.supervised
         try:
             with Session(self.activity, self.policy, self.registry, self.settings, sinks=[self._sink],
-                         review=review) as session:
-                if review is not None:
-                    self.supervisor = Supervisor(session.clock, self._picked, on_verdict=self._verdict)
+                         review=supervised.review) as session:
+                self.supervisor = supervised.attach(session)
                 self.session = session
                 if self._record is not None:
                     self._record.attach(session.parts)
@@ -261,15 +241,11 @@ class LiveGame:
         except Exception as exc:  # the page shows it; the app keeps serving
             self.outcome = f"{type(exc).__name__}: {exc}"
         finally:
-            if self._jsonl is not None:  # in place before the page says "over"
-                try:
-                    self._jsonl.close()
-                except TangyError as exc:
-                    self.outcome = str(exc)
+            supervised.close()  # every verdict kept before the page says "over"
+            if self._record is not None:  # sealed before the page says "over"
+                self._record.close()
             self.status = "over"
             self._ready.set()
-            if self._record is not None:
-                self._record.close()
 
     # what the pages show ------------------------------------------------------------------
     @property
@@ -322,3 +298,15 @@ class LiveGame:
 
     def wait(self, timeout: float | None = None) -> None:
         self._thread.join(timeout)
+
+
+def robot_settings(activity: Activity, profile: Path | None) -> dict[str, Any]:
+    """A game's or a teaching session's settings on the facility's robot over ROS (every slot
+    on its ``ros`` driver, its limits); nothing for the simulated room."""
+    if profile is None:
+        return {}
+    from tangy_bt.ros.check import on_robot
+
+    settings = on_robot(activity, profile)
+    settings.pop("realtime")
+    return {**settings, "environment": "ros"}

@@ -18,9 +18,10 @@ from typing import Any, TypeVar
 
 from nicegui import ui
 
-from tangy_bt.app.pages import header, notify_error
+from tangy_bt.app.frame import Page, header
 from tangy_bt.app.state import AppState
 from tangy_bt.app.uploads import MAX_UPLOAD_BYTES, check_upload, keep_upload, received
+from tangy_bt.app.workers import notify_error
 from tangy_bt.atomic_files import atomic_writer
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import AppPageSpec
@@ -99,6 +100,12 @@ class PageContext:
             for path in files:
                 archive.write(path, path.name)
         return buffer.getvalue()
+
+
+def register(state: AppState) -> None:
+    """Each activity plugin's pages, at the addresses they asked for."""
+    for page in state.app_pages():
+        Page(page.title, page.path, f"Tangy: {page.title}").register(lambda page=page: plugin_page(state, page))
 
 
 def plugin_page(state: AppState, page: AppPageSpec) -> None:

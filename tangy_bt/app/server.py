@@ -4,8 +4,8 @@ assets bundled, so it works offline)."""
 from __future__ import annotations
 
 import errno
-import logging
 import ipaddress
+import logging
 import re
 import socket
 from urllib.parse import quote
@@ -13,11 +13,15 @@ from urllib.parse import quote
 from fastapi import Response
 from nicegui import app, ui
 
-from tangy_bt.app.behaviors_page import behaviors_page
-from tangy_bt.app.learned_page import learned_page
-from tangy_bt.app.pages import facilitate_page, teach_page
-from tangy_bt.app.plugin_pages import plugin_page
-from tangy_bt.app.study_page import study_page
+from tangy_bt.app import (
+    behaviors_page,
+    facilitate_page,
+    history_page,
+    learned_page,
+    plugin_pages,
+    study_page,
+    teach_page,
+)
 from tangy_bt.app.hosts import EVERY_ADDRESS
 from tangy_bt.app.network import install_guards, server_options
 from tangy_bt.app.security import LOCAL_HOSTS, check_passphrase
@@ -82,13 +86,8 @@ def serve(registry: PluginRegistry, settings: AppSettings, *, show: bool) -> Non
     """Build the pages and serve until Ctrl-C."""
     check(settings)
     state = AppState(registry, settings)
-    ui.page("/", title="Tangy: facilitate")(lambda: facilitate_page(state))
-    ui.page("/teach", title="Tangy: teach")(lambda: teach_page(state))
-    ui.page("/study", title="Tangy: study")(lambda: study_page(state))
-    ui.page("/behaviors", title="Tangy: behaviors")(lambda: behaviors_page(state))
-    ui.page("/learned", title="Tangy: what was learned")(lambda: learned_page(state))
-    for page in state.app_pages():
-        ui.page(page.path, title=f"Tangy: {page.title}")(lambda page=page: plugin_page(state, page))
+    for page in (facilitate_page, teach_page, behaviors_page, learned_page, history_page, plugin_pages, study_page):
+        page.register(state)
 
     @app.get("/speech/{name}")
     def speech(name: str) -> Response:

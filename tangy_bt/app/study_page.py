@@ -10,11 +10,13 @@ from typing import Any
 
 from nicegui import ui
 
-from tangy_bt.app.pages import notify_error, header
+from tangy_bt.app.frame import STUDY, header
 from tangy_bt.app.state import AppState
+from tangy_bt.app.workers import notify_error
 from tangy_bt.errors import TangyError
+from tangy_bt.facility import Facility
 from tangy_bt.study import questionnaires as q
-from tangy_bt.study import tlx
+from tangy_bt.study import sus, tlx
 from tangy_bt.study.tables import PARTICIPANT
 
 STUDY_STYLE = """
@@ -30,9 +32,9 @@ SHEETS = {"sus": "System Usability Scale (caregivers)", "tlx": "NASA-TLX workloa
 class Sheet:
     """One participant's way through one questionnaire: the questions as steps, the answers."""
 
-    def __init__(self, kind: str, facility: Path) -> None:
+    def __init__(self, kind: str, facility: Facility) -> None:
         self.kind = kind
-        self.folder = q.study_folder(facility)
+        self.path = facility.folder.study_sheet(kind)
         self.answers: dict[str, Any] = {}
         self.choices: list[str] = []
         if kind == "sus":
@@ -41,22 +43,40 @@ class Sheet:
             self.steps = [("rating", name, f"{q.TLX_NAMES[name]}: {q.TLX_QUESTIONS[name]}") for name in tlx.SUBSCALES]
             self.steps += [("pair", f"{a}|{b}", "Which mattered more to your workload?") for a, b in q.TLX_PAIRS]
         else:
-            self.statements = q.resident_statements(facility)
+            self.statements = q.resident_statements(facility.root)
             self.steps = [("agree", column, text) for column, text in self.statements.items()]
 
     def save(self, participant: str) -> Path:
         if self.kind == "sus":
-            path, columns, row = self.folder / "sus.csv", q.SUS_COLUMNS, {PARTICIPANT: participant, **self.answers}
+            columns, row = q.SUS_COLUMNS, {PARTICIPANT: participant, **self.answers}
         elif self.kind == "tlx":
-            choices = [self.answers[key] for kind, key, _ in self.steps if kind == "pair"]
-            ratings = {name: self.answers[name] for name in tlx.SUBSCALES}
-            path, columns, row = self.folder / "tlx.csv", q.TLX_COLUMNS, q.tlx_row(participant, ratings, choices)
+            columns, row = q.TLX_COLUMNS, self._tlx_row(participant)
         else:
-            path = self.folder / "residents.csv"
             columns = (PARTICIPANT, *self.statements)
             row = {PARTICIPANT: participant, **self.answers}
-        q.save_response(path, columns, row)
-        return path
+        q.save_response(self.path, columns, row)
+        return self.path
+
+    def _tlx_row(self, participant: str) -> dict[str, object]:
+        choices = [self.answers[key] for kind, key, _ in self.steps if kind == "pair"]
+        return q.tlx_row(participant, {name: self.answers[name] for name in tlx.SUBSCALES}, choices)
+
+    def score(self) -> str | None:
+        """The finished sheet's score, as the participant and the researcher see it at once
+        (the same scoring ``tangy study`` does on the saved file); None for the residents' sheet."""
+        if self.kind == "sus":
+            points = sus.score("", {name: self.answers[name] for name in sus.ITEMS}).score
+            return f"SUS score: {points:g} out of 100 ({sus.adjective(points)})"
+        if self.kind == "tlx":
+            row = self._tlx_row("")
+            overall = tlx.score("", {s: row[f"{s}_rating"] for s in tlx.SUBSCALES},
+                                {s: row[f"{s}_tally"] for s in tlx.SUBSCALES}).overall
+            return f"Overall workload (NASA-TLX): {overall:.0f} out of 100"
+        return None
+
+
+def register(state: AppState) -> None:
+    STUDY.register(lambda: study_page(state))
 
 
 def study_page(state: AppState) -> None:
@@ -70,8 +90,8 @@ def _start(state: AppState, box: ui.column) -> None:
     box.clear()
     with box, ui.card().classes("w-full max-w-3xl"):
         ui.label("A questionnaire, one question at a time").classes("text-h5")
-        ui.label(f"Answers are saved in {q.study_folder(state.settings.facility)}; score them with "
-                 "'tangy study sus|tlx|likert FILE'.").classes("tangy-muted")
+        ui.label("Answers are saved in the facility folder, under \u201cstudy\u201d, with each sheet's "
+                 "score.").classes("tangy-muted")
         participant = ui.input("Participant id").classes("w-80 text-lg")
         sheet = ui.select(SHEETS, value="sus", label="Questionnaire").classes("w-96")
 
@@ -79,7 +99,7 @@ def _start(state: AppState, box: ui.column) -> None:
             if not (participant.value or "").strip():
                 notify_error(TangyError("type the participant's id first: answers are saved under it"))
                 return
-            _ask(state, box, Sheet(sheet.value, state.settings.facility), participant.value.strip(), 0)
+            _ask(state, box, Sheet(sheet.value, state.facility), participant.value.strip(), 0)
 
         ui.button("Begin", on_click=begin).props("color=primary size=lg")
 
@@ -97,7 +117,8 @@ def _ask(state: AppState, box: ui.column, sheet: Sheet, participant: str, index:
             answer = ui.radio(options, value=sheet.answers.get(key)).classes("tangy-answer").props(
                 f'aria-label="{text[:80]}"')
         elif kind == "rating":
-            answer = ui.number("Rating (0 to 20)", value=sheet.answers.get(key, 10), min=0, max=20,
+            # unset until the participant answers: a slider starting at 10 is an answer she did not give
+            answer = ui.number("Rating (0 to 20)", value=sheet.answers.get(key), min=0, max=20,
                                precision=0).classes("w-48 text-lg")
             ui.slider(min=0, max=20, step=1).bind_value(answer).props('label-always aria-label="Rating slider"') \
                 .classes("w-full")
@@ -135,12 +156,14 @@ def _ask(state: AppState, box: ui.column, sheet: Sheet, participant: str, index:
             go(index + 1)
             return
         try:
-            path = sheet.save(participant)
+            sheet.save(participant)
         except TangyError as exc:
             notify_error(exc)
             return
         box.clear()
         with box, ui.card().classes("w-full max-w-3xl q-pa-lg gap-4"):
             ui.label("Thank you! Your answers are saved.").classes("tangy-question")
-            ui.label(f"Saved to {path}").classes("tangy-muted")
+            scored = sheet.score()
+            if scored is not None:
+                ui.label(scored).classes("text-h5")
             ui.button("Next participant", on_click=lambda: _start(state, box)).props("color=primary size=lg")

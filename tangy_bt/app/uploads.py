@@ -19,10 +19,10 @@ from typing import Any
 
 from tangy_bt.atomic_files import write_bytes_atomic
 from tangy_bt.errors import TangyError
+from tangy_bt.facility_folder import FacilityFolder
 
 #: The largest recording or photo the app takes (a minute of 120 Hz BVH is about 5 MB).
 MAX_UPLOAD_BYTES = 25 * 1024 * 1024
-UPLOADS = "uploads"
 
 
 def _is_text(data: bytes) -> bool:
@@ -95,7 +95,7 @@ def keep_upload(facility: Path, name: str, data: bytes, suffixes: tuple[str, ...
                 max_bytes: int = MAX_UPLOAD_BYTES) -> Path:
     """Check the file, then write it as ``FACILITY/uploads/<random>-<safe name>``."""
     suffix = check_upload(name, data, suffixes, max_bytes)
-    folder = (facility / UPLOADS).resolve()
+    folder = FacilityFolder(facility).uploads.resolve()
     stem = re.sub(r"[^A-Za-z0-9_-]+", "_", Path(Path(name).name).stem)[:40] or "upload"
     path = folder / f"{uuid.uuid4().hex[:8]}-{stem}{suffix}"  # the name is the app's: no path from the browser
     write_bytes_atomic(path, data)

@@ -44,11 +44,12 @@ import signal
 import threading
 import traceback
 from collections.abc import Awaitable, Callable
-from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, ThreadPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any, ParamSpec, TypeVar
 
 from nicegui import ui
+from nicegui.slot import Slot
 
 from tangy_bt.errors import TangyError
 
@@ -61,7 +62,8 @@ THREADS = 4
 
 def notify_error(exc: Exception) -> None:
     """The page's one-line error notice, kept until the caregiver closes it."""
-    ui.notify(str(exc), type="negative", multi_line=True, close_button="OK", timeout=0)
+    # its OK in the notice's white: a close_button is drawn in the primary blue, 1.5:1 on the red
+    ui.notify(str(exc), type="negative", multi_line=True, actions=[{"label": "OK", "color": "white"}], timeout=0)
 
 
 class JobFailed(TangyError):
@@ -232,6 +234,15 @@ class Workers:
                 self._reporting.pop(number, None)
                 self._relayed.pop(number, None)
 
+    def submit(self, job: Callable[..., T], *args: Any) -> Future[T]:
+        """``job(*args)`` in the process pool, for a caller off the event loop that waits on the
+        future itself (a supervised game's learner refitting the policy in play)."""
+        self.start()
+        pool = self._pool
+        if pool is None:
+            raise JobFailed(f"{_named(job)} was not started: the app is stopping")
+        return pool.submit(_in_worker, job, args, {}, None)
+
     async def _run(self, executor: Executor, job: Callable[..., Any], call: Callable[[], T]) -> T:
         try:
             return await asyncio.get_running_loop().run_in_executor(executor, call)
@@ -253,14 +264,30 @@ def _named(job: Callable[..., Any]) -> str:
     return name[:1].upper() + name[1:]
 
 
+def page_gone(element: ui.element) -> bool:
+    """Whether the tab showing ``element`` was closed while a job ran: NiceGUI deletes its client
+    ``reconnect_timeout`` after the tab goes, and drawing a job's result there prints a warning
+    with a stack in the app's terminal. A page checks this after each job, before drawing."""
+    try:
+        return element.client.is_deleted
+    except RuntimeError:  # NiceGUI's "client ... has been deleted": gone from memory as well
+        return True
+
+
 def reports_errors(handler: Callable[P, Awaitable[None]]) -> Callable[P, Awaitable[None]]:
-    """A page's handler whose :class:`TangyError` (its jobs' too) becomes the one-line notice."""
+    """A page's handler whose :class:`TangyError` (its jobs' too) becomes the one-line notice,
+    or, once its tab is closed, a line in the app's log."""
 
     @functools.wraps(handler)
     async def reported(*args: P.args, **kwargs: P.kwargs) -> None:
+        slots = Slot.get_stack()  # the page's, when called from one (ui.context would make one up)
+        page = slots[-1].parent if slots else None
         try:
             await handler(*args, **kwargs)
         except TangyError as exc:
-            notify_error(exc)
+            if page is not None and page_gone(page):
+                log.info("not shown, its tab was closed: %s", exc)
+            else:
+                notify_error(exc)
 
     return reported

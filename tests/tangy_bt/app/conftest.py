@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from tangy_bt.app.pages import STOP_BUTTON
+from tangy_bt.app.frame import STOP_BUTTON
 
 CHROMIUM = Path("/usr/bin/chromium")
 #: The flags that work on this kind of machine (../shared/FACTS.md): no sandbox, no GPU, and no
@@ -51,6 +51,12 @@ class App:
             except OSError:
                 time.sleep(0.2)
         raise RuntimeError("the app did not start listening")
+
+    def assert_printed_no_stack(self) -> None:
+        """Nothing the app printed so far is a traceback, or the stack NiceGUI prints when a page
+        that is gone is still written to."""
+        printed = self.log.read_text()
+        assert "Traceback" not in printed and "Stack (most recent call last)" not in printed, printed
 
     def close(self) -> None:
         self.process.terminate()
@@ -127,10 +133,13 @@ def start_teaching():
     """Open the Teach page and start a session as ``teacher``."""
     from playwright.sync_api import expect
 
-    def start(page, app, teacher: str = "Ann") -> None:
+    def start(page, app, teacher: str = "Ann", activity: str = "Bingo") -> None:
         page.goto(f"{app.url}/teach")
         page.get_by_label("Your name (saved with every demonstration)").fill(teacher)
+        if activity != "Bingo":
+            page.get_by_label("Activity", exact=True).click()
+            page.get_by_role("option", name=activity, exact=True).click()
         page.get_by_role("button", name="Start teaching").click()
-        expect(page.get_by_text(f"Teaching Bingo as {teacher}")).to_be_visible()
+        expect(page.get_by_text(f"Teaching {activity} as {teacher}")).to_be_visible()
 
     return start

@@ -6,9 +6,13 @@ from __future__ import annotations
 
 import json
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 from playwright.sync_api import expect
+
+from tangy_bt.facility import Facility
 
 DATA = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data"
 WAVE = DATA / "mocap" / "wave_hello.bvh"
@@ -75,24 +79,28 @@ def test_a_caregiver_creates_teaches_and_plays_sing_a_song(page, app, start_teac
     page.goto(f"{app.url}/learned")
     page.get_by_role("button", name="Train from the demonstrations").click()
     expect(page.get_by_text(re.compile(r"Learned from 4 demonstrations in 4 situations"))).to_be_visible()
+    current = Facility(app.facility).current_policy("bingo")
+    assert (current.demonstrations, current.teachers) == (4, ("Ann",))
+    expect(page.get_by_text(f"Tangy plays from it from now on ({current.in_words()})")).to_be_visible()
     table = page.locator("table.tangy-learned")
     sung = table.locator("tr", has=page.get_by_role("img", name=re.compile(r"^Sing a song: \d+%$")))
     expect(sung.first).to_be_visible()
     assert sung.count() >= 2  # the two situations it was taught in (the forest may spread it further)
     expect(table.get_by_text("Ann (1)").first).to_be_visible()
-    expect(page.get_by_role("img", name="Decision tree 0 of the forest")).to_be_visible()
+    expect(page.get_by_role("img", name="Decision tree 1 of 100")).to_be_visible()
     with page.expect_download() as download:
         page.get_by_role("button", name="Download the policy file").click()
     policy = json.loads(Path(download.value.path()).read_text())
     assert policy["schema"]["behaviors"][-1] == "sing_a_song"
 
     page.goto(app.url)
-    page.get_by_label("Trained policy file (empty: the built-in demonstrations)").fill(
-        str(app.facility / "policies" / "bingo.json"))
+    page.get_by_label("What Tangy learned from").click()
+    page.get_by_role("option", name=re.compile("^Trained ")).click()
     page.get_by_role("button", name="Start game").click()
     # at the front it sings to everyone: no name, and no comma left behind
     expect(page.get_by_text(re.compile(r'Tangy to everyone: "Here is a song for you"'))).to_be_visible(timeout=60_000)
     page.get_by_role("button", name="End game").click()
+    page.get_by_role("button", name="Yes, end the game").click()
 
 
 def test_reset_restores_a_customised_default(page, app):
@@ -161,16 +169,16 @@ def test_the_learned_page_shows_disagreements_untaught_situations_and_any_tree(p
     expect(page.get_by_text("Nothing trained yet for this activity.")).to_be_visible()
     page.get_by_role("button", name="Train from the demonstrations").click()
     expect(page.get_by_text(re.compile(r"Learned from 4 demonstrations in 2 situations"))).to_be_visible()
-    expect(page.get_by_text("robot behavior: greet, robot location: front, help: not requested, card: occluded")
+    expect(page.get_by_text("After greeting the players · at the front · nobody is asking for help · the card can't be seen")
            .last).to_be_visible()
     expect(page.get_by_text("Ann (1):")).to_be_visible()
     expect(page.get_by_text("Bob (1):")).to_be_visible()
     expect(page.get_by_role("img", name="Tell a joke: 100%")).to_be_visible()  # Bob's choice, as a bar
-    page.get_by_label("Tree number (0 to 99)").fill("7")
+    page.get_by_label("Which tree (1 to 100)").fill("7")
     page.get_by_role("button", name="Draw the tree").click()
-    expect(page.get_by_role("img", name="Decision tree 7 of the forest")).to_be_visible()
+    expect(page.get_by_role("img", name="Decision tree 7 of 100")).to_be_visible()
     page.get_by_role("button", name="Find untaught situations").click()
-    expect(page.get_by_text(re.compile(r"^\d+% of decisions: robot behavior: ")).first).to_be_visible(timeout=90_000)
+    expect(page.get_by_text(re.compile(r"^\d+% of decisions: [A-Z]")).first).to_be_visible(timeout=90_000)
 
 
 def test_the_speech_step_names_a_format_spec_while_typing_and_keeps_nothing(page, app):
@@ -210,3 +218,69 @@ def test_the_speech_step_offers_a_name_only_where_the_game_always_has_one(page, 
     page.goto(f"{app.url}/behaviors")
     open_speech_step(page, "Call out a Bingo number")
     expect(page.get_by_role("button", name=re.compile(r"^Insert \{"))).to_have_text(["Insert {number}"])
+
+
+def test_a_caregiver_changes_one_topics_move_and_the_game_plays_it(page, app_factory, tmp_path, monkeypatch):
+    """A fresh activity from the template moves per topic when a round starts: the page lists
+    each topic's move by name, one is changed to a move Tangy already makes, the file keeps only
+    that, and a game then plays the new move for that topic and the old ones for the rest."""
+    from tangy_bt.cli.new_activity import write_activity
+    from tangy_bt.testing import findable_without_pip
+
+    out = tmp_path / "tangy-chairs"
+    write_activity("chairs", out, "Chairs")
+    monkeypatch.setenv("PYTHONPATH", findable_without_pip(out, "chairs", "tangy_chairs"))
+    app = app_factory()
+    page.goto(f"{app.url}/behaviors")
+    page.get_by_label("Activity", exact=True).click()
+    page.get_by_role("option", name="Chairs", exact=True).click()
+    page.get_by_label("Behavior", exact=True).click()
+    page.get_by_role("option", name="Start the next round", exact=True).click()
+    expect(page.get_by_text("Moves by topic:")).to_be_visible()
+    for shown in ("songs: conduct the music", "gardens: dig with a spade",
+                  "Any other topic (the usual move): open hand toward the group"):
+        expect(page.get_by_text(shown, exact=True)).to_be_visible()
+    page.get_by_role("button", name="Next: choose what to change").click()
+    page.get_by_role("checkbox", name="Speech (what Tangy says)").click()  # on by default: the words stay
+    page.get_by_role("checkbox", name="Gesture (how Tangy moves its arms)").click()
+    page.get_by_label("Which topic's move", exact=True).click()
+    page.get_by_role("option", name="songs", exact=True).click()
+    page.get_by_role("button", name="Next", exact=True).click()
+    expect(page.get_by_text("The move for songs", exact=True)).to_be_visible()
+    page.get_by_label("A move Tangy already makes", exact=True).click()
+    page.get_by_role("option", name="wave", exact=True).click()
+    page.get_by_role("button", name="Use this move").click()
+    expect(page.get_by_text("Using wave: 2 key poses", exact=True)).to_be_visible()
+    page.locator(".q-stepper__step", has_text="Using wave").get_by_role("button", name="Next", exact=True).click()
+    page.locator(".q-stepper__step", has_text="The speech stays as it is.") \
+        .get_by_role("button", name="Next", exact=True).click()
+    page.get_by_role("button", name="Play preview").click()
+    expect(page.get_by_text(re.compile(r"Tangy says: Round .*: songs\. .*\([\d.]+ s of gesture\)"))) \
+        .to_be_visible()
+    page.get_by_role("button", name="Save behavior").click()
+    expect(page.get_by_text("Saved Start the next round")).to_be_visible()
+
+    stored = json.loads((app.facility / "behaviors" / "chairs" / "start_round.json").read_text())
+    assert list(stored) == ["gestures"] and list(stored["gestures"]) == ["songs"]
+    assert stored["gestures"]["songs"]["name"] == "wave"
+    page.get_by_label("Activity", exact=True).click()
+    page.get_by_role("option", name="Chairs", exact=True).click()
+    page.get_by_label("Behavior", exact=True).click()
+    page.get_by_role("option", name="Start the next round (changed here)", exact=True).click()
+    expect(page.get_by_text("songs: wave", exact=True)).to_be_visible()
+    expect(page.get_by_text("gardens: dig with a spade", exact=True)).to_be_visible()
+
+    played: dict[str, set[str]] = {}
+    for seed in range(3):
+        events = tmp_path / f"game{seed}.jsonl"
+        game = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "run", "chairs", "--facility", str(app.facility),
+                               "--rounds", "5", "--seed", str(seed), "--quiet", "--events", str(events)],
+                              capture_output=True, text=True, timeout=300, check=False)
+        assert game.returncode == 0, game.stderr
+        for line in events.read_text().splitlines():
+            event = json.loads(line)
+            if event.get("type") == "behavior" and event.get("name") == "start_round":
+                topic = re.search(r": ([a-z ]+)\. ", event["speech"]).group(1)
+                played.setdefault(topic, set()).add(event["gesture"])
+    assert played["songs"] == {"wave"}
+    assert played["gardens"] == {"dig with a spade"} and len(played) == 5

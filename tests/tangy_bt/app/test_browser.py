@@ -11,7 +11,7 @@ import time
 
 from playwright.sync_api import expect
 
-from tangy_bt.app.pages import STOP_KEY
+from tangy_bt.app.frame import STOP_KEY
 
 TEN_CLICKS = ["Greet players", "Call out a Bingo number", "Call out a Bingo number", "Encourage a player",
               "Call out a Bingo number", "Tell a joke", "Call out a Bingo number"]
@@ -59,15 +59,17 @@ def start_game(page, app) -> None:
     page.goto(app.url)
     page.get_by_role("button", name="Start game").click()
     expect(page.get_by_text("Bingo: running")).to_be_visible()
-    expect(page.get_by_text(re.compile(f"its events are kept in {re.escape(str(app.facility / 'events'))}/"
-                                       r"\d{8}-\d{6}-bingo\.jsonl"))).to_be_visible()
+    expect(page.get_by_text("it is kept on the History page")
+           ).to_be_visible()
 
 
 def events_of(app) -> list[dict]:
-    """The game's record, which the app keeps in the facility (never at a path typed in a page)."""
-    kept = sorted((app.facility / "events").glob("*-bingo.jsonl"))
+    """The game's events, from its one record in the facility (``FACILITY/sessions/``)."""
+    from tangy_bt.sessions.archive import SessionArchive
+
+    kept = SessionArchive(app.facility).summaries("bingo")
     assert len(kept) == 1, kept
-    return [json.loads(line) for line in kept[0].read_text().splitlines() if line.strip()]
+    return SessionArchive(app.facility).read(kept[0].id).events
 
 
 def test_a_game_is_paused_resumed_and_emergency_stopped_from_the_page_and_the_events_say_so(page, app):
@@ -80,6 +82,7 @@ def test_a_game_is_paused_resumed_and_emergency_stopped_from_the_page_and_the_ev
     page.keyboard.press(STOP_KEY)  # the emergency stop's key
     expect(page.get_by_text("Bingo: EMERGENCY STOP")).to_be_visible()
     page.get_by_role("button", name="End game").click()
+    page.get_by_role("button", name="Yes, end the game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
     logged = events_of(app)
     console = [e["action"] for e in logged if e["type"] == "console"]
@@ -115,6 +118,7 @@ def test_a_supervised_game_waits_for_the_caregiver_and_saves_what_she_picks(page
     page.get_by_role("button", name="Do this instead").click()
     expect(page.get_by_text("Saved as your demonstration: Tell a joke")).to_be_visible()
     page.get_by_role("button", name="End game").click()
+    page.get_by_role("button", name="Yes, end the game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
     logged = events_of(app)
     behaviors = [e for e in logged if e["type"] == "behavior"]
@@ -150,6 +154,7 @@ def test_the_residents_are_kept_for_the_facility_and_the_cameras_shown(page, app
     frame = page.request.get(app.url + source)
     assert frame.ok and frame.headers["content-type"] == "image/jpeg" and frame.body()[:2] == b"\xff\xd8"
     page.get_by_role("button", name="End game").click()
+    page.get_by_role("button", name="Yes, end the game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
     page.reload()  # the list is the facility's, not the tab's
     page.get_by_text("Residents taking part (5)").click()
@@ -161,10 +166,10 @@ def test_the_teacher_chooses_whom_the_robot_goes_to(page, app, start_teaching):
     page.get_by_role("button", name="Greet players", exact=True).click()
     page.get_by_role("button", name="Press help").click()  # Margaret
     page.get_by_label("Resident", exact=True).click()
-    page.get_by_role("option", name="Dorothy (p3)").click()
+    page.get_by_role("option", name="Dorothy", exact=True).click()
     page.get_by_role("button", name="Press help").click()
     page.get_by_label("Go to whom (asking for help)").click()
-    page.get_by_role("option", name="Dorothy (p3)").last.click()  # the menu just opened (the other may be closing)
+    page.get_by_role("option", name="Dorothy", exact=True).last.click()  # the menu just opened (the other may be closing)
     page.get_by_role("button", name="Navigate to a player who requires help", exact=True).click()
-    expect(page.get_by_text("robot location: at user")).to_be_visible()
+    expect(page.get_by_text("At a resident's seat", exact=True)).to_be_visible()
     expect(page.get_by_label("Room plan")).to_have_attribute("aria-label", re.compile("the robot is at Dorothy.s seat"))

@@ -13,7 +13,8 @@ def test_the_cards_page_prints_cards_for_the_residents_and_reads_a_photo(page, a
     page.goto(f"{app.url}/activity/bingo/cards")
     page.get_by_role("button", name="Make cards").click()
     expect(page.get_by_text("Made 6 cards")).to_be_visible()
-    expect(page.get_by_role("img", name=re.compile("^Bingo card card-"))).to_have_count(6)
+    expect(page.get_by_role("img", name=re.compile("^Bingo card of "))).to_have_count(6)
+    expect(page.get_by_role("img", name="Bingo card of Margaret")).to_be_visible()  # the residents' example names
     with page.expect_download() as download:
         page.get_by_role("button", name="Download the cards (PDF)").click()
     pdf = Path(download.value.path()).read_bytes()
@@ -85,3 +86,32 @@ def test_a_stop_in_another_tab_is_answered_while_paddles_are_made(page, app, sto
     made_when_answered = page.get_by_text(re.compile(r"^24 paddles for 6 residents")).count() > 0
     expect(page.get_by_text(re.compile(r"^24 paddles for 6 residents"))).to_be_visible(timeout=120_000)
     assert not made_when_answered, "the stop was answered only once the other tab's paddles were made"
+
+
+def test_the_questions_page_changes_and_deletes_a_question_and_offers_an_example(page, app, tmp_path):
+    page.goto(f"{app.url}/activity/trivia/questions")
+    with page.expect_download() as download:
+        page.get_by_role("button", name="Download an example file (CSV)").click()
+    assert download.value.suggested_filename == "trivia-questions-example.csv"
+    example = tmp_path / download.value.suggested_filename
+    download.value.save_as(example)
+    page.locator("input[type=file]").set_input_files(str(example))  # the example imports as it is
+    expect(page.get_by_text("Imported 2 questions")).to_be_visible()
+    expect(page.get_by_text("127 questions", exact=True)).to_be_visible()
+    page.get_by_label("Show a category's questions").click()
+    page.get_by_role("option", name="Places").click()
+    page.get_by_role("button", name="Change: Which river runs through London?").click()
+    page.get_by_label("Question", exact=True).fill("Which river runs through Paris?")
+    page.get_by_label("Answer A").fill("")
+    page.get_by_role("button", name="Save the question").click()
+    expect(page.get_by_text(re.compile(r"question our-2.*answer a is empty|column 4 \(a\)"))).to_be_visible()
+    page.get_by_role("button", name="Change: Which river runs through London?").click()
+    page.get_by_label("Question", exact=True).fill("Which river runs through Paris?")
+    page.get_by_role("button", name="Save the question").click()
+    expect(page.get_by_text("Which river runs through Paris?  (B: The Thames)")).to_be_visible()
+    page.get_by_role("button", name="Delete: Which river runs through Paris?").click()
+    page.get_by_role("button", name="Yes, delete it").click()
+    expect(page.get_by_text("126 questions", exact=True)).to_be_visible()
+    kept = (app.facility / "trivia" / "questions.csv").read_text()
+    assert "our-1" in kept and "our-2" not in kept
+

@@ -56,6 +56,7 @@ def test_a_decision_says_which_teachers_taught_its_situation(state, tmp_path):
     import time
 
     from tangy_bt.learning import policy_file
+    from tangy_bt.learning.decision import DecisionSource
     from tangy_bt.learning.policy import train
 
     schema = state.registry.activity("bingo").schema
@@ -71,7 +72,9 @@ def test_a_decision_says_which_teachers_taught_its_situation(state, tmp_path):
         time.sleep(0.05)
     game.end()
     game.wait(10)
-    assert game.decision.behavior == "greet" and game.decision.teachers == {"Ann": 2, "Ben": 1}
+    assert game.decision.decision.behavior == "greet" and game.decision.teachers == {"Ann": 2, "Ben": 1}
+    assert (game.decision.decision.source, game.decision.decision.support) == (DecisionSource.POLICY, 3)
+    assert game.decision.origin() == "From: learned from demonstrations; support: 3 demonstrations of this situation"
 
 
 def test_a_game_plays_the_policy_the_page_loaded_in_a_worker_without_loading_it_again(state, tmp_path):
@@ -89,13 +92,12 @@ def test_a_game_plays_the_policy_the_page_loaded_in_a_worker_without_loading_it_
     assert game.policy is loaded
 
 
-def test_a_game_in_a_room_shows_its_tables_and_plans_its_trips(state):
+def test_a_game_started_without_a_room_plays_in_the_default_room_shows_its_tables_and_plans_its_trips(state):
     import time
 
-    from tangy_bt.app.pages import room_svg
-    from tangy_bt.navigation.room import default_room
+    from tangy_bt.app.room_plan import room_svg
 
-    game = state.start_game(GameRequest("bingo", room=default_room()))
+    game = state.start_game(GameRequest("bingo"))
     try:
         deadline = time.monotonic() + 10
         while game.room() is None and time.monotonic() < deadline:
@@ -123,29 +125,25 @@ def _played(state, request):
     return game
 
 
-def test_a_game_keeps_its_events_in_a_new_file_of_the_facility(state):
-    import json
-
-    from tangy_bt.app.live import events_file
+def test_a_game_is_kept_once_in_the_facility_s_sessions_and_nowhere_else(state):
+    from tangy_bt.sessions.archive import SessionArchive
 
     facility = state.settings.facility
-    first = events_file(facility, "bingo")
-    game = _played(state, GameRequest("bingo", events=first))
-    assert first.parent == facility / "events" and first.name.endswith("-bingo.jsonl")
-    assert game.events_note == f"its events are kept in {first}"
-    assert json.loads(first.read_text().splitlines()[-1])["type"] == "end"
-    second = events_file(facility, "bingo")
-    assert second != first and not second.exists()  # a game never replaces an earlier game's record
+    game = _played(state, GameRequest("bingo"))
+    first = SessionArchive(facility).summaries()
+    assert [s.activity for s in first] == ["bingo"] and first[0].result == "stopped"
+    assert game.events_note == "it is kept on the History page"
+    assert sorted(p.name for p in facility.iterdir()) == ["sessions"]  # no second copy of the events
+    _played(state, GameRequest("bingo"))
+    assert len(SessionArchive(facility).summaries()) == 2  # a game never replaces an earlier game's record
 
 
 def test_a_read_only_facility_says_so_and_the_game_still_plays(registry, tmp_path, make_read_only):
-    from tangy_bt.app.live import events_file
-
     facility = make_read_only(tmp_path / "facility")
     state = AppState(registry, AppSettings(store=facility / "demonstrations.db", facility=facility))
     try:
-        game = _played(state, GameRequest("bingo", events=events_file(facility, "bingo")))
-        assert game.events_note.startswith(f"its events are not kept: the folder {facility} is read-only")
+        game = _played(state, GameRequest("bingo"))
+        assert game.events_note.startswith(f"this session is not kept: cannot write to {facility}/sessions")
         assert any("Tangy to" in line for line in game.transcript())
         with pytest.raises(TangyError, match=f"the folder {facility} is read-only"):
             state.save_residents(TRIO)
@@ -153,3 +151,38 @@ def test_a_read_only_facility_says_so_and_the_game_still_plays(registry, tmp_pat
             state.store.pairs("bingo")
     finally:
         state.close()
+
+
+def test_a_supervised_pick_is_saved_at_the_game_clock_time_it_was_made(state):
+    """A pick is a demonstration like any other: stamped with when it was made on the game's
+    clock (studies measure teaching time from it), never 0."""
+    import time
+
+    game = state.start_game(GameRequest("bingo", supervised_by="Bea"))
+    try:
+        deadline = time.monotonic() + 20
+        while (game.supervisor is None or game.supervisor.proposal is None) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        time.sleep(0.5)  # the caregiver takes a moment (the countdown is longer)
+        assert game.supervisor.pick("tell_joke")
+        picked_at = game.session.clock.now()
+    finally:
+        game.end()
+        game.wait(10)
+    [pair] = state.store.pairs("bingo", session="supervised-facilitation")
+    assert (pair.teacher, pair.behavior) == ("Bea", "tell_joke")
+    assert 0.5 <= pair.t <= picked_at
+
+
+def test_a_teaching_session_of_the_app_is_kept_in_the_facility_like_a_game(state):
+    from tangy_bt.sessions.archive import SessionArchive
+
+    session = state.start_teaching("bingo", "Ann", residents=TRIO, skip_motion=True, speed=3.0)
+    session.command("greet")
+    state.end_teaching()
+    kept = SessionArchive(state.settings.facility).summaries()
+    assert [(s.header["kind"], s.header["who"], s.activity, s.result) for s in kept] == [
+        ("teaching", "Ann", "bingo", "closed")]
+    record = SessionArchive(state.settings.facility).read(kept[0].id)
+    assert [e["name"] for e in record.events if e["type"] == "behavior"] == ["greet"]
+    assert record.scene["players"][0]["name"] == "Ada" and record.trees

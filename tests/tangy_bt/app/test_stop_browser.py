@@ -3,22 +3,23 @@ still stop Tangy through the stop's own endpoint, and the page shows that Tangy 
 
 from __future__ import annotations
 
-import json
 import re
 
 import pytest
 from playwright.sync_api import expect
 
-from tangy_bt.app.pages import STOP_KEY
+from tangy_bt.app.frame import STOP_KEY
 
 PASSPHRASE = "blue-teapot-42"
 
 
 def events_of(facility) -> list[dict]:
-    """The game's record, which the app keeps in the facility."""
-    kept = sorted((facility / "events").glob("*-bingo.jsonl"))
+    """The game's events, from its one record in the facility (``FACILITY/sessions/``)."""
+    from tangy_bt.sessions.archive import SessionArchive
+
+    kept = SessionArchive(facility).summaries("bingo")
     assert len(kept) == 1, kept
-    return [json.loads(line) for line in kept[0].read_text().splitlines() if line.strip()]
+    return SessionArchive(facility).read(kept[0].id).events
 
 
 @pytest.fixture

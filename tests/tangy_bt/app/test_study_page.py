@@ -34,6 +34,7 @@ def test_a_caregiver_answers_the_sus_one_question_at_a_time(page, app):
         page.get_by_role("radio", name="4: Agree" if number % 2 else "2: Disagree").click()
         page.get_by_role("button", name="Finish" if number == 10 else "Next").click()
     expect(page.get_by_text("Thank you! Your answers are saved.")).to_be_visible()
+    expect(page.get_by_text("SUS score: 75 out of 100 (Good)")).to_be_visible()
     scored = score("sus", str(app.facility / "study" / "sus.csv"))
     assert [(p["participant"], p["score"]) for p in scored["participants"]] == [("C1", 75.0)]
     begin(page, app, "C1", "System Usability Scale (caregivers)")  # the same id again is refused at the end
@@ -49,6 +50,11 @@ def test_the_tlx_takes_six_ratings_then_fifteen_choices_and_scores(page, app):
     for number, rating in enumerate((10, 1, 11, 3, 10, 4), start=1):  # participant 1 of the paper's Table 2
         # the page draws each question anew: fill only once this one is drawn, not the last one's field
         expect(page.get_by_text(f"Question {number} of 21")).to_be_visible()
+        expect(page.get_by_label("Rating (0 to 20)")).to_have_value("")  # unset: no answer given for her
+        if number == 1:
+            page.get_by_role("button", name="Next").click()
+            expect(page.get_by_text("Choose an answer first")).to_be_visible()
+            expect(page.get_by_text("Question 1 of 21")).to_be_visible()
         page.get_by_label("Rating (0 to 20)").fill(str(rating))
         page.get_by_role("button", name="Next").click()
     # a tournament giving tallies 3, 0, 3, 3, 5, 1 (Table 2's weights x 15): effort beats all, physical
@@ -64,6 +70,7 @@ def test_the_tlx_takes_six_ratings_then_fifteen_choices_and_scores(page, app):
         tallies[pick] += 1
         page.get_by_role("button", name=pick, exact=True).click()
     expect(page.get_by_text("Thank you! Your answers are saved.")).to_be_visible()
+    expect(page.get_by_text("Overall workload (NASA-TLX): 42 out of 100")).to_be_visible()
     assert list(tallies.values()) == [5, 3, 3, 3, 1, 0]
     scored = score("tlx", str(app.facility / "study" / "tlx.csv"))
     assert round(scored["participants"][0]["overall"], 2) == 42.00

@@ -5,8 +5,9 @@ from __future__ import annotations
 
 import pytest
 
-from tangy_bt.app.uploads import UPLOADS, check_upload, keep_upload
+from tangy_bt.app.uploads import check_upload, keep_upload
 from tangy_bt.errors import TangyError
+from tangy_bt.facility_folder import FacilityFolder
 
 BVH = b"HIERARCHY\nROOT Hips\n{\n}\nMOTION\n"
 
@@ -30,8 +31,8 @@ def test_a_misleading_or_empty_file_is_named_with_what_is_wrong(name, data, mess
 
 def test_a_kept_upload_never_leaves_the_facility_folder(tmp_path):
     kept = keep_upload(tmp_path, "../../../etc/pass wd.bvh", BVH, (".bvh",))
-    assert kept.parent == (tmp_path / UPLOADS).resolve()
+    assert kept.parent == FacilityFolder(tmp_path).uploads.resolve()
     assert kept.name.endswith("-pass_wd.bvh") and kept.read_bytes() == BVH
     with pytest.raises(TangyError):
         keep_upload(tmp_path, "x.bvh", b"not bvh", (".bvh",))
-    assert list((tmp_path / UPLOADS).iterdir()) == [kept]  # the refused one wrote nothing
+    assert list(FacilityFolder(tmp_path).uploads.iterdir()) == [kept]  # the refused one wrote nothing
