@@ -31,11 +31,12 @@ GIVE_UP_AFTER = 120.0  # s of waiting before the trip is abandoned (the game goe
 
 class PlannedNavigation(StopsByCancelling):
     def __init__(self, robot: Any) -> None:
-        from tangy_bt.navigation.grid import from_room
         from tangy_bt.navigation.planner import GlobalPlanner
+        from tangy_bt.navigation.room_grid import from_room
+        from tangy_bt.sim.simulated_room import simulated_room_of
 
         self.robot = robot
-        room = robot.env
+        room = simulated_room_of(robot, "navigation=planned")
         if getattr(room, "plan", None) is None:
             raise TangyError("the planned navigation driver needs a room file: tangy run ... --room FILE|default")
         from tangy_bt.navigation.localization import ParticleFilter
@@ -64,7 +65,7 @@ class PlannedNavigation(StopsByCancelling):
         if math.dist(goal[:2], room.localised_position()) <= 0.01:
             return
         self._goal, self._command = goal, command
-        self._trip = {"destination": command.user_name or command.destination, "length": 0.0,
+        self._trip = {"destination": command.player_name or command.destination, "length": 0.0,
                       "began": self.robot.clock.now(), "replans": 0}
         self._speed = 0.0
         if self._plan():
@@ -76,7 +77,7 @@ class PlannedNavigation(StopsByCancelling):
         from tangy_bt.navigation.planner import NoPath
 
         room = self.robot.env
-        seated = [p.position for p in room.players() if p.id != self._command.user]
+        seated = [p.position for p in room.players() if p.id != self._command.player]
         try:
             path = self.planner.plan(room.localised_position(), self._goal[:2],
                                      [*seated, *self._target_seat(self._command)], seen=list(seen))
@@ -104,8 +105,8 @@ class PlannedNavigation(StopsByCancelling):
 
     def _look(self) -> tuple[float, float, float]:
         """Scan from where the robot really is; returns that (true) pose."""
+        from tangy_bt.navigation.floor_plan import RESIDENT_RADIUS
         from tangy_bt.navigation.laser import cast
-        from tangy_bt.navigation.room import RESIDENT_RADIUS
 
         room = self.robot.env
         pose = (*room.robot_position, room.robot_heading)
@@ -115,9 +116,9 @@ class PlannedNavigation(StopsByCancelling):
 
     def _target_seat(self, command: Command) -> list[tuple[float, float]]:
         """The resident the robot goes to is an obstacle too: it stops beside them, not on them."""
-        if command.user is None:
+        if command.player is None:
             return []
-        return [self.robot.env.player(command.user).position]
+        return [self.robot.env.player(command.player).position]
 
     def _schedule(self) -> None:
         self._entry = self.robot.clock.call_later(DT, self._step)
@@ -158,10 +159,9 @@ class PlannedNavigation(StopsByCancelling):
 
     def _odometry(self, before: tuple[float, float, float], after: tuple[float, float, float]) -> None:
         """The wheels' account of the step, which drifts (seeded), moves the particles."""
-        dx, dy = after[0] - before[0], after[1] - before[1]
-        forward = dx * math.cos(before[2]) + dy * math.sin(before[2])
-        sideways = -dx * math.sin(before[2]) + dy * math.cos(before[2])
-        turn = math.remainder(after[2] - before[2], math.tau)
+        from tangy_bt.navigation.localization import odometry_step
+
+        forward, sideways, turn = odometry_step(before, after)
         slip = 1.0 + self.rng.normal(0.0, 0.03)
         self.filter.predict(forward * slip, sideways, turn + self.rng.normal(0.0, 0.004) + 0.01 * forward)
 
@@ -177,7 +177,7 @@ class PlannedNavigation(StopsByCancelling):
         return [(float(x), float(y)) for x, y in self.scan.points()[self._surprises()]]
 
     def _surprises(self) -> np.ndarray:
-        from tangy_bt.navigation.room import RESIDENT_RADIUS
+        from tangy_bt.navigation.floor_plan import RESIDENT_RADIUS
 
         seated = [p.position for p in self.robot.env.players()]
         return self.scan.unexplained(self.planner.grid, self._map_clearance, seated, RESIDENT_RADIUS)

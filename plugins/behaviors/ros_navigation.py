@@ -31,7 +31,7 @@ class RosNavigation(ActionExecutor):
         here = self.env.robot_position()
         if here is not None and math.dist(here, goal[:2]) <= ARRIVED:
             return
-        self._trip = {"destination": command.user_name or command.destination, "began": self.robot.clock.now()}
+        self._trip = {"destination": command.player_name or command.destination, "began": self.robot.clock.now()}
         distance = math.dist(here, goal[:2]) if here is not None else 0.0
         self.goals.send(navigation_goal(goal, self.profile.frame, self.profile.ros),
                         expected=distance / self.profile.limits.max_base_speed)

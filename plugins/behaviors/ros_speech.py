@@ -11,8 +11,7 @@ from tangy_bt.hookspecs import hookimpl
 from tangy_bt.ros import environment
 from tangy_bt.ros.executor import ActionExecutor
 from tangy_bt.ros.latest import Latest
-from tangy_bt.speech_audio import Espeak
-from tangy_plugins.behaviors.sim_speech import spoken_seconds
+from tangy_bt.speech_audio import Espeak, spoken_seconds
 
 
 class RosSpeech(ActionExecutor):

@@ -14,6 +14,9 @@ from tangy_bt.world import Position
 
 class SimNavigation(StopsByCancelling):
     def __init__(self, robot: Any) -> None:
+        from tangy_bt.sim.simulated_room import simulated_room_of
+
+        simulated_room_of(robot, "navigation=sim")
         self.robot = robot
         self.target: Position | None = None
         self._entry: Any = None

@@ -19,8 +19,8 @@ from tangy_bt.events import Event, EventLog
 from tangy_bt.hookspecs import hookimpl
 from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.runtime.clock import Clock
-from tangy_bt.sim.participants import SimulatedGroup
-from tangy_bt.world import Feature, RobotState, Schema, UserState, WorldState
+from tangy_bt.sim.players import Scenario, SimulatedGroup
+from tangy_bt.world import Feature, PlayerState, RobotState, Schema, WorldState
 
 BEHAVIORS = (
     BehaviorSpec("ask", "Ask a question", "Question {round}: who knows?", extras={"buzzer_light": "on"}),
@@ -49,27 +49,27 @@ class QuizGame(Game):
 
     def world_state(self, t: float, robot: RobotState, percepts: Mapping[str, Any]) -> WorldState:
         buzzed = percepts["buzzer"]
-        users = tuple(UserState(p.id, p.name, "buzzed" if p.id in buzzed else None, None, p.position)
+        users = tuple(PlayerState(p.id, p.name, "buzzed" if p.id in buzzed else None, None, p.position)
                       for p in self.players)
         return WorldState(t, robot, users, {"open": self.open, "left": self.rounds - self.asked})
 
     def observe(self, world: WorldState) -> None:
-        for user in world.users:
+        for user in world.players:
             if user.activity_state == "buzzed" and user.id not in self._seen:
                 self._seen.add(user.id)
                 self.events.emit(world.t, "buzz", name=user.name)
                 self.events.emit(world.t, "mystery", detail=42)
 
     def watch(self, world: WorldState) -> Any:
-        return frozenset(u.id for u in world.users if u.activity_state == "buzzed")
+        return frozenset(u.id for u in world.players if u.activity_state == "buzzed")
 
     def bind(self, behavior: str, world: WorldState) -> Command:
         spec = next(b for b in BEHAVIORS if b.name == behavior)
-        first = next((u for u in world.users if u.activity_state == "buzzed"), None)
+        first = next((u for u in world.players if u.activity_state == "buzzed"), None)
         if behavior == "praise":
             if first is None:
                 raise NotApplicable("nobody buzzed")
-            return Command.from_spec(spec, user=first.id, user_name=first.name)
+            return Command.from_spec(spec, player=first.id, player_name=first.name)
         if behavior == "goodbye" and self.asked < self.rounds:
             raise NotApplicable("questions are left")
         return Command.from_spec(spec, values={"round": self.asked + 1})
@@ -86,7 +86,7 @@ class QuizGame(Game):
 
 
 class QuizPlayers(SimulatedGroup):
-    scenarios = {"buzz": "the player presses the buzzer"}
+    scenarios = {"buzz": Scenario("the player presses the buzzer")}
 
     def __init__(self, players: int, rng: np.random.Generator, staged: bool) -> None:
         self.count, self.rng, self.staged = players, rng, staged
@@ -108,7 +108,8 @@ class QuizPlayers(SimulatedGroup):
         self.buzzed.setdefault(user, self.room.clock.now())
 
     def stage(self, scenario: str, user: str | None = None) -> None:
-        self.press(self.check_scenario(scenario, user, self.players))
+        assert user is not None  # checked by the teaching session
+        self.press(user)
 
 
 class QuizActivity(Activity):
@@ -125,7 +126,7 @@ class QuizActivity(Activity):
     def features(self, world: WorldState) -> dict[str, str]:
         if os.environ.get("QUIZ_BREAKS_ITS_SCHEMA"):  # for the test that a faulty plugin is named
             return {"asked": "maybe", "buzzed": "no", "rounds_left": "some"}
-        buzzed = any(u.activity_state == "buzzed" for u in world.users)
+        buzzed = any(u.activity_state == "buzzed" for u in world.players)
         return {"asked": "yes" if world.activity["open"] else "no", "buzzed": "yes" if buzzed else "no",
                 "rounds_left": "some" if world.activity["left"] > 0 else "none"}
 

@@ -22,6 +22,7 @@ from tangy_bt.learning.policy import train
 from tangy_bt.learning.store import DemonstrationStore
 from tangy_bt.registry import load_plugins
 from tangy_bt.runtime.session import Session, SessionSettings, default_policy
+from tangy_bt.sim.players import Scenario
 from tangy_bt.teaching.session import TeachingSession, TeachingSettings
 
 HERE = Path(__file__).parent
@@ -73,7 +74,7 @@ def test_the_quiz_plays_whole_games_through_tangy_run(installed, tmp_path):
     # the activity's option flag works like --option; a bad value is one line
     assert tangy("run", "quiz", "--rounds", "1", "--quiet", site=installed).returncode == 0
     bad = tangy("run", "quiz", "--rounds", "99", site=installed)
-    assert bad.returncode == 2 and bad.stderr.strip() == "tangy: error: option rounds: 99 is not a whole number from 1 to 10"
+    assert bad.returncode == 2 and bad.stderr.strip() == "tangy: error: rounds must be a whole number from 1 to 10, not 99"
     unknown = tangy("run", "quiz", "--colour", "red", site=installed)
     assert unknown.returncode == 2 and "Buzzer quiz has no option 'colour'; its options: rounds" in unknown.stderr
     schema = tangy("schema", "quiz", site=installed)
@@ -103,7 +104,7 @@ def test_the_quiz_is_taught_and_trains(quiz, tmp_path):
     with DemonstrationStore(tmp_path / "quiz.db") as store:
         settings = TeachingSettings(players=2, options={"rounds": 1})
         with TeachingSession(activity, registry, store, teacher="ann", settings=settings) as teaching:
-            assert teaching.scenarios == {"buzz": "the player presses the buzzer"}
+            assert teaching.scenarios == {"buzz": Scenario("the player presses the buzzer")}
             teaching.command("ask")
             assert teaching.state() == {"asked": "yes", "buzzed": "no", "rounds_left": "none"}
             assert teaching.stage("buzz", "q2")["buzzed"] == "yes"
@@ -119,7 +120,7 @@ def test_the_quiz_is_taught_and_trains(quiz, tmp_path):
 def test_options_are_checked_by_kind_and_range():
     rounds = Option("rounds", "questions", default=3, kind="int", minimum=1, maximum=10)
     assert rounds.parse("4") == 4
-    with pytest.raises(TangyError, match="option rounds: 'four' is not a whole number from 1 to 10"):
+    with pytest.raises(TangyError, match="rounds must be a whole number from 1 to 10, not 'four'"):
         rounds.parse("four")
     topics = Option("topics", "which", default=("music",), choices=("music", "films"), many=True)
     assert topics.parse("music, films") == ("music", "films")
@@ -131,7 +132,7 @@ def test_options_are_checked_by_kind_and_range():
 def test_a_number_option_is_never_nan_or_infinite(text):
     """``nan < minimum`` is False: NaN slipped past every bound."""
     seconds = Option("seconds", "how long", default=4.0, kind="float", minimum=1, maximum=60)
-    with pytest.raises(TangyError, match=f"option seconds: {text} is not a number from 1 to 60"):
+    with pytest.raises(TangyError, match=f"seconds must be a number from 1 to 60, not {text}"):
         seconds.parse(text)
 
 

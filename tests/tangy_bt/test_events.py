@@ -52,3 +52,27 @@ def test_only_a_tangy_json_lines_file_may_be_replaced(tmp_path, first):
     with pytest.raises(WriteError, match="is not a tangy JSON Lines file|it is a SQLite database"):
         JsonLinesSink(path)
     assert path.read_bytes() == first and [p.name for p in tmp_path.iterdir()] == ["file"]
+
+
+def test_a_supervised_games_tally_reads_as_one_line_in_the_transcript():
+    import io
+
+    from tangy_bt.events import TranscriptSink
+
+    out = io.StringIO()
+    TranscriptSink(out)({"t": 61.0, "type": "supervised", "caregiver": "Bea", "asked": 31, "let_go": 24,
+                         "skipped": 5, "replaced": 2})
+    assert out.getvalue().strip().endswith("Supervised by Bea: asked 31 times, 24 let go, 5 skipped, 2 replaced")
+
+
+@pytest.mark.parametrize(("reason", "said"), [("preempted", "something more urgent came up"),
+                                              ("the room changed", "the room changed")])
+def test_a_stopped_behavior_is_said_by_its_label_and_why_in_plain_words(reason, said):
+    from tangy_bt.events import TranscriptSink
+
+    sink = TranscriptSink(None, labels={"call_number": "Call a number"})  # type: ignore[arg-type] - format() only
+    line = sink.format({"t": 3.0, "type": "interrupted", "name": "call_number", "reason": reason})
+    assert line == f"Tangy stops Call a number: {said}"
+    assert sink.format({"t": 4.0, "type": "supervision", "caregiver": "Bea", "drawn": "call_number",
+                        "verdict": "pick", "picked": "tell_joke"}) == (
+        "Bea stops Call a number before it starts and picks tell_joke")  # a name without a label: as it is

@@ -20,9 +20,6 @@ from typing import Any
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from tangy_plugins.activities.bingo.card_reader import Registry
-from tangy_plugins.activities.trivia import questions
-from tangy_plugins.activities.trivia.paddles import load_registry
 
 from tangy_bt.behaviors.library import BehaviorLibrary
 from tangy_bt.errors import TangyError
@@ -35,6 +32,9 @@ from tangy_bt.study.likert import read_statements
 from tangy_bt.study.measures import read_events
 from tangy_bt.study.tables import read_table
 from tangy_bt.teaching.teacher_model import TeacherModel
+from tangy_plugins.activities.bingo.card_reader import Registry
+from tangy_plugins.activities.trivia import questions
+from tangy_plugins.activities.trivia.paddles import load_registry
 
 Reader = Callable[[bytes, Path], Any]
 BINGO = load_plugins().activity("bingo")

@@ -15,8 +15,8 @@ from hypothesis import strategies as st
 from tangy_bt.errors import TangyError
 from tangy_bt.motion.bvh import read_bvh
 from tangy_bt.motion.skeleton import read_csv
+from tangy_bt.navigation.floor_plan import load as load_room
 from tangy_bt.navigation.grid import read_ros
-from tangy_bt.navigation.room import load as load_room
 
 MAP_YAML = "image: map.pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\n"
 

@@ -31,12 +31,21 @@ def _card_camera(robot: Any) -> Any:
     return CardCamera(robot)
 
 
+def _ros_card_view(robot: Any) -> Any:
+    frames = robot.env.camera("user_view")
+    if frames is None:  # the robot's own reader node publishes the card's state as JSON
+        return robot.env.percept("user_view")
+    from tangy_plugins.activities.bingo.vision import CardImages
+
+    return CardImages(robot, frames)
+
+
 @hookimpl
 def tangy_register_sensors(register: Callable[..., None]) -> None:
     register(percept="user_view", name="sim", factory=_sim_card_view)
     register(percept="user_view", name="vision", factory=_card_camera)
-    # on a robot over ROS: the robot's own reader publishes it as JSON (see docs/robot.md)
-    register(percept="user_view", name="ros", factory=lambda robot: robot.env.percept("user_view"))
+    # on a robot over ROS: its camera's images, or its own reader's JSON (see docs/robot.md)
+    register(percept="user_view", name="ros", factory=_ros_card_view)
 
 
 @hookimpl

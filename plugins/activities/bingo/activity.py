@@ -8,28 +8,40 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from tangy_bt.activity import Activity, Option, Player
+from tangy_bt.behavior import BehaviorSpec
+from tangy_bt.events import Event, EventLog
+from tangy_bt.help_requests import HELP_FEATURE, HELP_PERCEPT, robot_and_help_values
+from tangy_bt.learning.demonstrations import Demonstrations, read_file
+from tangy_bt.runtime.clock import Clock
+from tangy_bt.world import Feature, Schema, WorldState, robot_features
 from tangy_plugins.activities.bingo.behaviors import DEFAULT_BEHAVIORS
 from tangy_plugins.activities.bingo.card import CARD_STATES
 from tangy_plugins.activities.bingo.game import BingoGame
 from tangy_plugins.activities.bingo.patterns import PATTERNS
 from tangy_plugins.activities.bingo.residents import BingoResidents
 
-from tangy_bt.activity import Activity, Option, Player
-from tangy_bt.behavior import BehaviorSpec
-from tangy_bt.events import Event, EventLog
-from tangy_bt.learning.demonstrations import Demonstrations, read_file
-from tangy_bt.runtime.clock import Clock
-from tangy_bt.world import HELP_FEATURE, Feature, Schema, WorldState, robot_and_help_values, robot_features
-
 BEHAVIORS = tuple(b.name for b in DEFAULT_BEHAVIORS)
+#: The situation after each behavior, in a caregiver's words.
+AFTER = {"greet": "after greeting the players", "tell_joke": "after telling a joke",
+         "call_number": "after calling a number", "encourage": "after encouraging a player",
+         "ask_remove_markers": "after asking to take off wrong markers",
+         "ask_mark_missing": "after asking to mark the missing numbers", "celebrate": "after celebrating a Bingo",
+         "ask_show_card": "after asking to see the card", "navigate_to_player": "after going to a resident",
+         "navigate_to_front": "after going back to the front", "say_goodbye": "after saying goodbye"}
+CARD_LABELS = {"occluded": "the card can't be seen", "bingo": "the card has a Bingo",
+               "incorrectly_marked": "a number on the card is marked by mistake",
+               "missing_numbers": "a called number is not marked yet", "correct": "the card is marked right"}
 
 SCHEMA = Schema(
     activity="bingo",
     version=1,
     features=(
-        *robot_features(BEHAVIORS),
+        *robot_features(BEHAVIORS, AFTER),
         HELP_FEATURE,
-        Feature("card", CARD_STATES, "the card of the player the robot is at, as seen; occluded when not visible"),
+        Feature("card", CARD_STATES, "the card of the player the robot is at, as seen; occluded when not visible",
+                labels=CARD_LABELS),
     ),
     behaviors=BEHAVIORS,
 )
@@ -41,10 +53,10 @@ class BingoActivity(Activity):
     schema = SCHEMA
     #: ``help_requests``: {player: since when} (help buttons, or the IR detector);
     #: ``user_view``: {player: (card state, wrong/missing numbers)} for the cards in view.
-    percepts = ("help_requests", "user_view")
+    percepts = (HELP_PERCEPT, "user_view")
     options = (
         Option("pattern", "the winning pattern: " + "; ".join(f"{p.name} = {p.description}" for p in PATTERNS.values()),
-               default="line", choices=tuple(PATTERNS)),
+               default="line", choices=tuple(PATTERNS), words="winning pattern"),
     )
 
     def behaviors(self) -> Sequence[BehaviorSpec]:
@@ -81,9 +93,6 @@ class BingoActivity(Activity):
 
     def format_event(self, event: Event) -> str | None:
         kind = event["type"]
-        if kind == "help":
-            seat = f" (seat {event['seat']})" if event.get("seat") is not None else ""
-            return f"{event['name']}{seat} pressed the help button"
         if kind == "card":
             extra = ""
             if event.get("wrong"):

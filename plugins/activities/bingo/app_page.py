@@ -9,9 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from tangy_plugins.activities.bingo.patterns import PATTERNS
-
 from tangy_bt.errors import TangyError
+from tangy_plugins.activities.bingo.patterns import PATTERNS
 
 PHOTOS = (".png", ".jpg", ".jpeg", ".webp")
 
@@ -38,7 +37,7 @@ def build(context: Any) -> None:
         ui.label("One card per resident, with their name, in the order of the residents list (Facilitate "
                  "page). Print the PDF at actual size; Tangy's camera reads these cards.").classes("tangy-muted")
         with ui.row().classes("items-end gap-4"):
-            seed = ui.number("Seed (the same seed makes the same cards)", value=0, min=0, precision=0) \
+            seed = ui.number("Set of cards (the same number prints the same cards)", value=0, min=0, precision=0) \
                 .classes("w-80")
             ui.button("Make cards", on_click=lambda: make(int(seed.value or 0))).props("color=primary size=lg")
         made = ui.column().classes("w-full gap-2")
@@ -72,9 +71,13 @@ def build(context: Any) -> None:
                     .props("color=teal-10")
                 ui.button("Download the cards (PNG pictures, zip)", on_click=lambda: context.download(
                     context.zip_of, card_pictures(folder), name="bingo-cards.zip")).props("outline")
-            with ui.row().classes("gap-2"):
-                for png in pngs[:12]:
-                    ui.image(png).props(f'alt="Bingo card {png.stem}"').classes("w-40")
+            owners = _owners(folder)
+            with ui.row().classes("gap-4"):
+                for png in pngs:
+                    name = owners.get(_card_number(png), png.stem)
+                    with ui.column().classes("items-center gap-1"):
+                        ui.image(png).classes("w-40").props["alt"] = f"Bingo card of {name}"  # a name may hold quotes
+                        ui.label(name).classes("text-lg")
 
     async def make(seed_value: int) -> None:
         residents = context.residents()
@@ -114,6 +117,14 @@ def build(context: Any) -> None:
                 .classes("w-full").style("max-width: 40rem")
 
     show_made()
+
+
+def _owners(folder: Path) -> dict[int, str]:
+    """Whose each printed card is (card number -> resident), as the cards' registry says."""
+    from tangy_plugins.activities.bingo.card_reader import Registry
+
+    registry = folder / "registry.json"
+    return {number: card.player for number, card in Registry.load(registry).cards.items()} if registry.exists() else {}
 
 
 def _make_cards(residents: list[Any], folder: Path, seed: int) -> None:

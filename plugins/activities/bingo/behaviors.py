@@ -7,6 +7,7 @@ speed limit, so a gesture's length follows from its amplitude.
 from __future__ import annotations
 
 from tangy_bt.behavior import BehaviorSpec, Gesture
+from tangy_bt.help_requests import help_behaviors
 
 WAVE = Gesture("wave", (
     {"right_shoulder_roll": 80, "right_shoulder_yaw": -85, "right_elbow": 70},
@@ -49,8 +50,7 @@ DEFAULT_BEHAVIORS: tuple[BehaviorSpec, ...] = (
     # if the robot had just arrived (rows 5-7), so asking keeps the robot's state (data/README.md).
     BehaviorSpec("ask_show_card", "Ask a player to show Bingo card", "Please move your Bingo card forward",
                  sets_robot_state=False, with_player=True),
-    BehaviorSpec("navigate_to_player", "Navigate to a player who requires help", location="user"),
-    BehaviorSpec("navigate_to_front", "Navigate to the front of the room", location="front"),
+    *help_behaviors("Navigate to a player who requires help", "Navigate to the front of the room"),
     BehaviorSpec("say_goodbye", "Say goodbye to players",
                  "Well that's it! Wasn't that fun? Thank you very much for playing Bingo with me. "
                  "I had so much fun! Goodbye!", WAVE, to_group=True),

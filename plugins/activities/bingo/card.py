@@ -11,6 +11,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
+
 from tangy_plugins.activities.bingo.numbers import FREE, column_range, labels
 from tangy_plugins.activities.bingo.patterns import Cell, Pattern
 

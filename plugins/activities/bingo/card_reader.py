@@ -19,22 +19,22 @@ from typing import Any
 
 import cv2
 import numpy as np
+
+from tangy_bt.errors import TangyError
+from tangy_bt.reading import read_json
 from tangy_plugins.activities.bingo.card import BingoCard, CardReading, read_card
 from tangy_plugins.activities.bingo.numbers import labels
 from tangy_plugins.activities.bingo.patterns import Pattern
 from tangy_plugins.activities.bingo.printed_cards import (
     CELL,
+    DICTIONARY,
     GRID_LEFT,
     GRID_TOP,
     HEIGHT,
     WIDTH,
-    DICTIONARY,
     marker_corners,
 )
 from tangy_plugins.sensors.fiducials import MarkerDetector
-
-from tangy_bt.errors import TangyError
-from tangy_bt.reading import read_json
 
 MIN_MARKERS = 2
 SCALE = 0.5  # the card is rectified at half its print resolution: plenty for markers, 4x faster
@@ -199,25 +199,44 @@ def load_image(path: Path) -> np.ndarray | None:
 OVERLAY = {"marked": (60, 160, 40), "wrong": (40, 40, 220), "missing": (0, 150, 255)}
 
 
+def _on_photo(view: CardView, x0: float, y0: float, x1: float, y1: float) -> np.ndarray:
+    """A box on the printed card → its four corners in the photo (float, shape 4×2)."""
+    corners = np.array([[[x0, y0], [x1, y0], [x1, y1], [x0, y1]]], dtype=np.float64)
+    return cv2.perspectiveTransform(corners, view.to_photo)[0]
+
+
+def card_on_photo(view: CardView) -> np.ndarray | None:
+    """The card's four corners in the photo, when it was found."""
+    return _on_photo(view, 0, 0, WIDTH, HEIGHT) if view.to_photo is not None else None
+
+
+def cells_on_photo(view: CardView, registry: Registry) -> list[tuple[str, int, np.ndarray]]:
+    """Each marked, wrong (marked, never called) and missing (called, not marked) cell as
+    ``(kind, number, its four corners in the photo)``: what the overlay draws and a kept
+    session annotates."""
+    registered = registry.cards.get(view.card_id) if view.card_id is not None else None
+    if registered is None or view.to_photo is None:
+        return []
+    reading = view.reading
+    kinds = {**{n: "marked" for n in view.marked},
+             **({n: "wrong" for n in reading.wrong} if reading else {}),
+             **({n: "missing" for n in reading.missing} if reading else {})}
+    found = []
+    for r, row in enumerate(registered.cells):
+        for c, box in enumerate(row):
+            number = registered.card.grid[r][c]
+            if number in kinds:
+                found.append((kinds[number], number, _on_photo(view, *box)))
+    return found
+
+
 def overlay(image: np.ndarray, view: CardView, registry: Registry) -> np.ndarray:
     """The photo with what was read drawn over it: each marked, wrong and missing cell outlined
     where it is in the photo, and the card's state written at the top."""
     drawn = image.copy()
     scale = max(1, round(min(image.shape[:2]) / 400))
-    registered = registry.cards.get(view.card_id) if view.card_id is not None else None
-    if registered is not None and view.to_photo is not None:
-        reading = view.reading
-        kinds = {**{n: "marked" for n in view.marked},
-                 **({n: "wrong" for n in reading.wrong} if reading else {}),
-                 **({n: "missing" for n in reading.missing} if reading else {})}
-        for r, row in enumerate(registered.cells):
-            for c, (x0, y0, x1, y1) in enumerate(row):
-                kind = kinds.get(registered.card.grid[r][c])
-                if kind is None:
-                    continue
-                corners = np.array([[[x0, y0], [x1, y0], [x1, y1], [x0, y1]]], dtype=np.float64)
-                on_photo = cv2.perspectiveTransform(corners, view.to_photo).astype(np.int32)
-                cv2.polylines(drawn, on_photo, True, OVERLAY[kind], 3 * scale, cv2.LINE_AA)
+    for kind, _, corners in cells_on_photo(view, registry):
+        cv2.polylines(drawn, [corners.astype(np.int32)], True, OVERLAY[kind], 3 * scale, cv2.LINE_AA)
     who = f"{view.player}'s card" if view.player else "the card"
     caption = f"{who}: {view.state.replace('_', ' ')}" + (f" ({view.why})" if view.why else "")
     cv2.rectangle(drawn, (0, 0), (drawn.shape[1], 34 * scale), (255, 255, 255), -1)

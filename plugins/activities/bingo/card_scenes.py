@@ -8,6 +8,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+
 from tangy_plugins.activities.bingo.card import BingoCard
 from tangy_plugins.activities.bingo.printed_cards import CELL, GRID_LEFT, GRID_TOP, HEIGHT, WIDTH, render
 

@@ -7,11 +7,10 @@ import argparse
 import json
 from pathlib import Path
 
-from tangy_plugins.activities.bingo.patterns import PATTERNS
-
 from tangy_bt.cli.numbers import seed
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import PluginRegistry
+from tangy_plugins.activities.bingo.patterns import PATTERNS
 
 
 def configure(cards: argparse.ArgumentParser) -> None:
@@ -42,10 +41,9 @@ def called_numbers(text: str) -> set[int]:
 
 
 def run(args: argparse.Namespace, registry: PluginRegistry) -> int:
+    from tangy_bt.roster import read_roster
     from tangy_plugins.activities.bingo.card_reader import CardReader, Registry, load_image
     from tangy_plugins.activities.bingo.printed_cards import make_cards
-
-    from tangy_bt.roster import read_roster
 
     if args.cards_command == "make":
         players = read_roster(args.players)

@@ -13,15 +13,16 @@ from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
+
+from tangy_bt.activity import Game, NotApplicable, Player
+from tangy_bt.behavior import BehaviorSpec, Command, join_labels
+from tangy_bt.events import EventLog
+from tangy_bt.help_requests import HelpRequests
+from tangy_bt.runtime.clock import Clock
+from tangy_bt.world import PlayerState, RobotState, WorldState
 from tangy_plugins.activities.bingo.card import BingoCard
 from tangy_plugins.activities.bingo.numbers import BALLS, label
 from tangy_plugins.activities.bingo.patterns import Pattern
-
-from tangy_bt.activity import Game, NotApplicable, Player, return_to_front, visit_next_asking_for_help
-from tangy_bt.behavior import BehaviorSpec, Command, join_labels
-from tangy_bt.events import EventLog
-from tangy_bt.runtime.clock import Clock
-from tangy_bt.world import RobotState, UserState, WorldState
 
 #: What a card in view must show for a card behavior to make sense (celebrating a card that has
 #: not won would be a false win in front of the residents).
@@ -43,9 +44,13 @@ class BingoGame(Game):
         self.balls = [int(b) for b in rng.permutation(np.array(BALLS))]
         self.cards = {p.id: BingoCard.generate(f"card-{i + 1}", rng) for i, p in enumerate(self.players)}
         self.called: list[int] = []
+        #: The numbers the room heard called, each once, in order: what the result counts, as the
+        #: caregiver heard it. A call cut short (a pause, the emergency stop) had begun aloud, so it
+        #: counts, though it leaves ``called`` (the cards') until it is called again, to the end.
+        self.heard: list[int] = []
         self.winner: Player | None = None
         self.goodbye_said = False
-        self._help_seen: set[str] = set()
+        self.help = HelpRequests(events, self.players)
         self._cards_seen: dict[str, tuple[Any, ...]] = {}
 
     def player(self, user_id: str) -> Player:
@@ -65,7 +70,7 @@ class BingoGame(Game):
 
     @property
     def outcome(self) -> str:
-        called = "1 number" if len(self.called) == 1 else f"{len(self.called)} numbers"
+        called = "1 number" if len(self.heard) == 1 else f"{len(self.heard)} numbers"
         if self.succeeded:
             assert self.winner is not None
             return f"{self.winner.name} won after {called}; the win was celebrated and goodbye said"
@@ -81,19 +86,18 @@ class BingoGame(Game):
     def world_state(self, t: float, robot: RobotState, percepts: Mapping[str, Any]) -> WorldState:
         """Help lights (``help_requests``: since when each player asks) and the cards in view
         (``user_view``: each seen card's state and its wrong or missing numbers)."""
-        help_since, in_view = percepts["help_requests"], percepts["user_view"]
+        in_view = percepts["user_view"]
         users = []
         for p in self.players:
             seen = in_view.get(p.id)
-            users.append(UserState(id=p.id, name=p.name, activity_state=seen[0] if seen else None,
-                                   help_since=help_since.get(p.id), position=p.position,
+            users.append(PlayerState(id=p.id, name=p.name, activity_state=seen[0] if seen else None,
+                                   help_since=self.help.since(percepts, p.id), position=p.position,
                                    details=seen[1] if seen else {}))
-        return WorldState(t=t, robot=robot, users=tuple(users), activity=self.activity_state())
+        return WorldState(t=t, robot=robot, players=tuple(users), activity=self.activity_state())
 
     def observe(self, world: WorldState) -> None:
-        for user in world.users:
-            if user.help_requested and user.id not in self._help_seen:
-                self.events.emit(world.t, "help", user=user.id, name=user.name, seat=self.player(user.id).seat)
+        self.help.observe(world)
+        for user in world.players:
             if user.activity_state is not None:
                 details = user.details
                 seen = (user.activity_state, tuple(details.get("wrong", ())), tuple(details.get("missing", ())))
@@ -103,21 +107,18 @@ class BingoGame(Game):
                 self._cards_seen[user.id] = seen
             else:
                 self._cards_seen.pop(user.id, None)
-        self._help_seen = {u.id for u in world.users if u.help_requested}
 
     # behaviors -------------------------------------------------------------------------
     def bind(self, behavior: str, world: WorldState) -> Command:
         spec = self.behaviors[behavior]
+        if (helping := self.help.bind(behavior, spec, world)) is not None:
+            return helping
         focus = world.focus
         if behavior == "call_number":
             if not self.balls:
                 raise NotApplicable("all 75 numbers have been called")
-            number = self.balls.pop()
+            number = self.balls[-1]  # drawn when the call starts: a bind changes nothing (supervision checks first)
             return Command.from_spec(spec, values={"number": label(number), "value": number})
-        if behavior == "navigate_to_player":
-            return visit_next_asking_for_help(spec, world)
-        if behavior == "navigate_to_front":
-            return return_to_front(spec, world)
         if behavior == "say_goodbye" and self.winner is None:
             raise NotApplicable("nobody has won yet")
         needs_card = NEEDS_CARD.get(behavior)
@@ -126,13 +127,16 @@ class BingoGame(Game):
                 raise NotApplicable(f"no card in view that calls for {behavior}")
         elif behavior == "ask_show_card" and (focus is None or focus.activity_state is not None):
             raise NotApplicable("no hidden card to ask for")
-        return Command.from_spec(spec, values=_numbers_for(behavior, focus), user=focus.id if focus else None,
-                                 user_name=focus.name if focus else None)
+        return Command.from_spec(spec, values=_numbers_for(behavior, focus), player=focus.id if focus else None,
+                                 player_name=focus.name if focus else None)
 
     def started(self, command: Command) -> None:
         number = command.details.get("value")
         if command.behavior == "call_number" and number is not None:
+            self.balls.remove(number)
             self.called.append(number)
+            if number not in self.heard:
+                self.heard.append(number)
             self.events.emit(self.clock.now(), "call", number=label(number), value=number, count=len(self.called))
 
     def interrupted(self, command: Command) -> None:
@@ -148,12 +152,12 @@ class BingoGame(Game):
             self.events.emit(now, "end", outcome="win" if self.winner else "no_win",
                              winner=self.winner.name if self.winner else None, calls=len(self.called),
                              message=self.outcome)
-        elif command.behavior == "celebrate" and command.user is not None and self.winner is None:
-            self.winner = self.player(command.user)  # bind checked the card in view shows bingo
+        elif command.behavior == "celebrate" and command.player is not None and self.winner is None:
+            self.winner = self.player(command.player)  # bind checked the card in view shows bingo
             self.events.emit(now, "win", user=self.winner.id, name=self.winner.name, pattern=self.pattern.name,
                              calls=len(self.called))
 
 
-def _numbers_for(behavior: str, focus: UserState | None) -> dict[str, Any]:
+def _numbers_for(behavior: str, focus: PlayerState | None) -> dict[str, Any]:
     key = {"ask_remove_markers": "wrong", "ask_mark_missing": "missing"}.get(behavior)
     return {"numbers": join_labels(focus.details.get(key, []))} if key and focus is not None else {}

@@ -15,12 +15,12 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-from tangy_plugins.activities.bingo.card import BingoCard
-from tangy_plugins.activities.bingo.numbers import FREE, LETTERS
-from tangy_plugins.sensors.fiducials import marker_image
 
 from tangy_bt.atomic_files import write_image_atomic, write_text_atomic
 from tangy_bt.roster import RosterEntry
+from tangy_plugins.activities.bingo.card import BingoCard
+from tangy_plugins.activities.bingo.numbers import FREE, LETTERS
+from tangy_plugins.sensors.fiducials import marker_image
 
 DPI = 200
 WIDTH, HEIGHT = 1200, 1500

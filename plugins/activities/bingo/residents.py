@@ -3,7 +3,7 @@
 Profiles follow what the paper's scenarios need the robot to handle: some miss called numbers,
 some mark numbers that were not called, some hold the card out of view, some press the help
 button to have their card checked, and anyone who believes they have a Bingo asks for help.
-They are part of the simulation (:class:`tangy_bt.sim.participants.SimulatedGroup`): they sit
+They are part of the simulation (:class:`tangy_bt.sim.players.SimulatedGroup`): they sit
 in the simulated room, hear what the robot says, and press the room's help buttons.
 """
 
@@ -14,17 +14,16 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from tangy_plugins.activities.bingo.card import BingoCard, CardReading, read_card
 
 from tangy_bt.activity import Game, Player
 from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
-from tangy_bt.sim.participants import SimulatedGroup
+from tangy_bt.sim.players import Scenario, SimulatedGroup
+from tangy_plugins.activities.bingo.card import BingoCard, CardReading, read_card
 
 if TYPE_CHECKING:
+    from tangy_bt.sim.simulated_room import SimulatedRoom
     from tangy_plugins.activities.bingo.game import BingoGame
-
-    from tangy_bt.sim.room import SimRoom
 
 REACTION_SECONDS = (2.0, 8.0)
 
@@ -49,7 +48,7 @@ class ResidentProfile:
 
 
 class BingoResident:
-    def __init__(self, *, player: Player, profile: ResidentProfile, rng: np.random.Generator, room: SimRoom,
+    def __init__(self, *, player: Player, profile: ResidentProfile, rng: np.random.Generator, room: SimulatedRoom,
                  autonomous: bool = True) -> None:
         self.player = player
         self.id, self.name, self.seat, self.position = player.id, player.name, player.seat, player.position
@@ -169,14 +168,16 @@ class BingoResidents(SimulatedGroup):
     """Everyone at the tables; a teacher stages scenarios on them when ``staged``."""
 
     scenarios = {
-        "press_help": "the player presses the help button and holds the card up",
-        "clear_help": "the player's question is answered: help light off, card down",
-        "mark_called": "the player marks every called number on the card",
-        "mark_uncalled": "the player marks a number that has not been called",
-        "miss_called": "the player takes the marker off a called number",
-        "hide_card": "the player holds the card out of the robot's view",
-        "show_card": "the player holds the card where the robot can see it",
-        "get_bingo": "the player completes the pattern (its numbers count as called)",
+        "press_help": Scenario("the player presses the help button and holds the card up"),
+        "clear_help": Scenario("the player's question is answered: help light off, card down"),
+        "mark_called": Scenario("the player marks every called number on the card",
+                                label="Mark the called numbers"),
+        "mark_uncalled": Scenario("the player marks a number that has not been called",
+                                  label="Mark a number not called"),
+        "miss_called": Scenario("the player takes the marker off a called number", label="Unmark a called number"),
+        "hide_card": Scenario("the player holds the card out of the robot's view"),
+        "show_card": Scenario("the player holds the card where the robot can see it"),
+        "get_bingo": Scenario("the player completes the pattern (its numbers count as called)", label="Get Bingo"),
     }
 
     def __init__(self, *, players: int, rng: np.random.Generator, staged: bool) -> None:
@@ -186,7 +187,7 @@ class BingoResidents(SimulatedGroup):
         self.residents: list[BingoResident] = []
         self.game: BingoGame | None = None
 
-    def take_seats(self, room: SimRoom) -> Sequence[Player]:
+    def take_seats(self, room: SimulatedRoom) -> Sequence[Player]:
         for player in room.people:
             self.residents.append(BingoResident(player=player, profile=ResidentProfile.draw(self.rng), rng=self.rng,
                                                 room=room, autonomous=not self.staged))
@@ -205,7 +206,7 @@ class BingoResidents(SimulatedGroup):
 
     def robot_completed(self, command: Command) -> None:
         name = command.behavior
-        focus = self.resident(command.user) if command.user else None
+        focus = self.resident(command.player) if command.player else None
         if name == "call_number" and "value" in command.details:
             for resident in self.residents:
                 resident.hear(command.details["value"])
@@ -221,7 +222,8 @@ class BingoResidents(SimulatedGroup):
 
     # teaching -------------------------------------------------------------------------
     def stage(self, scenario: str, user: str | None = None) -> None:
-        resident = self.resident(self.check_scenario(scenario, user, [r.player for r in self.residents]))
+        assert user is not None  # the teaching session checked it: every scenario takes a player
+        resident = self.resident(user)
         game = self.game
         assert game is not None
         called = set(game.called)

@@ -30,12 +30,21 @@ def _paddle_camera(robot: Any) -> Any:
     return PaddleCamera(robot)
 
 
+def _ros_paddles(robot: Any) -> Any:
+    frames = robot.env.camera("paddles")
+    if frames is None:  # the robot's own reader node publishes the paddles it sees as JSON
+        return robot.env.percept("paddles")
+    from tangy_plugins.activities.trivia.vision import PaddleImages
+
+    return PaddleImages(robot, frames)
+
+
 @hookimpl
 def tangy_register_sensors(register: Callable[..., None]) -> None:
     register(percept="paddles", name="sim", factory=_sim_paddles)
     register(percept="paddles", name="vision", factory=_paddle_camera)
-    # on a robot over ROS: the robot's own reader publishes it as JSON (see docs/robot.md)
-    register(percept="paddles", name="ros", factory=lambda robot: robot.env.percept("paddles"))
+    # on a robot over ROS: its camera's images, or its own reader's JSON (see docs/robot.md)
+    register(percept="paddles", name="ros", factory=_ros_paddles)
 
 
 @hookimpl

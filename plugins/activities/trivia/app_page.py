@@ -20,6 +20,7 @@ def paddles_folder(facility: Path) -> Path:
 
 def build(context: Any) -> None:
     from nicegui import ui
+
     from tangy_plugins.activities.trivia import questions as bank
 
     with ui.card().classes("tangy-card"):
@@ -29,7 +30,10 @@ def build(context: Any) -> None:
             category = ui.select([], label="Show a category's questions").classes("w-80")
         listed = ui.column().classes("w-full gap-1")
         ui.label("Add your own: a CSV file with the columns " + ", ".join(bank.COLUMNS) + " (all rows are "
-                 "checked; one bad row adds nothing).").classes("tangy-muted")
+                 "checked; one bad row adds nothing). Start from the example, in any spreadsheet.") \
+            .classes("tangy-muted")
+        ui.button("Download an example file (CSV)", on_click=lambda: context.download(
+            lambda: bank.EXAMPLE.encode(), name="trivia-questions-example.csv")).props("outline")
         ui.upload(label="Import questions (CSV)", auto_upload=True, max_file_size=context.max_upload_bytes,
                   on_upload=lambda e: imported(e), on_rejected=lambda: context.notify_error(TangyError(
                       "that file is too large or not a CSV file: nothing was imported"))) \
@@ -61,10 +65,62 @@ def build(context: Any) -> None:
         if not name:
             return
         with listed:
-            for q in [q for q in bank.bank(context.facility) if q.category == name][:50]:
-                ui.label(f"{q.text}  ({q.correct}: {q.correct_answer})")
+            chosen = [q for q in bank.bank(context.facility) if q.category == name]
+            for q in chosen:
+                with ui.row().classes("items-center gap-2 w-full"):
+                    ui.label(f"{q.text}  ({q.correct}: {q.correct_answer})")
+                    if q.source == "facility":  # the built-in questions are the plugin's, the same everywhere
+                        # names set as values, not parsed from a props string: a question may hold quotes
+                        change = ui.button("Change", on_click=lambda q=q: edit(q)).props("outline")
+                        change.props["aria-label"] = f"Change: {q.text}"
+                        delete = ui.button("Delete", on_click=lambda q=q: confirm_delete(q))
+                        delete.props("outline color=red-10")
+                        delete.props["aria-label"] = f"Delete: {q.text}"
 
     category.on_value_change(lambda e: show_category(e.value))
+
+    async def saved(job: Any, *args: Any, done: str) -> None:
+        try:
+            await context.in_thread(job, context.facility, *args)
+        except TangyError as exc:
+            context.notify_error(exc)
+            return
+        ui.notify(done, type="positive")
+        show_bank()
+        show_category(category.value)
+
+    def edit(question: Any) -> None:
+        with ui.dialog() as dialog, ui.card().classes("w-full max-w-2xl"):
+            ui.label("Change a question").classes("text-h6")
+            cells = {"category": ui.input("Category", value=question.category),
+                     "question": ui.textarea("Question", value=question.text).classes("w-full")}
+            for letter, answer in zip(bank.LETTERS, question.answers):
+                cells[letter.lower()] = ui.input(f"Answer {letter}", value=answer).classes("w-full")
+            cells["correct"] = ui.select(list(bank.LETTERS), value=question.correct, label="The right answer")
+            cells["hint"] = ui.input("Hint (may be empty)", value=question.hint).classes("w-full")
+
+            async def save() -> None:
+                dialog.close()
+                await saved(bank.change, question.id, {k: v.value or "" for k, v in cells.items()},
+                            done="Question changed")
+
+            with ui.row().classes("gap-4"):
+                ui.button("Save the question", on_click=save).props("color=primary")
+                ui.button("Cancel", on_click=dialog.close).props("outline")
+        dialog.open()
+
+    def confirm_delete(question: Any) -> None:
+        with ui.dialog() as dialog, ui.card():
+            ui.label(f"Delete this question? {question.text}").classes("text-lg")
+
+            async def delete() -> None:
+                dialog.close()
+                await saved(bank.delete, question.id, done="Question deleted")
+
+            with ui.row().classes("gap-4"):
+                ui.button("Yes, delete it", on_click=delete).props("color=red-10")
+                ui.button("Keep it", on_click=dialog.close).props("outline")
+        dialog.open()
 
     async def imported(event: Any) -> None:
         name, data = await context.received(event)

@@ -10,6 +10,7 @@ degrees, played within the 15 deg/s joint limit, so short gestures keep the game
 from __future__ import annotations
 
 from tangy_bt.behavior import BehaviorSpec, Gesture, waiting
+from tangy_bt.help_requests import help_behaviors
 
 WAVE = Gesture("wave hello", (
     {"right_shoulder_roll": 75, "right_shoulder_yaw": -80, "right_elbow": 65},
@@ -59,8 +60,7 @@ DEFAULT_BEHAVIORS: tuple[BehaviorSpec, ...] = (
                  "That was a tricky one! Good try, everyone. Let's see how you do with the next one.", OPEN_ARMS,
                  to_group=True),
     BehaviorSpec("tell_joke", "Tell a joke", "Here's a joke for you. {joke}", THINK, to_group=True),
-    BehaviorSpec("navigate_to_player", "Go to a player who asked for help", location="user"),
-    BehaviorSpec("navigate_to_front", "Go back to the front of the room", location="front"),
+    *help_behaviors(),
     BehaviorSpec("say_goodbye", "Say goodbye with the scores",
                  "That was our last question. {scores} Thank you all for playing trivia with me. Goodbye!", WAVE,
                  tablet="{scores}", to_group=True),

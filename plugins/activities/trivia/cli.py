@@ -47,9 +47,8 @@ def run(args: argparse.Namespace, registry: PluginRegistry) -> int:
 
 
 def _questions(args: argparse.Namespace) -> int:
-    from tangy_plugins.activities.trivia import questions as bank
-
     from tangy_bt.facility import default_facility
+    from tangy_plugins.activities.trivia import questions as bank
 
     facility = args.facility or default_facility()
     if args.questions_command == "import":
@@ -84,9 +83,8 @@ def _questions(args: argparse.Namespace) -> int:
 
 
 def _paddles(args: argparse.Namespace) -> int:
-    from tangy_plugins.activities.trivia.paddles import load_registry, make_paddles
-
     from tangy_bt.roster import read_roster
+    from tangy_plugins.activities.trivia.paddles import load_registry, make_paddles
 
     if args.paddles_command == "make":
         players = read_roster(args.players)
@@ -96,6 +94,7 @@ def _paddles(args: argparse.Namespace) -> int:
         return 0
     import cv2
     import numpy as np
+
     from tangy_plugins.activities.trivia.paddle_reader import PaddleReader
 
     reader = PaddleReader(load_registry(args.registry))

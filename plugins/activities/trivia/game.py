@@ -12,14 +12,15 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 import numpy as np
-from tangy_plugins.activities.trivia.behaviors import JOKES
-from tangy_plugins.activities.trivia.questions import Question, category_title
 
-from tangy_bt.activity import Game, NotApplicable, Player, return_to_front, visit_next_asking_for_help
+from tangy_bt.activity import Game, NotApplicable, Player
 from tangy_bt.behavior import BehaviorSpec, Command
 from tangy_bt.events import EventLog
+from tangy_bt.help_requests import HelpRequests
 from tangy_bt.runtime.clock import Clock
-from tangy_bt.world import RobotState, UserState, WorldState
+from tangy_bt.world import PlayerState, RobotState, WorldState
+from tangy_plugins.activities.trivia.behaviors import JOKES
+from tangy_plugins.activities.trivia.questions import Question, category_title
 
 #: The rounds of a game, as the world state names them.
 NOT_STARTED, OPEN, REVEALED, LAST_REVEALED = "not_started", "open", "revealed", "last_revealed"
@@ -52,7 +53,7 @@ class TriviaGame(Game):
         self.right: list[str] = []  # who answered the last revealed question correctly
         self.scores = {p.id: 0 for p in self.players}
         self.goodbye_said = False
-        self._help_seen: set[str] = set()
+        self.help = HelpRequests(events, self.players)
         self._jokes = [int(i) for i in rng.permutation(len(JOKES))]
 
     def player(self, user_id: str) -> Player:
@@ -92,39 +93,40 @@ class TriviaGame(Game):
     def world_state(self, t: float, robot: RobotState, percepts: Mapping[str, Any]) -> WorldState:
         """Help lights (``help_requests``) and the paddles held up (``paddles``: player → letter).
         A paddle held up while a question is open is that player's answer until another is."""
-        help_since, raised = percepts["help_requests"], percepts["paddles"]
+        raised = percepts["paddles"]
         answers = dict(self.answers)
         if self.accepting:
             answers.update({pid: letter for pid, letter in raised.items() if pid in self.scores})
-        users = tuple(UserState(id=p.id, name=p.name, activity_state=answers.get(p.id), help_since=help_since.get(p.id),
-                                position=p.position, details={"raised": raised.get(p.id), "score": self.scores[p.id]})
+        users = tuple(PlayerState(id=p.id, name=p.name, activity_state=answers.get(p.id),
+                                help_since=self.help.since(percepts, p.id), position=p.position,
+                                details={"raised": raised.get(p.id), "score": self.scores[p.id]})
                       for p in self.players)
         question = self.question
-        return WorldState(t=t, robot=robot, users=users, activity={
+        return WorldState(t=t, robot=robot, players=users, activity={
             "phase": self.phase, "asked": self.asked, "total": len(self.questions), "hint_given": self.hint_given,
             "since_question": None if self.asked_at is None or self.phase != OPEN else t - self.asked_at,
             "seconds": self.seconds, "correct": question.correct if question else None})
 
     def observe(self, world: WorldState) -> None:
-        for user in world.users:
-            if user.help_requested and user.id not in self._help_seen:
-                self.events.emit(world.t, "help", user=user.id, name=user.name, seat=self.player(user.id).seat)
+        self.help.observe(world)
+        for user in world.players:
             letter = user.activity_state
             if self.accepting and letter is not None and self.answers.get(user.id) != letter:
                 self.answers[user.id] = letter
                 self.events.emit(world.t, "answer", user=user.id, name=user.name, letter=letter,
                                  question=self.asked)
-        self._help_seen = {u.id for u in world.users if u.help_requested}
 
     def watch(self, world: WorldState) -> Any:
         """A new answer, or a hand up for help, ends a wait at once."""
-        return (frozenset((u.id, u.activity_state) for u in world.users if u.activity_state), world.help_queue)
+        return (frozenset((u.id, u.activity_state) for u in world.players if u.activity_state), world.help_queue)
 
     # behaviors -------------------------------------------------------------------------
     def bind(self, behavior: str, world: WorldState) -> Command:
         spec = self.behaviors[behavior]
+        if (helping := self.help.bind(behavior, spec, world)) is not None:
+            return helping
         focus = world.focus
-        at = {"user": focus.id, "user_name": focus.name} if focus is not None else {}
+        at = {"player": focus.id, "player_name": focus.name} if focus is not None else {}
         if behavior in NEEDS_OPEN_QUESTION and self.phase != OPEN:
             raise NotApplicable("no question is open")
         question = self.question
@@ -147,10 +149,6 @@ class TriviaGame(Game):
             if self.phase not in (REVEALED, LAST_REVEALED) or not self.right:
                 raise NotApplicable("nobody got the last answer right")
             return Command.from_spec(spec, values={"names": names([self.player(u).name for u in self.right])})
-        if behavior == "navigate_to_player":
-            return visit_next_asking_for_help(spec, world)
-        if behavior == "navigate_to_front":
-            return return_to_front(spec, world)
         if behavior == "say_goodbye":
             if self.phase != LAST_REVEALED:
                 raise NotApplicable("questions are left")

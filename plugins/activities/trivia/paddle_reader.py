@@ -16,6 +16,7 @@ from typing import Any
 
 import cv2
 import numpy as np
+
 from tangy_plugins.activities.trivia.paddles import DICTIONARY
 from tangy_plugins.sensors.fiducials import MarkerDetector
 
@@ -31,7 +32,7 @@ class PaddleView:
     ambiguous: tuple[str, ...] = ()  # players showing more than one letter
     unknown: tuple[int, ...] = ()  # marker ids not in the registry
     misplaced: tuple[str, ...] = ()  # players whose paddle was seen away from their seat
-    where: dict[str, Any] = field(default_factory=dict)  # player → marker centre in the frame
+    where: dict[str, Any] = field(default_factory=dict)  # player → the answer's marker corners in the frame
 
 
 class PaddleReader:
@@ -61,7 +62,7 @@ class PaddleReader:
                 misplaced.append(player)
                 continue
             shown.setdefault(player, set()).add(letter)
-            where[player] = tuple(float(v) for v in found.mean(axis=0))
+            where[player] = tuple((float(x), float(y)) for x, y in found)
         answers = {p: next(iter(letters)) for p, letters in shown.items() if len(letters) == 1}
         ambiguous = tuple(sorted(p for p, letters in shown.items() if len(letters) > 1))
         return PaddleView(answers, ambiguous, tuple(sorted(unknown)), tuple(sorted(misplaced)),

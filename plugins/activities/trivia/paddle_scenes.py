@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+
 from tangy_plugins.activities.trivia.paddles import SIZE_M, marker_corners_m, render
 
 OUT_W, OUT_H = 1280, 720

@@ -6,7 +6,7 @@ most of one of its cells, which the detector needs to find its outline) over a b
 letter's colour with the letter and the player's name. At 24 cm the back row's markers are
 still about 25 pixels across in the robot's wide camera; at A4 they were too small to read.
 
-The marker's id says whose paddle it is and which letter: player k (in the players file's
+The marker's id says whose paddle it is and which letter: player k (in the residents file's
 order) holds ids 4k..4k+3. The ids come from a small dictionary (50 markers, so at most 12
 players) whose markers differ in many bits, so a misread marker does not turn into another
 player's answer. The registry (JSON) lists every paddle.
@@ -60,6 +60,7 @@ def marker_corners_m(*, with_margin: bool = False) -> np.ndarray:
 def render(player_index: int, letter: str, name: str) -> np.ndarray:
     """The printable paddle, BGR."""
     import cv2
+
     from tangy_plugins.sensors.fiducials import marker_image
 
     image = np.full((HEIGHT, WIDTH, 3), 255, np.uint8)

@@ -13,7 +13,7 @@ import csv
 import functools
 import io
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -33,6 +33,11 @@ MAX_QUESTION, MAX_ANSWER, MAX_HINT, MAX_NAME = 240, 60, 160, 40
 MAX_QUESTIONS = 5000
 MAX_BYTES = 16 * MB  # 5000 questions of the longest kind, three times over
 _NAME = re.compile(r"^[a-z0-9][a-z0-9_-]*$")
+#: A file to start a facility's own questions from (the Questions page offers it to download).
+EXAMPLE = ("id,category,question,a,b,c,d,correct,hint\r\n"
+           "our-1,music,Who sang 'Blue Suede Shoes' in 1956?,Elvis Presley,Frank Sinatra,Dean Martin,Bing Crosby,A,"
+           "The King of Rock and Roll\r\n"
+           "our-2,places,Which river runs through London?,The Seine,The Thames,The Danube,The Rhine,B,\r\n")
 
 
 @dataclass(frozen=True)
@@ -183,12 +188,46 @@ def import_data(data: bytes, where: str, facility: Path) -> list[Question]:
     leaves half a bank)."""
     current = bank(facility)
     added = parse(data, where, source="facility", taken=[q.id for q in current])
-    own = [q for q in current if q.source == "facility"] + added
+    _write_own(facility, [q for q in current if q.source == "facility"] + added)
+    return added
+
+
+def _write_own(facility: Path, own: Sequence[Question]) -> None:
     with atomic_writer(facility_file(facility), newline="") as out:
         writer = csv_cells.writer(out)
         writer.writerow(COLUMNS)
         writer.writerows(q.row() for q in own)
-    return added
+
+
+def _own(facility: Path, question_id: str) -> tuple[list[Question], list[Question], int]:
+    """The whole bank, the facility's own questions, and where ``question_id`` is among them."""
+    current = bank(facility)
+    own = [q for q in current if q.source == "facility"]
+    index = next((i for i, q in enumerate(own) if q.id == question_id), None)
+    if index is None:
+        raise TangyError(f"question {question_id!r} is not one of this facility's own: only those can be changed")
+    return current, own, index
+
+
+def change(facility: Path, question_id: str, cells: Mapping[str, str]) -> Question:
+    """Replace one of the facility's questions by ``cells`` (column -> text), checked exactly as
+    an imported row is; the question keeps its id and its place."""
+    current, own, index = _own(facility, question_id)
+    text = io.StringIO()
+    writer = csv_cells.writer(text)
+    writer.writerow(COLUMNS)
+    writer.writerow([question_id if c == "id" else str(cells.get(c, "")) for c in COLUMNS])
+    own[index] = parse(text.getvalue().encode(), f"question {question_id}", source="facility",
+                       taken=[q.id for q in current if q.id != question_id])[0]
+    _write_own(facility, own)
+    return own[index]
+
+
+def delete(facility: Path, question_id: str) -> None:
+    """Take one of the facility's questions out of its bank."""
+    _, own, index = _own(facility, question_id)
+    del own[index]
+    _write_own(facility, own)
 
 
 def categories(questions: Sequence[Question]) -> list[str]:

@@ -14,17 +14,17 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from tangy_plugins.activities.trivia.questions import LETTERS, Question
 
 from tangy_bt.activity import Game, Player
 from tangy_bt.behavior import Command
 from tangy_bt.errors import TangyError
-from tangy_bt.sim.participants import SimulatedGroup
+from tangy_bt.help_requests import helped_player
+from tangy_bt.sim.players import Scenario, SimulatedGroup
+from tangy_plugins.activities.trivia.questions import LETTERS, Question
 
 if TYPE_CHECKING:
+    from tangy_bt.sim.simulated_room import SimulatedRoom
     from tangy_plugins.activities.trivia.game import TriviaGame
-
-    from tangy_bt.sim.room import SimRoom
 
 HINT_BOOST = 0.3  # how much likelier a resident knows the answer once the hint is given
 MIN_DELAY, MAX_DELAY = 3.0, 40.0
@@ -50,7 +50,7 @@ class TriviaProfile:
 
 
 class TriviaResident:
-    def __init__(self, player: Player, profile: TriviaProfile, rng: np.random.Generator, room: SimRoom,
+    def __init__(self, player: Player, profile: TriviaProfile, rng: np.random.Generator, room: SimulatedRoom,
                  autonomous: bool) -> None:
         self.player, self.id, self.name = player, player.id, player.name
         self.profile = profile
@@ -112,20 +112,20 @@ class TriviaResidents(SimulatedGroup):
     """Everyone at the tables, each holding paddles A-D."""
 
     scenarios = {
-        "answer_right": "the player holds up the paddle with the right answer",
-        "answer_wrong": "the player holds up a paddle with a wrong answer",
-        "nobody_answers": "nobody else answers and the time for the question runs out",
-        "ask_for_help": "the player presses the help button (did not hear the question, cannot read it)",
-        "help_given": "the player's question is answered: help light off",
+        "answer_right": Scenario("the player holds up the paddle with the right answer"),
+        "answer_wrong": Scenario("the player holds up a paddle with a wrong answer"),
+        "nobody_answers": Scenario("nobody else answers and the time for the question runs out", takes_player=False),
+        "ask_for_help": Scenario("the player presses the help button (did not hear the question, cannot read it)"),
+        "help_given": Scenario("the player's question is answered: help light off"),
     }
 
     def __init__(self, *, players: int, rng: np.random.Generator, staged: bool, categories: Sequence[str]) -> None:
         self.count, self.rng, self.staged, self.categories = players, rng, staged, list(categories)
         self.residents: list[TriviaResident] = []
         self.game: TriviaGame | None = None
-        self.room: SimRoom | None = None
+        self.room: SimulatedRoom | None = None
 
-    def take_seats(self, room: SimRoom) -> Sequence[Player]:
+    def take_seats(self, room: SimulatedRoom) -> Sequence[Player]:
         self.room = room
         for player in room.people:
             self.residents.append(TriviaResident(player, TriviaProfile.draw(self.rng, self.categories), self.rng,
@@ -157,13 +157,12 @@ class TriviaResidents(SimulatedGroup):
         elif name == "give_hint":
             for resident in self.residents:
                 resident.hint_heard(question)
-        elif name == "repeat_question" and command.user is None:
+        elif name == "repeat_question" and command.player is None:
             for resident in self.residents:
                 resident.question_repeated(question, game.hint_given)
-        if command.user is not None and not name.startswith("navigate"):
-            focus = self.resident(command.user)
-            if focus.id in self.room.help_since:  # type: ignore[union-attr]
-                focus.helped(question if game.phase == "open" else None, game.hint_given)
+        helped = helped_player(command, self.room.help_since)  # type: ignore[union-attr]
+        if helped is not None:
+            self.resident(helped).helped(question if game.phase == "open" else None, game.hint_given)
 
     # teaching -------------------------------------------------------------------------
     def stage(self, scenario: str, user: str | None = None) -> None:
@@ -177,7 +176,8 @@ class TriviaResidents(SimulatedGroup):
                 raise TangyError("time can be skipped only in simulated time; let the robot wait instead")
             skip(max(0.0, game.asked_at + game.seconds - room.clock.now()))
             return
-        resident = self.resident(self.check_scenario(scenario, user, [r.player for r in self.residents]))
+        assert user is not None  # the teaching session checked it: every other scenario takes a player
+        resident = self.resident(user)
         question = game.question
         if scenario in ("answer_right", "answer_wrong"):
             if question is None or game.phase != "open":

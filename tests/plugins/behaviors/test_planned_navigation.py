@@ -7,9 +7,9 @@ import math
 
 import pytest
 
-from tangy_bt.navigation.grid import from_room
+from tangy_bt.navigation.floor_plan import RESIDENT_RADIUS, default_room
 from tangy_bt.navigation.planner import GlobalPlanner
-from tangy_bt.navigation.room import RESIDENT_RADIUS, default_room
+from tangy_bt.navigation.room_grid import from_room
 from tangy_bt.runtime.session import Session, SessionSettings, default_policy
 from tangy_bt.safety import CONTROL_RATE_HZ
 
@@ -128,7 +128,7 @@ def trip_to_seat_3(registry, walker_for):
         gaps: list[float] = []
         room.motion_observers.append(
             lambda t, before, after: gaps.append(math.dist(after, walker.position(t) or (99, 99))))
-        nav.start(Command(behavior="go", destination=target.id, user=target.id, user_name=target.name))
+        nav.start(Command(behavior="go", destination=target.id, player=target.id, player_name=target.name))
         while nav.busy() and clock.now() < 300:
             clock.advance()
         assert not nav.busy()
@@ -153,7 +153,7 @@ def test_a_hand_made_ros_map_of_another_room_plays_a_game(registry, tmp_path):
     import cv2
     import numpy as np
 
-    from tangy_bt.navigation.room import load
+    from tangy_bt.navigation.floor_plan import load
 
     # a 9 m x 7 m hall at 5 cm with a pillar and one round table, drawn as a map_server image
     image = np.full((140, 180), 254, dtype=np.uint8)

@@ -4,12 +4,13 @@ import shutil
 import wave
 
 import pytest
-from tangy_plugins.behaviors import sim_speech
 
+from tangy_bt import speech_audio
 from tangy_bt.behavior import Command
-from tangy_bt.speech_audio import SPEECH_DIR_ENV
 from tangy_bt.runtime.clock import SimClock
 from tangy_bt.runtime.robot import Robot
+from tangy_bt.speech_audio import SPEECH_DIR_ENV
+from tangy_plugins.behaviors import sim_speech
 
 
 @pytest.fixture
@@ -33,7 +34,7 @@ def test_espeak_writes_the_audio_and_the_behavior_lasts_as_long_as_it(speech, tm
 
 def test_without_espeak_speech_is_timed_text_and_said_once(monkeypatch, capsys):
     monkeypatch.setattr(shutil, "which", lambda name: None)
-    monkeypatch.setattr(sim_speech, "_warned", False)
+    monkeypatch.setattr(speech_audio, "_warned", False)
     first = sim_speech.SimSpeech(Robot(clock=SimClock(), env=None))
     second = sim_speech.SimSpeech(Robot(clock=SimClock(), env=None))
     assert capsys.readouterr().err == "", "nothing is said before the robot speaks"

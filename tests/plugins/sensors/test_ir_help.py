@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+
 from tangy_plugins.sensors.ir_help import find_triangles, render_ir, seats_requesting
 
 DEVICES = {f"p{i}": (80.0 + 90 * i, 300.0 + 40 * (i % 2)) for i in range(6)}

@@ -39,6 +39,13 @@ def test_a_created_behavior_joins_the_schema_and_the_robot_state(library, bingo)
     assert library.activity_for_facility() is bingo
 
 
+def test_the_situation_after_a_created_behavior_reads_in_its_label(library):
+    _sing(library)
+    schema = library.activity_for_facility().schema
+    state = {"robot_behavior": "sing_a_song", "robot_location": "front", "help": "not_requested", "card": "occluded"}
+    assert schema.sentence(state).startswith("After “Sing a song” · at the front")
+
+
 def test_names_labels_locations_and_speech_are_checked(library):
     assert name_for("Sing a song!") == "sing_a_song"
     with pytest.raises(TangyError, match="lowercase letters"):
@@ -92,7 +99,7 @@ def test_a_created_behavior_going_to_a_player_goes_to_whoever_asks(library, regi
         teaching.command("visit_and_sing", "p2")
         sung = teaching.parts.events.of_type("behavior")[-1]
         assert sung["speech"] == "A song for you, Bob!" and sung["destination"] == "Bob"
-        assert teaching.world.robot.user == "p2" and teaching.state()["robot_behavior"] == "visit_and_sing"
+        assert teaching.world.robot.player == "p2" and teaching.state()["robot_behavior"] == "visit_and_sing"
         assert [p.behavior for p in store.pairs("bingo")] == ["greet", "visit_and_sing"]
         assert store.behavior_set("bingo")[-1] == "visit_and_sing"
 
@@ -185,3 +192,64 @@ def test_the_editor_moves_only_a_created_behavior(library):
     editor.go("front")
     assert editor.preview().speech == "La la la!"
     assert editor.save().location == "front" and library.get("sing_a_song").to_group
+
+
+def test_a_widened_policy_is_inspected_in_the_schema_its_forest_was_trained_in(library, table3_policy, tmp_path):
+    """``tangy policy show --tree`` on a policy trained before a behavior was created: the
+    forest's features are the trained schema's, not the facility's wider one."""
+    from tangy_bt.learning import inspection
+
+    path = tmp_path / "policy.json"
+    policy_file.save(table3_policy, path)
+    _sing(library)
+    loaded = policy_file.load(path, library.activity_for_facility().schema)
+    assert inspection.tree_text(loaded, 0) == inspection.tree_text(table3_policy, 0)
+    assert "robot_behavior=sing_a_song" not in inspection.tree_dot(loaded, 0)
+
+
+def test_a_widened_policy_answers_the_policy_protocol_itself_and_forwards_nothing(library, table3_policy, tmp_path):
+    """Every member of :class:`Policy` is the widened policy's own; the forest's own attributes
+    (``forest_``, its settings) are reached through ``trained``, never passed through by name."""
+    import inspect
+
+    from tangy_bt.learning.policy import Policy
+
+    path = tmp_path / "policy.json"
+    policy_file.save(table3_policy, path)
+    _sing(library)
+    loaded = policy_file.load(path, library.activity_for_facility().schema)
+    members = {name for name, _ in inspect.getmembers(Policy) if not name.startswith("_")}
+    assert members == {"schema", "trained", "distribution", "distributions", "support", "covers"}
+    assert members <= set(vars(WidenedPolicy)) and members <= set(dir(table3_policy))
+    assert loaded.trained.schema == table3_policy.schema != loaded.schema
+    with pytest.raises(AttributeError):
+        loaded.forest_  # noqa: B018 - reaching the forest by name is what went away
+
+
+def test_every_method_of_the_plugins_activity_reaches_the_facilitys_activity(bingo):
+    """No hand-written delegator: a method the activity API gains later, or one the plugin
+    overrides, is the facility's activity's own (it used to answer with Activity's default, or
+    not at all)."""
+    import copy
+    import inspect
+
+    from tangy_bt.activity import Activity
+    from tangy_bt.behavior import BehaviorSpec
+    from tangy_bt.behaviors.created import plugin_activity, with_created
+
+    class LaterBingo(type(bingo)):
+        def check_players(self, players: int) -> int:  # a plugin's own rule over Activity's default
+            return 42
+
+        def rounds_played(self) -> str:  # a method added after the facility layer was written
+            return "LaterBingo's own"
+
+    later = copy.copy(bingo)
+    later.__class__ = LaterBingo
+    facility = with_created(later, {"sing_a_song": BehaviorSpec("sing_a_song", "Sing a song", speech="La!")})
+    assert facility.check_players(3) == 42 and facility.rounds_played() == "LaterBingo's own"
+    assert isinstance(facility, LaterBingo) and plugin_activity(facility) is later
+    changed = {"behaviors", "default_demonstrations", "new_game"}  # what created behaviors change
+    public = {name for name, _ in inspect.getmembers(Activity) if not name.startswith("_")} - changed
+    assert [n for n in sorted(public) if inspect.getattr_static(type(facility), n)
+            is not inspect.getattr_static(LaterBingo, n)] == []

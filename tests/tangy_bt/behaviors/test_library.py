@@ -99,6 +99,14 @@ def test_a_speech_with_more_than_plain_placeholders_is_refused_and_nothing_is_wr
     assert library.created_names() == []
 
 
+def test_a_hand_edited_gesture_with_a_misspelt_joint_names_the_file_and_the_joint(bingo, tmp_path):
+    folder = tmp_path / "behaviors" / "bingo"
+    folder.mkdir(parents=True)
+    (folder / "greet.json").write_text(json.dumps({"gesture": {"name": "wave", "keyframes": [{"right_elbw": 40}]}}))
+    with pytest.raises(TangyError, match=r"greet.json: gesture 'wave' moves 'right_elbw'.*right_elbow"):
+        BehaviorLibrary(bingo, tmp_path).get("greet")
+
+
 def test_a_hand_edited_behavior_file_with_a_format_spec_is_one_line_not_a_hung_game(bingo, tmp_path):
     folder = tmp_path / "behaviors" / "bingo"
     folder.mkdir(parents=True)
@@ -128,7 +136,7 @@ def test_every_built_in_behavior_of_every_activity_renders_as_str_format_did(reg
 
 
 @pytest.mark.parametrize("name, says", [
-    ("none", "no behavior yet"), ("go", "verdict"), ("skip", "verdict"), ("wait", "verdict"),
+    ("none", "no behavior yet"),
     ("front", "value of the world state's robot_location"), ("card", "feature of the world state"),
     ("greet", "already has a behavior"),
 ])
@@ -155,3 +163,11 @@ def test_a_hand_made_behavior_file_named_none_is_one_line(bingo, tmp_path):
     (folder / "none.json").write_text(json.dumps({"created": {"label": "Nothing", "order": 1}}))
     with pytest.raises(TangyError, match=r"none.json: a behavior cannot be named 'none'"):
         BehaviorLibrary(bingo, tmp_path).activity_for_facility()
+
+
+@pytest.mark.parametrize("name", ["wait", "go", "skip"])
+def test_a_facility_may_name_a_behavior_like_a_supervisors_verdict(bingo, tmp_path, name):
+    """Verdicts are a type of their own (tangy_bt.review), so these words are free."""
+    library = BehaviorLibrary(bingo, tmp_path)
+    library.create(name, name.title())
+    assert library.created_names() == [name]

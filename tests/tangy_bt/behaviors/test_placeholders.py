@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from tangy_bt.behaviors.library import BehaviorLibrary
+from tangy_bt.learning.decision import DecisionSource
 from tangy_bt.learning.policy import PolicyAnswer
 from tangy_bt.runtime.session import Session, SessionSettings
 
@@ -36,12 +37,12 @@ def test_every_offered_placeholder_is_filled_whenever_the_behavior_is_spoken(reg
 
     def uniform(state) -> PolicyAnswer:  # any behavior in any situation: every binding is tried
         weights = rng.random(len(behaviors))
-        return PolicyAnswer(dict(zip(behaviors, weights / weights.sum())), "explore")
+        return PolicyAnswer(dict(zip(behaviors, weights / weights.sum())), DecisionSource.EXPLORE)
 
     spoken: dict[str, int] = {}
     for seed in range(3):
         with Session(activity, None, registry, SessionSettings(seed=seed, facility=tmp_path, max_minutes=30),
-                     decide=uniform) as session:
+                     draw_from=uniform) as session:
             session.run()
         for event in session.events.of_type("behavior"):
             if event["name"] in expected:

@@ -117,7 +117,6 @@ def test_a_format_spec_in_speech_is_one_line_exit_2_and_writes_nothing(tmp_path,
 
 @pytest.mark.parametrize("command, says", [
     (["create", "none", "--label", "Nothing"], "the world state's \"no behavior yet\""),
-    (["create", "skip", "--label", "Skip it"], "a supervisor's verdict"),
     (["create", "sing_a_song", "--label", "Sing\x1b[2J"], "control characters"),
     (["set-speech", "greet", "Hello!", "--teacher", "Ann\x07"], "control characters"),
 ])

@@ -26,6 +26,11 @@ def tangy(*args: str, cwd=None) -> subprocess.CompletedProcess:
     (["run", "bingo", "--policy", "/nonexistent/policy.json"], "cannot read policy file /nonexistent/policy.json"),
     (["run", "charades"], "no activity named 'charades'; installed activities: bingo, trivia"),
     (["run", "bingo", "--driver", "speech=loud"], "no executor driver 'loud' for speech; available: ros, sim"),
+    (["run", "bingo", "--residents", "/nonexistent/residents.csv"], "cannot read residents file /nonexistent/residents.csv"),
+    (["run", "trivia", "--questions", "0"], "error: number of questions must be a whole number from 1 to 50, not 0"),
+    (["run", "trivia", "--option", "questions=many"],
+     "error: number of questions must be a whole number from 1 to 50, not 'many'"),
+    (["run", "trivia", "--seconds", "5"], "error: seconds a question stays open must be a whole number from 15 to 300"),
 ])
 def test_bad_input_is_one_line_exit_2_and_no_traceback(args, says):
     result = tangy(*args)
@@ -109,7 +114,8 @@ def test_policy_show_query_and_tree(tmp_path):
     policy = tmp_path / "p.json"
     assert tangy("train", "bingo", "--out", str(policy)).returncode == 0
     shown = tangy("policy", "show", str(policy))
-    assert "[250] robot_behavior=call_number, robot_location=front, help=not_requested, card=occluded" in shown.stdout
+    assert ("[250] After calling a number · at the front · nobody is asking for help · the card can't be seen\n"
+            "        -> Call out a Bingo number") in shown.stdout
     query = tangy("policy", "query", str(policy), "--state", "robot_behavior=navigate_to_player",
                   "robot_location=at_user", "help=requested", "card=bingo", "--json")
     answer = json.loads(query.stdout)
@@ -221,17 +227,17 @@ def test_a_game_plays_with_the_facility_residents(tmp_path):
     assert missing.returncode == 2 and "no residents saved for this facility yet" in missing.stderr
 
 
-def test_a_game_in_the_room_writes_the_base_trace(tmp_path):
+def test_a_game_in_the_default_room_unless_told_otherwise_writes_the_base_trace(tmp_path):
     trace = tmp_path / "trace.jsonl"
-    result = tangy("run", "bingo", "--room", "default", "--seed", "3", "--trace", str(trace))
+    result = tangy("run", "bingo", "--seed", "3", "--trace", str(trace))
     assert result.returncode == 0, result.stderr
     assert "arrives at" in result.stdout and "m in" in result.stdout  # "Tangy arrives at Harold (8.9 m in 19 s)"
     rows = [json.loads(line) for line in trace.read_text().splitlines()]
     assert rows and set(rows[0]) == {"t", "x", "y", "theta", "est_x", "est_y", "est_theta"}
     steps = [b["t"] - a["t"] for a, b in zip(rows, rows[1:])]
     assert min(steps) == pytest.approx(0.1, abs=1e-6)  # 10 Hz while the base moves
-    unplaced = tangy("run", "bingo", "--trace", str(trace))
-    assert unplaced.returncode == 2 and "give --room FILE or --room default" in unplaced.stderr
+    unplaced = tangy("run", "bingo", "--room", "plain", "--trace", str(trace))
+    assert unplaced.returncode == 2 and "give --room FILE or --room default, not plain" in unplaced.stderr
 
 
 def test_a_full_disk_during_train_keeps_the_previous_policy_whole(small_disk):
@@ -350,3 +356,33 @@ def test_no_output_flag_replaces_the_demonstrations_store(tmp_path):
         result = tangy(*args)
         assert result.returncode == 2 and "it is a SQLite database" in result.stderr, result.stderr
         assert store.read_bytes() == kept
+
+
+def test_train_keeps_each_policy_in_the_facility_and_policy_list_shows_them(tmp_path):
+    facility = tmp_path / "facility"
+    first = tangy("train", "bingo", "--facility", str(facility), "--seed", "1")
+    assert first.returncode == 0, first.stderr
+    assert "kept in the facility as" in first.stdout and "now the current one" in first.stdout
+    assert tangy("train", "bingo", "--facility", str(facility), "--seed", "2").returncode == 0
+    kept = json.loads(tangy("policy", "list", "bingo", "--facility", str(facility), "--json").stdout)
+    assert [(p["seed"], p["current"], p["source"]) for p in kept] == \
+        [(2, True, "built-in demonstrations"), (1, False, "built-in demonstrations")]
+    listed = tangy("policy", "list", "bingo", "--facility", str(facility)).stdout.splitlines()
+    assert listed[0].startswith(f"* {kept[0]['file']}") and listed[1].startswith(f"  {kept[1]['file']}")
+    assert "400 demonstrations in 17 situations (built-in demonstrations), seed 2" in listed[0]
+    used = tangy("policy", "use", "bingo", kept[1]["file"], "--facility", str(facility))
+    assert used.returncode == 0 and f"Bingo now plays {kept[1]['file']}" in used.stdout
+    again = json.loads(tangy("policy", "list", "bingo", "--facility", str(facility), "--json").stdout)
+    assert [p["current"] for p in again] == [False, True]
+    played = tangy("run", "bingo", "--seed", "9", "--policy", "current", "--facility", str(facility), "--quiet")
+    assert played.returncode == 0, played.stderr
+
+
+def test_no_policy_trained_is_said_and_current_is_refused_in_one_line(tmp_path):
+    facility = tmp_path / "facility"
+    listed = tangy("policy", "list", "bingo", "--facility", str(facility))
+    assert listed.returncode == 0 and "no Bingo policy trained in this facility yet" in listed.stdout
+    refused = tangy("run", "bingo", "--policy", "current", "--facility", str(facility))
+    assert refused.returncode == 2
+    assert refused.stderr.strip() == "tangy: error: no bingo policy trained in this facility yet: " \
+                                     "'tangy train bingo' first"

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import ast
 import importlib
+import json
+import os
 import subprocess
 import sys
 import tomllib
@@ -18,6 +20,7 @@ from tangy_bt.cli.new_activity import write_activity
 from tangy_bt.errors import TangyError
 from tangy_bt.registry import load_plugins
 from tangy_bt.runtime.session import Session, SessionSettings, default_policy
+from tangy_bt.testing import findable_without_pip
 
 
 @pytest.fixture
@@ -35,7 +38,7 @@ def test_the_package_has_an_entry_point_and_no_unfilled_fields(generated):
     assert project["project"]["entry-points"]["tangy_bt"] == {"memory_lane": "tangy_memory_lane"}
     files = [p for p in generated.rglob("*") if p.is_file()]
     assert {p.relative_to(generated).as_posix() for p in files} >= {
-        "tangy_memory_lane/activity.py", "tangy_memory_lane/game.py", "tangy_memory_lane/participants.py",
+        "tangy_memory_lane/activity.py", "tangy_memory_lane/game.py", "tangy_memory_lane/players.py",
         "tangy_memory_lane/behaviors.py", "tangy_memory_lane/data/starter_demonstrations.csv",
         "tangy_memory_lane/data/scripted_teacher.json", "tests/test_activity.py", "README.md"}
     for path in files:
@@ -76,3 +79,36 @@ def test_the_command_refuses_an_installed_activitys_name_in_one_line(tmp_path):
                            str(tmp_path / "b")], capture_output=True, text=True, check=False)
     assert done.returncode == 2 and "already installed" in done.stderr and done.stderr.count("\n") == 1
     assert not (tmp_path / "b").exists()
+
+
+def test_vision_says_which_percepts_have_no_vision_driver_and_stay_simulated(generated):
+    """The template's hands have no camera driver: --vision used to simulate them without a word."""
+    env = {**os.environ, "PYTHONPATH": findable_without_pip(generated, "memory_lane", "tangy_memory_lane")}
+    run = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "run", "memory_lane", "--vision", "--rounds", "1",
+                          "--quiet"], capture_output=True, text=True, env=env, timeout=300, check=False)
+    assert run.returncode == 0, run.stderr
+    assert "--vision: no vision driver for memory_lane_hands; simulated instead" in run.stderr.splitlines()
+
+
+def test_auto_teaching_an_activity_without_a_scripted_teacher_says_to_give_one(generated):
+    (generated / "tangy_memory_lane" / "activity.py").write_text(
+        (generated / "tangy_memory_lane" / "activity.py").read_text().replace(
+            "    def scripted_teacher(self) -> Path:", "    def _unused(self) -> Path:"))
+    env = {**os.environ, "PYTHONPATH": findable_without_pip(generated, "memory_lane", "tangy_memory_lane")}
+    auto = subprocess.run([sys.executable, "-m", "tangy_bt.cli", "teach", "memory_lane", "--auto", "--store",
+                           str(generated / "t.db")], capture_output=True, text=True, env=env, timeout=300, check=False)
+    assert auto.returncode == 2
+    assert auto.stderr.strip().splitlines()[-1].endswith(
+        "Memory lane ships no scripted teacher: give --auto one with --teacher FILE (a teacher model)")
+
+
+def test_behavior_show_lists_the_templates_move_per_topic(generated):
+    env = {**os.environ, "PYTHONPATH": findable_without_pip(generated, "memory_lane", "tangy_memory_lane")}
+    run = [sys.executable, "-m", "tangy_bt.cli", "behavior", "show", "start_round", "--activity", "memory_lane",
+           "--facility", str(generated / "facility")]
+    shown = subprocess.run(run, capture_output=True, text=True, env=env, timeout=300, check=False)
+    assert shown.returncode == 0, shown.stderr
+    assert "  for topic 'songs': conduct the music, 2 key poses" in shown.stdout.splitlines()
+    as_json = subprocess.run([*run, "--json"], capture_output=True, text=True, env=env, timeout=300, check=False)
+    moves = json.loads(as_json.stdout)
+    assert moves["gesture_by"] == "topic" and moves["gestures"]["gardens"] == "dig with a spade"

@@ -13,6 +13,7 @@ from tangy_bt.cli.main import build_parser, main
 from tangy_bt.cli.numbers import NumberType
 from tangy_bt.registry import load_plugins
 
+
 def _commands(parser: argparse.ArgumentParser, path: tuple[str, ...] = ()) -> Iterator[tuple[tuple[str, ...], argparse.ArgumentParser]]:
     yield path, parser
     for action in parser._actions:
@@ -36,10 +37,18 @@ NUMERIC = _numeric_actions()
 
 def _argv(path: tuple[str, ...], parser: argparse.ArgumentParser, action: argparse.Action, value: str) -> list[str]:
     """The command with ``value`` for the flag (or positional); other positionals get a word."""
+    if isinstance(action.nargs, int) and action.nargs > 1:  # ``--front X Y HEADING``: the last one is bad
+        return [*path, action.option_strings[0], *["0"] * (action.nargs - 1), value, *_required(parser, action)]
     if action.option_strings:
         return [*path, f"{action.option_strings[0]}={value}"]
     positionals = [a for a in parser._actions if not a.option_strings and not isinstance(a, argparse._SubParsersAction)]
     return [*path, "--", *(value if a is action else "x" for a in positionals)]  # "-inf" is not a flag
+
+
+def _required(parser: argparse.ArgumentParser, action: argparse.Action) -> list[str]:
+    """Good values for the command's other required options, so only ``action``'s is wrong."""
+    return [token for other in parser._actions if other.required and other.option_strings and other is not action
+            for token in (other.option_strings[0], *["0"] * (other.nargs if isinstance(other.nargs, int) else 1))]
 
 
 def _name(item: tuple) -> str:
@@ -62,7 +71,7 @@ def test_every_numeric_flag_uses_one_of_the_checked_number_types(item):
 def _refused(item) -> list[str]:
     kind: NumberType = item[2].type
     huge = str(int(kind.maximum) + 1) if kind.parse is int else repr(kind.maximum * 2 + 1)
-    values = ["nan", "NaN", "inf", "-inf", "1e400", "-1", "9" * 5000, huge, "", "lots"]
+    values = ["nan", "NaN", "inf", "-inf", "1e400", "9" * 5000, huge, "", "lots", *(["-1"] if kind.minimum > -1 else [])]
     if kind.minimum > 0 or kind.above_minimum:
         values.append("0")
     return values
@@ -81,7 +90,9 @@ def test_a_bad_number_is_argparses_one_line_and_exit_2(item, value, capsys):
     captured = capsys.readouterr()
     lines = captured.err.strip().splitlines()
     assert captured.out == "" and len(lines) == 1, captured.err
-    assert "error: argument" in lines[0] and "must be" in lines[0] and len(lines[0]) < 300
+    # a word such as "-inf" among several values reads as a flag to argparse: then it says so
+    said = "expected" if isinstance(action.nargs, int) and value.startswith("-") and value[1:2].isalpha() else "must be"
+    assert "error: argument" in lines[0] and said in lines[0] and len(lines[0]) < 300
 
 
 @pytest.mark.parametrize("item", [i for i in NUMERIC if isinstance(i[2].type, NumberType)], ids=_name)

@@ -2,15 +2,12 @@
 
 from __future__ import annotations
 
-import importlib.util
 import subprocess
 import sys
-from pathlib import Path
 
 import pytest
 
 pytest.importorskip("roslibpy")
-HERE = Path(__file__).resolve().parents[1] / "ros"
 
 
 def tangy(*args: str) -> subprocess.CompletedProcess:
@@ -19,9 +16,8 @@ def tangy(*args: str) -> subprocess.CompletedProcess:
 
 @pytest.fixture
 def test_robot(bingo):
-    spec = importlib.util.spec_from_file_location("rosbridge_robot_cli", HERE / "rosbridge_robot.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    from tangy_bt.ros import fake_robot as module
+
     robot = module.SimulatedRobot(ros=2)
     robot.start()
     robot.attach(module.standalone_room(bingo))
@@ -57,7 +53,7 @@ def test_check_lists_what_the_robot_has_and_what_it_lacks(tmp_path, test_robot):
 def test_run_refuses_a_robot_that_does_not_fit_its_profile_before_anything_moves(tmp_path, test_robot):
     wrong = tmp_path / "wrong.toml"
     wrong.write_text(test_robot.profile_toml(tablet='topic = "/amcl_pose"\ntype = "std_msgs/String"'))
-    ran = tangy("run", "bingo", "--players", "4", "--environment", "ros", "--robot", str(wrong))
+    ran = tangy("run", "bingo", "--players", "4", "--environment", "ros", "--robot", str(wrong), "--room", "default")
     assert ran.returncode == 2
     assert ran.stderr.strip().splitlines() == [
         "tangy: error: the robot does not fit its profile: wrong type tablet: topic /amcl_pose (std_msgs/String): "
@@ -72,3 +68,89 @@ def test_run_with_a_joint_tangy_lacks_is_one_line_and_connects_to_nothing(tmp_pa
     ran = tangy("run", "bingo", "--environment", "ros", "--robot", str(bad))
     assert ran.returncode == 2 and len(ran.stderr.strip().splitlines()) == 1
     assert "joints.right_wrist: Tangy's URDF has no joint 'right_wrist'" in ran.stderr
+
+
+
+def test_a_robot_without_a_room_file_is_refused_in_one_line_before_it_connects(tmp_path, test_robot):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml())
+    ran = tangy("run", "bingo", "--players", "4", "--environment", "ros", "--robot", str(profile),
+                "--facility", str(tmp_path / "empty"))
+    assert ran.returncode == 2 and len(ran.stderr.strip().splitlines()) == 1, ran.stderr
+    assert "room.toml" in ran.stderr and "tangy room import-map" in ran.stderr
+    assert not test_robot.server.received
+
+
+@pytest.mark.parametrize("extra", [["--room", "default"], ["--room", "default", "--driver", "robot_location=laser"]])
+def test_room_on_a_robot_starts_the_game_on_the_robots_own_navigation(tmp_path, test_robot, extra):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml())
+    ran = tangy("run", "bingo", "--players", "4", "--environment", "ros", "--robot", str(profile),
+                "--facility", str(tmp_path / "empty"), "--max-minutes", "0.05", *extra)
+    assert ran.returncode == 1 and "stopped after 0.05 minutes" in ran.stderr, ran.stderr
+    assert "Hi! My name is Tangy" in ran.stdout
+
+
+@pytest.mark.parametrize("driver", ["navigation=sim", "navigation=planned", "robot_location=sim", "user_view=sim"])
+def test_a_simulation_only_driver_on_a_robot_is_refused_in_one_line_naming_it(tmp_path, test_robot, driver):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml())
+    ran = tangy("run", "bingo", "--players", "4", "--environment", "ros", "--robot", str(profile),
+                "--room", "default", "--driver", driver, "--max-minutes", "0.05")
+    assert ran.returncode == 2 and len(ran.stderr.strip().splitlines()) == 1, ran.stderr
+    assert f"--driver {driver} works only in the simulated room" in ran.stderr
+
+
+def test_check_with_the_activity_names_the_percept_it_lacks_and_a_swapped_one_is_not_asked_for(tmp_path, test_robot):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml(**{"percepts.user_view": ""}))
+    found = tangy("robot", "check", str(profile), "--activity", "bingo")
+    assert found.returncode == 1
+    assert "missing percepts.user_view: Bingo reads it from the robot; add [percepts.user_view] to robot.toml" \
+        in found.stdout
+    swapped = tangy("robot", "check", str(profile), "--activity", "bingo", "--driver", "user_view=vision")
+    assert swapped.returncode == 0 and "user_view" not in swapped.stdout, swapped.stdout
+    # run honours the same swap: the profile's coverage lets it by, the driver says it is the simulation's
+    ran = tangy("run", "bingo", "--players", "4", "--environment", "ros", "--robot", str(profile),
+                "--room", "default", "--driver", "user_view=vision")
+    assert ran.returncode == 2 and "--driver user_view=vision works only in the simulated room" in ran.stderr
+
+
+def test_check_finds_the_joints_the_robot_lacks_and_action_types_it_has_not_installed(tmp_path, test_robot):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml(**{
+        "joints.right_elbow": 'name = "elbow_flex_joint"',
+        "speech": 'action = "/say"\ntype = "tangy_msgs/action/Speak"'}))
+    found = tangy("robot", "check", str(profile))
+    assert found.returncode == 1
+    assert "missing joints.right_elbow: the robot's /joint_states has no joint 'elbow_flex_joint'" in found.stdout
+    assert "wrong type speech: action /say (tangy_msgs/action/Speak): the robot has no interface " \
+           "tangy_msgs/action/Speak installed" in found.stdout
+
+
+def test_a_rosbridge_without_rosapi_says_to_start_it(tmp_path, test_robot):
+    del test_robot.server.services["/rosapi/topics"]
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml())
+    found = tangy("robot", "check", str(profile))
+    assert found.returncode == 2 and len(found.stderr.strip().splitlines()) == 1, found.stderr
+    assert "rosapi_node" in found.stderr
+
+
+def test_a_web_server_on_the_port_is_one_line_without_the_librarys_log(tmp_path):
+    import http.server
+    import threading
+
+    server = http.server.HTTPServer(("127.0.0.1", 0), http.server.SimpleHTTPRequestHandler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        profile = tmp_path / "robot.toml"
+        assert tangy("robot", "template", "--out", str(profile)).returncode == 0
+        profile.write_text(profile.read_text().replace("ws://robot.local:9090", f"ws://127.0.0.1:{server.server_port}"))
+        found = tangy("robot", "check", str(profile))
+    finally:
+        server.shutdown()
+    assert found.returncode == 2
+    assert found.stderr.strip().splitlines() == [
+        f"tangy: error: no rosbridge answers at ws://127.0.0.1:{server.server_port} "
+        "(is rosbridge_server running on the robot?)"]

@@ -60,7 +60,7 @@ def _refused(argv: list[str], capsys) -> str:
     ("size = [10.0, 8.0]", "size = [1e20, 8.0]", "size must be two numbers [x, y] in metres (at most 100)"),
 ])
 def test_a_bad_number_in_a_room_file_names_the_file_and_the_field(tmp_path, capsys, old, new, says):
-    from tangy_bt.navigation.room import default_room_text
+    from tangy_bt.navigation.floor_plan import default_room_text
 
     room = tmp_path / "room.toml"
     room.write_text(default_room_text().replace(old, new, 1))
@@ -118,3 +118,48 @@ def test_a_huge_bmp_map_image_is_one_line(ros_map, tmp_path, capsys):
     ros_map.write_text(ros_map.read_text().replace("hall.pgm", "hall.bmp"))
     err = _refused(["room", "show", str(ros_map), "--out", str(tmp_path / "map.png")], capsys)
     assert "cannot read its image" in err
+
+
+def test_import_map_makes_the_facilitys_room_on_a_robots_map_with_its_front_and_seats(ros_map, tmp_path, capsys):
+    from tangy_bt.cli.main import main
+    from tangy_bt.navigation.floor_plan import load
+    from tangy_bt.navigation.grid import read_ros
+
+    facility = tmp_path / "facility"
+    assert main(["room", "import-map", str(ros_map), "--front", "0", "0", "90", "--seat", "1", "-3", "2.55",
+                 "--seat", "2", "-1.8", "2.55", "--facility", str(facility), "--name", "Day room"]) == 0
+    assert "Wrote" in capsys.readouterr().out
+    room = load(facility / "room.toml")
+    assert room.name == "Day room" and room.front == (0.0, 0.0, 90.0) and [s.number for s in room.seats] == [1, 2]
+    assert room.map_file == (facility / "room-map.yaml").resolve()
+    assert np.array_equal(read_ros(room.map_file).cells, read_ros(ros_map).cells)  # the map as the robot made it
+    again = _refused(["room", "import-map", str(ros_map), "--front", "0", "0", "90", "--facility", str(facility)],
+                     capsys)
+    assert f"{facility / 'room.toml'} exists; give another --out (nothing was overwritten)" in again
+    ros_map.unlink()  # the room keeps its own copy
+    assert len(load(facility / "room.toml").seats) == 2
+
+
+@pytest.mark.parametrize("args, says", [
+    (["--front", "0", "1.95", "90"], "the front position [0.0, 1.95] is in a wall or furniture of room-map.yaml"),
+    (["--front", "0", "0", "90", "--seat", "1", "0", "1.95"], "seat 1 at [0.0, 1.95] is in a wall or furniture"),
+    (["--front", "0", "0", "90", "--seat", "1.5", "0", "3"], "--seat 1.5 0 3: a seat's number is a whole number"),
+])
+def test_import_map_refuses_a_front_or_seat_off_the_floor_in_one_line_and_leaves_nothing(ros_map, tmp_path, capsys,
+                                                                                          args, says):
+    out = tmp_path / "new" / "room.toml"
+    err = _refused(["room", "import-map", str(ros_map), *args, "--out", str(out)], capsys)
+    assert says in err
+    assert not out.parent.exists() or list(out.parent.iterdir()) == []
+
+
+def test_import_map_of_a_broken_map_is_one_line_and_writes_nothing(ros_map, tmp_path, capsys):
+    ros_map.write_text("image: [")
+    out = tmp_path / "room.toml"
+    assert "is not a map YAML file" in _refused(["room", "import-map", str(ros_map), "--front", "0", "0", "90",
+                                                 "--out", str(out)], capsys)
+    assert not out.exists()
+    (tmp_path / "hall.pgm").write_bytes(b"P5\n")
+    ros_map.write_text("image: hall.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")
+    assert "cannot read its image" in _refused(["room", "import-map", str(ros_map), "--front", "0", "0", "90",
+                                                "--out", str(out)], capsys)

@@ -132,3 +132,23 @@ def test_a_long_run_says_how_far_it_is_every_few_seconds(capsys):
         progress(game)
     assert capsys.readouterr().err.splitlines() == ["game 3 of 500", "game 6 of 500", "game 9 of 500"]
     assert progress.done == 10
+
+
+def test_without_store_teaching_goes_into_the_facility_and_training_says_whose_it_was(tmp_path):
+    facility = tmp_path / "facility"
+    taught = tangy("teach", "bingo", "--auto", "--teacher", "scripted", "--games", "1", "--teacher-id", "ann",
+                   "--facility", str(facility))
+    assert taught.returncode == 0, taught.stderr
+    assert f"stored in {facility / 'demonstrations.db'}" in taught.stdout
+    assert "Bingo demonstrations by ann" in tangy("demos", "list", "bingo", "--facility", str(facility)).stdout
+    trained = tangy("train", "bingo", "--demos", str(facility / "demonstrations.db"), "--facility", str(facility))
+    assert trained.returncode == 0, trained.stderr
+    listed = tangy("policy", "list", "bingo", "--facility", str(facility)).stdout
+    assert listed.startswith("* ") and "by ann, seed 0" in listed
+
+
+def test_auto_teaching_without_teacher_uses_the_activitys_scripted_teacher(tmp_path):
+    """It used to stop at "--auto needs --teacher FILE" although the activity ships one."""
+    auto = tangy("teach", "trivia", "--auto", "--games", "1", "--questions", "1", "--store", str(tmp_path / "t.db"))
+    assert auto.returncode == 0, auto.stderr
+    assert "scripted demonstrated 1 game" in auto.stdout

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from tangy_plugins.activities.bingo.behaviors import CELEBRATE, GIGGLE, POINT_TO_TABLET, WAVE
 
 from tangy_bt.behavior import ARM_JOINTS
 from tangy_bt.motion.body import Body
@@ -19,6 +18,7 @@ from tangy_bt.motion.learn import gesture_trajectory, learn_gesture, retargeted_
 from tangy_bt.motion.retarget import retarget
 from tangy_bt.motion.skeleton import JOINTS, SkeletonClip, read_clip
 from tangy_bt.motion.time_parameterisation import JointTrajectory, time_parameterise
+from tangy_plugins.activities.bingo.behaviors import CELEBRATE, GIGGLE, POINT_TO_TABLET, WAVE
 
 MOCAP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap"
 CLIPS = sorted(MOCAP.glob("*.bvh"))

@@ -6,12 +6,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from tangy_plugins.sensors.skeleton_files import read_recording
 
 from tangy_bt.errors import PluginError, TangyError
 from tangy_bt.motion.bvh import read_bvh
 from tangy_bt.motion.filtering import clean, fill_gaps
 from tangy_bt.motion.skeleton import read_clip, write_csv, write_json
+from tangy_plugins.sensors.skeleton_files import read_recording
 
 MOCAP = next(p for p in Path(__file__).resolve().parents if p.name == "tests") / "data" / "mocap"
 # frames and frame time as the mocap README lists them

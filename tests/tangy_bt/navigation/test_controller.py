@@ -8,9 +8,9 @@ import math
 import pytest
 
 from tangy_bt.navigation.controller import Command, PurePursuit, integrate
-from tangy_bt.navigation.grid import from_room
+from tangy_bt.navigation.floor_plan import RESIDENT_RADIUS, default_room
 from tangy_bt.navigation.planner import GlobalPlanner, approach_pose
-from tangy_bt.navigation.room import RESIDENT_RADIUS, default_room
+from tangy_bt.navigation.room_grid import from_room
 from tangy_bt.safety import CONTROL_RATE_HZ, SafetyLimits, SafetyViolation
 
 DT = 1.0 / CONTROL_RATE_HZ

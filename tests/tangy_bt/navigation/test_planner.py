@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from tangy_bt.navigation.grid import from_room
+from tangy_bt.navigation.floor_plan import RESIDENT_RADIUS, default_room
 from tangy_bt.navigation.planner import GlobalPlanner, NoPath, approach_pose, robot_radius
-from tangy_bt.navigation.room import RESIDENT_RADIUS, default_room
+from tangy_bt.navigation.room_grid import from_room
 
 
 @pytest.fixture(scope="module")

@@ -11,8 +11,11 @@ import pytest
 from py_trees.common import Access, ComparisonExpression, Status
 
 from tangy_bt.errors import PolicyError
+from tangy_bt.learning.decision import Decision, DecisionSource
+from tangy_bt.learning.policy import PolicyAnswer
 from tangy_bt.nodes import DECISION, STATE
 from tangy_bt.nodes.stochastic_selector import StochasticSelector
+from tangy_bt.review import Instead, Verdict
 
 
 class Recorder(py_trees.behaviour.Behaviour):
@@ -141,7 +144,16 @@ def test_a_failing_child_is_excluded_and_another_drawn_in_the_same_tick():
     assert fine.started == 50
     client = py_trees.blackboard.Client(name="reader")
     client.register_key(key=DECISION, access=Access.READ)
-    assert client.get(DECISION)["behavior"] == "fine"
+    assert client.get(DECISION).behavior == "fine"
+
+
+def test_the_draw_is_a_decision_with_the_answers_source_support_and_redraws():
+    broken, fine = Recorder("broken", final=Status.FAILURE), Recorder("fine")
+    answer = PolicyAnswer({"broken": 1.0, "fine": 1e-9}, DecisionSource.SAFE_FALLBACK, support=3)
+    root = selector([broken, fine], lambda s: answer)
+    root.tick_once()
+    assert root.blackboard.get(DECISION) == Decision("fine", {"x": "a"}, {"broken": 1.0, "fine": 1e-9},
+                                                     DecisionSource.SAFE_FALLBACK, support=3, redraws=("broken",))
 
 
 def test_fails_when_every_child_with_probability_fails():
@@ -172,7 +184,7 @@ def supervised(children, policy, answers):
     asked = []
 
     def review(decision):
-        asked.append(decision["behavior"])
+        asked.append(decision.behavior)
         return answers.pop(0)
 
     write_state({"x": "a"})
@@ -182,7 +194,7 @@ def supervised(children, policy, answers):
 
 def test_a_reviewed_draw_waits_without_starting_until_it_is_let_go():
     greet = Recorder("greet")
-    root, asked = supervised([greet], lambda s: {"greet": 1.0}, ["wait", "wait", "go"])
+    root, asked = supervised([greet], lambda s: {"greet": 1.0}, [Verdict.WAIT, Verdict.WAIT, Verdict.GO])
     root.tick_once()
     root.tick_once()
     assert root.status == Status.RUNNING and greet.started == 0 and root.tip() is root
@@ -192,12 +204,52 @@ def test_a_reviewed_draw_waits_without_starting_until_it_is_let_go():
 
 def test_a_skipped_draw_is_drawn_again_without_it_and_a_pick_replaces_it():
     joke, call = Recorder("joke"), Recorder("call")
-    root, asked = supervised([joke, call], lambda s: {"joke": 0.5, "call": 0.5}, ["skip", "go"])
+    root, asked = supervised([joke, call], lambda s: {"joke": 0.5, "call": 0.5}, [Verdict.SKIP, Verdict.GO])
     root.tick_once()
     assert len(asked) == 2 and asked[0] != asked[1] and (joke.started, call.started).count(1) == 1
     joke, call = Recorder("joke"), Recorder("call")
-    root, _ = supervised([joke, call], lambda s: {"call": 1.0}, ["joke"])
+    root, _ = supervised([joke, call], lambda s: {"call": 1.0}, [Instead("joke")])
     root.tick_once()
     decision = root.blackboard.get(DECISION)
     assert (joke.started, call.started) == (1, 0)
-    assert (decision["behavior"], decision["source"], decision["drawn"]) == ("joke", "caregiver", "call")
+    assert (decision.behavior, decision.source, decision.drawn) == ("joke", DecisionSource.CAREGIVER, "call")
+
+
+class Impossible(Recorder):
+    """A behavior that says it cannot start now (as ExecuteBehavior does when its bind fails)."""
+
+    def why_not(self) -> str:
+        return "nobody asked for help"
+
+
+class Watching(Recorder):
+    """RUNNING until the room changes (an interruptible wait)."""
+
+    changed = False
+
+    def room_changed(self) -> bool:
+        return self.changed
+
+
+def test_a_draw_that_cannot_start_is_never_proposed_to_the_caregiver():
+    help_, call = Impossible("help"), Recorder("call")
+    root, asked = supervised([help_, call], lambda s: {"help": 1.0, "call": 1e-9}, [Verdict.GO])
+    root.tick_once()
+    assert asked == ["call"] and (help_.started, call.started) == (0, 1)
+
+
+def test_the_fresh_draw_after_a_change_in_the_room_is_reviewed_too():
+    wait = Watching("wait", ticks=100)
+    root, asked = supervised([wait], lambda s: {"wait": 1.0}, [Verdict.GO, Verdict.WAIT])
+    root.tick_once()
+    assert wait.started == 1 and asked == ["wait"]
+    wait.changed = True
+    root.tick_once()
+    assert asked == ["wait", "wait"] and wait.started == 1, "the redraw waits for the caregiver"
+
+
+def test_a_caregiver_picking_a_behavior_named_wait_starts_it_instead_of_stalling():
+    wait, call = Recorder("wait"), Recorder("call")
+    root, asked = supervised([wait, call], lambda s: {"call": 1.0}, [Instead("wait")])
+    root.tick_once()
+    assert (wait.started, call.started) == (1, 0) and root.status == Status.SUCCESS and asked == ["call"]

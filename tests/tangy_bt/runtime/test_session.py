@@ -7,10 +7,10 @@ from collections import Counter
 
 import py_trees
 import pytest
-from tangy_plugins.behaviors.sim_speech import speech_seconds
 
 from tangy_bt.runtime.session import Session, SessionSettings
 from tangy_bt.safety import CONTROL_RATE_HZ
+from tangy_bt.speech_audio import speech_seconds
 
 
 @pytest.fixture
@@ -22,10 +22,12 @@ def session_for(registry, bingo, table3_policy):
 
 @pytest.fixture(scope="module")
 def hundred_games(registry, bingo, table3_policy):
-    """100 games, seeds 0-99, with every base step recorded."""
+    """100 games, seeds 0-99, with every base step recorded, in the plain room: what they check is
+    the game and the base's straight drive; the default room's hundred games, planned trips and all,
+    are tests/plugins/behaviors/test_planned_navigation.py's (ten times slower a game)."""
     games = []
     for seed in range(100):
-        session = Session(bingo, table3_policy, registry, SessionSettings(seed=seed))
+        session = Session(bingo, table3_policy, registry, SessionSettings(seed=seed, room=None))
         steps = []
         session.env.motion_observers.append(lambda t, a, b, steps=steps: steps.append((t, a, b)))
         succeeded = session.run()
@@ -155,3 +157,27 @@ def test_a_game_that_cannot_finish_in_time_reports_a_timeout(session_for):
     session = session_for(0, max_minutes=1)
     assert session.run() is False
     assert session.events.of_type("end")[-1]["outcome"] == "timeout"
+
+
+def test_a_game_given_no_room_plays_in_the_default_room_and_plans_its_trips(session_for):
+    session = session_for(0)
+    assert session.env.plan.name == "Default activity room"
+    assert type(session.robot.executors["navigation"]).__name__ == "PlannedNavigation"
+    assert session.run()
+    assert session.events.of_type("navigation"), "each trip planned and reported"
+
+
+def test_the_plain_room_is_still_there_by_asking_for_it(session_for):
+    session = session_for(0, room=None)
+    assert session.env.plan is None
+    assert type(session.robot.executors["navigation"]).__name__ != "PlannedNavigation"
+    assert session.run()
+    assert not session.events.of_type("navigation")
+
+
+def test_a_robot_in_a_room_keeps_its_own_navigation_and_a_named_driver_wins():
+    from tangy_bt.navigation.floor_plan import default_room
+
+    assert SessionSettings(environment="ros", drivers={"navigation": "ros"}).chosen_drivers() == {"navigation": "ros"}
+    assert SessionSettings(environment="ros").chosen_drivers() == {}
+    assert SessionSettings(room=default_room(), drivers={"navigation": "sim"}).chosen_drivers() == {"navigation": "sim"}

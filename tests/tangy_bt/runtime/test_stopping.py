@@ -16,7 +16,7 @@ from tangy_bt.runtime.clock import SimClock
 from tangy_bt.runtime.robot import Robot
 from tangy_bt.runtime.session import Session, SessionSettings
 from tangy_bt.runtime.stopping import OPERATIONS, Confirmation
-from tangy_bt.sim.room import simulated_room
+from tangy_bt.sim.simulated_room import simulated_room
 
 
 def tick_until(session: Session, condition, ticks: int = 2000) -> None:

@@ -25,6 +25,7 @@ def test_a_game_is_kept_with_its_header_every_event_and_its_outcome(facility, tm
     header = lines[0]
     assert header["record"] == "header" and header["kind"] == "game" and header["activity"] == "bingo"
     assert header["seed"] == 3 and header["options"] == {"pattern": "line"} and header["who"]
+    assert header["named"] is False  # nobody named: "who" is the computer's account, no person
     assert header["policy"]["file"] is None and len(header["policy"]["training_hash"]) == 64
     assert kept.id == header["id"] and kept.path.name == f"{kept.id}.jsonl"
     assert lines[-1]["record"] == "outcome" and lines[-1]["outcome"] == "win"
@@ -77,6 +78,7 @@ def test_each_scripted_teaching_game_is_kept_as_a_teaching_session(facility, tmp
     kept = SessionArchive(facility).summaries()
     assert sorted((s.header["kind"], s.header["who"], s.header["settings"]["game"]) for s in kept) == [  # same second
         ("teaching", "Nadia", 1), ("teaching", "Nadia", 2)]
+    assert all(s.header["named"] for s in kept)
     assert all(s.outcome is not None for s in kept)
 
 

@@ -96,6 +96,21 @@ def test_scenarios_refuse_unknown_players_and_names(teaching):
         teaching.stage("press_help", "p9")
     with pytest.raises(TangyError, match="no scenario 'dance'"):
         teaching.stage("dance", "p1")
+    with pytest.raises(TangyError, match="press_help needs a player: one of p1, p2"):
+        teaching.stage("press_help")
+
+
+def test_a_group_scenario_takes_no_player_and_refuses_one(registry, store):
+    """Trivia's nobody_answers is about the whole room: it used to accept a player and ignore it."""
+    trivia = registry.activity("trivia")
+    with TeachingSession(trivia, registry, store, teacher="ann",
+                         settings=TeachingSettings(players=2, skip_motion=True)) as teach:
+        assert {n for n, s in teach.scenarios.items() if not s.takes_player} == {"nobody_answers"}
+        teach.command("ask_question")
+        with pytest.raises(TangyError, match="nobody_answers is for the whole group: stage it without a player"):
+            teach.stage("nobody_answers", "p1")
+        assert teach.state()["time"] == "early"  # refused before anything was staged
+        assert teach.stage("nobody_answers")["time"] == "up"
 
 
 def test_teaching_speed_shortens_demonstrations_only(bingo, registry, store):
@@ -162,11 +177,11 @@ def test_the_teacher_chooses_whom_to_go_to_and_the_pair_is_the_same(teaching, st
     with pytest.raises(TangyError, match="p3 is not asking for help; asking now: p1 .*, p2 "):
         teaching.command("navigate_to_player", "p3")
     chosen = teaching.command("navigate_to_player", "p2")
-    assert teaching.parts.robot.env.user_at_robot().id == "p2"
+    assert teaching.parts.robot.env.player_at_robot().id == "p2"
     assert chosen.state["help"] == "requested" and chosen.behavior == "navigate_to_player"
     teaching.command("navigate_to_front")
     teaching.command("navigate_to_player")  # no choice: the longest-waiting
-    assert teaching.parts.robot.env.user_at_robot().id == "p1"
+    assert teaching.parts.robot.env.player_at_robot().id == "p1"
 
 
 @pytest.mark.parametrize("teacher", ["Ann\x00", "Ann\r\nBob", "\x1b[2JAnn", "", "A" * 41])

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+
 from tangy_plugins.activities.bingo.card import BingoCard, read_card
 from tangy_plugins.activities.bingo.numbers import FREE, label
 from tangy_plugins.activities.bingo.patterns import PATTERNS

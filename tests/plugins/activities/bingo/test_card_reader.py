@@ -6,13 +6,13 @@ import collections
 
 import numpy as np
 import pytest
+
+from tangy_bt.roster import RosterEntry
 from tangy_plugins.activities.bingo.card import read_card
 from tangy_plugins.activities.bingo.card_reader import CardReader, Registry
 from tangy_plugins.activities.bingo.card_scenes import Distortion, scene
 from tangy_plugins.activities.bingo.patterns import PATTERNS
 from tangy_plugins.activities.bingo.printed_cards import make_cards
-
-from tangy_bt.roster import RosterEntry
 
 LINE = PATTERNS["line"]
 

@@ -13,9 +13,11 @@ VISION = {"user_view": "vision", "help_requests": "vision"}
 
 @pytest.fixture(scope="module")
 def vision_games(registry, bingo, table3_policy):
+    """In the plain room: the cameras and readers are under test, not the trips (the default
+    room's vision games are measured by bench/card_vision.py --games)."""
     games = []
     for seed in range(100):
-        session = Session(bingo, table3_policy, registry, SessionSettings(seed=seed, drivers=VISION))
+        session = Session(bingo, table3_policy, registry, SessionSettings(seed=seed, drivers=VISION, room=None))
         games.append((session, session.run()))
     return games
 

@@ -10,10 +10,10 @@ from collections import Counter
 from importlib import resources
 
 import pytest
-from tangy_plugins.activities.trivia.residents import TriviaResident
 
 from tangy_bt.runtime.session import Session, SessionSettings, default_policy
 from tangy_bt.teaching.teacher_model import TeacherModel
+from tangy_plugins.activities.trivia.residents import TriviaResident
 
 #: "Question asked, no answer yet": the robot has just asked, at the front, nobody is asking for help.
 JUST_ASKED = {"robot_behavior": "ask_question", "robot_location": "front", "question": "open", "answers": "none",
@@ -33,9 +33,10 @@ def starter_policy(trivia):
 
 @pytest.fixture(scope="module")
 def games(registry, trivia, starter_policy):
+    """In the plain room, whose trips are straight: the game is under test, not the room."""
     played = []
     for seed in range(100):
-        with Session(trivia, starter_policy, registry, SessionSettings(seed=seed)) as session:
+        with Session(trivia, starter_policy, registry, SessionSettings(seed=seed, room=None)) as session:
             played.append((session, session.run()))
     return played
 

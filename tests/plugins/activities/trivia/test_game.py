@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from tangy_plugins.activities.trivia.game import TriviaGame, names
-from tangy_plugins.activities.trivia.questions import Question
 
 from tangy_bt.activity import NotApplicable, Player
 from tangy_bt.behavior import Command
 from tangy_bt.events import EventLog
 from tangy_bt.runtime.clock import SimClock
 from tangy_bt.world import RobotState
+from tangy_plugins.activities.trivia.game import TriviaGame, names
+from tangy_plugins.activities.trivia.questions import Question
 
 ROSTER = [Player("p1", "Ada", 1, (-1.0, 2.5)), Player("p2", "Bert", 2, (0.0, 2.5)), Player("p3", "Cleo", 3, (1.0, 2.5))]
 QUESTIONS = [Question("q1", "food", "Which is a fruit?", ("Leek", "Apple", "Kale", "Oats"), "B", "It keeps the doctor away"),
@@ -120,10 +120,10 @@ def test_goodbye_comes_after_the_last_answer_with_the_scores_best_first(game):
 def test_going_to_a_player_who_asked_for_help_and_helping_them_there(game):
     do(game, "ask_question")
     go = game.bind("navigate_to_player", world(game, help_since={"p2": 3.0}))
-    assert (go.destination, go.user) == ("p2", "p2")
-    at_bert = RobotState(behavior="navigate_to_player", position=(0.0, 1.8), user="p2")
+    assert (go.destination, go.player) == ("p2", "p2")
+    at_bert = RobotState(behavior="navigate_to_player", position=(0.0, 1.8), player="p2")
     repeat = game.bind("repeat_question", world(game, help_since={"p2": 3.0}, robot=at_bert))
-    assert repeat.user == "p2" and repeat.speech.startswith("Let me read it again. Which is a fruit?")
+    assert repeat.player == "p2" and repeat.speech.startswith("Let me read it again. Which is a fruit?")
 
 
 def test_names_are_joined_the_way_they_are_said():

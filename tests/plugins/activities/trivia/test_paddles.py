@@ -9,13 +9,13 @@ import sys
 import cv2
 import numpy as np
 import pytest
-from tangy_plugins.activities.trivia.paddle_reader import PaddleReader
-from tangy_plugins.activities.trivia.paddle_scenes import OUT_H, OUT_W, RoomCamera
-from tangy_plugins.activities.trivia.paddles import MAX_PLAYERS, load_registry, make_paddles, markers_for
 
 from tangy_bt.errors import TangyError
 from tangy_bt.roster import RosterEntry
-from tangy_bt.sim.room import seat_positions
+from tangy_bt.sim.simulated_room import seat_positions
+from tangy_plugins.activities.trivia.paddle_reader import PaddleReader
+from tangy_plugins.activities.trivia.paddle_scenes import OUT_H, OUT_W, RoomCamera
+from tangy_plugins.activities.trivia.paddles import MAX_PLAYERS, load_registry, make_paddles, markers_for
 
 READABLE = 0.995  # a marker and its white margin all in view
 

@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from tangy_plugins.activities.trivia import questions as bank
 
 from tangy_bt.errors import TangyError
+from tangy_plugins.activities.trivia import questions as bank
 
 HEADER = "id,category,question,a,b,c,d,correct,hint\n"
 GOOD = HEADER + ("my-1,local history,When did our home open?,1975,1982,1990,2001,B,Before the Olympics came\n"

@@ -5,13 +5,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from tangy_plugins.activities.trivia.questions import Question
-from tangy_plugins.activities.trivia.residents import TriviaProfile, TriviaResident
 
 from tangy_bt.activity import Player
 from tangy_bt.errors import TangyError
 from tangy_bt.runtime.clock import SimClock
 from tangy_bt.teaching.session import TeachingSession, TeachingSettings
+from tangy_plugins.activities.trivia.questions import Question
+from tangy_plugins.activities.trivia.residents import TriviaProfile, TriviaResident
 
 QUESTION = Question("q", "music", "Who sang Jolene?", ("Cher", "Dolly Parton", "Adele", "Bjork"), "B", "Her name rhymes")
 

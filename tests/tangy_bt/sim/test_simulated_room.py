@@ -10,7 +10,7 @@ from tangy_bt.registry import load_plugins
 from tangy_bt.roster import RosterEntry
 from tangy_bt.runtime.clock import SimClock
 from tangy_bt.runtime.environment import EnvironmentRequest
-from tangy_bt.sim.room import DEFAULT_NAMES, seat_positions, simulated_room
+from tangy_bt.sim.simulated_room import DEFAULT_NAMES, seat_positions, simulated_room
 
 
 def room(activity: str, residents=None, players: int = 6):

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tangy_bt.errors import TangyError
-from tangy_bt.navigation import room as rooms
+from tangy_bt.navigation import floor_plan as rooms
 
 
 def test_the_default_room_has_two_tables_of_six_and_a_front():

@@ -1,0 +1,51 @@
+"""docs/robot.md's "Try it without a robot": its commands, run as written (on a free port)."""
+
+from __future__ import annotations
+
+import re
+import shlex
+import signal
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("roslibpy")
+DOC = Path(__file__).resolve().parents[3] / "docs" / "robot.md"
+
+
+def documented_commands() -> list[list[str]]:
+    section = DOC.read_text().split("## Try it without a robot", 1)[1].split("\n## ", 1)[0]
+    blocks = re.findall(r"```sh\n(.*?)```", section, re.S)
+    return [shlex.split(line) for block in blocks for line in block.splitlines() if line.strip()]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_the_documented_fake_robot_serves_passes_its_check_and_plays_over_the_wire(tmp_path):
+    fake, check, run = documented_commands()
+    assert fake[:3] == ["tangy", "robot", "fake"] and check[:3] == ["tangy", "robot", "check"]
+    port = str(free_port())
+    commands = [[sys.executable, "-m", "tangy_bt.cli", *(port if a == "9090" else a for a in c[1:])]
+                for c in (fake, check, run)]
+    server = subprocess.Popen(commands[0], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        ready = server.stdout.readline()
+        assert "serves rosbridge at ws://127.0.0.1:" + port in ready, ready + server.stderr.read()
+        checked = subprocess.run(commands[1], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+        assert checked.returncode == 0, checked.stdout + checked.stderr
+        played = subprocess.run(commands[2], cwd=tmp_path, capture_output=True, text=True, timeout=180)
+    finally:
+        server.send_signal(signal.SIGINT)
+        server.wait(timeout=30)
+    out = played.stdout + played.stderr
+    assert 'Tangy to everyone: "Hi!' in out and "(wave)" in out and "The next number is" in out
+    assert "link to the robot dropped" not in out and "internal error" not in out
+    assert "Game over: stopped after 1 minutes" in out
+    assert server.returncode == 0
