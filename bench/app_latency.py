@@ -55,6 +55,7 @@ import argparse
 import http.client
 import json
 import os
+import re
 import socket
 import statistics
 import subprocess
@@ -68,7 +69,7 @@ from pathlib import Path
 from playwright.sync_api import Error as PlaywrightError
 from playwright.sync_api import sync_playwright
 
-from tangy_bt.app.pages import STOP_BUTTON
+from tangy_bt.app.frame import STOP_BUTTON
 
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync"]
@@ -111,8 +112,8 @@ def endpoint(stop_port: int, path: str) -> dict:
 
 
 class EventLog:
-    """The game's events file, read incrementally (the bench polls it every 10 ms: re-reading the
-    whole file each time would itself load the 2 cores being measured)."""
+    """The game's events, from its session record, read incrementally (the bench polls it every
+    10 ms: re-reading the whole file each time would itself load the 2 cores being measured)."""
 
     def __init__(self, path: Path) -> None:
         self.path, self.offset, self.events = path, 0, []
@@ -123,7 +124,8 @@ class EventLog:
             data = file.read()
         complete = data.rfind(b"\n") + 1
         self.offset += complete
-        self.events += [json.loads(line) for line in data[:complete].splitlines() if line.strip()]
+        lines = (json.loads(line) for line in data[:complete].splitlines() if line.strip())
+        self.events += [line for line in lines if "record" not in line]  # the record's other lines are not events
         return self.events
 
 
@@ -238,6 +240,37 @@ def game_screenshots(browser, url: str, out: Path) -> None:
         page.wait_for_timeout(1500)
         page.screenshot(path=str(out / f"facilitate-{name}.png"))
         page.close()
+
+
+def history_screenshots(browser, url: str, out: Path, facility: Path) -> None:
+    """History with a simulated game kept (Bingo seed 3: Harold asks for help at 4:38), and its
+    replay at the robot driving to him, the tree open; the Tree panel of a running game."""
+    subprocess.run([sys.executable, "-m", "tangy_bt.cli", "run", "bingo", "--seed", "3", "--quiet", "--facility",
+                    str(facility)], check=True)
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(url + "/history")
+    page.get_by_role("button", name="Replay").first.wait_for()
+    page.wait_for_timeout(500)
+    page.screenshot(path=str(out / "history-desktop.png"))
+    page.get_by_role("button", name=re.compile("-bingo-")).last.click()  # the oldest: the simulated game
+    page.get_by_role("button", name="Harold asks for help (4:38)").click()
+    page.get_by_role("button", name="Next decision").click()
+    page.get_by_text("Tree: what Tangy's behavior tree was doing").click()
+    page.evaluate("window.scrollTo(0, 0)")  # the header is fixed: a full-page shot taken scrolled shows it mid-page
+    page.wait_for_timeout(1000)
+    page.screenshot(path=str(out / "replay-desktop.png"), full_page=True)
+    page.close()
+
+
+def tree_panel_screenshot(browser, url: str, out: Path) -> None:
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(url)
+    page.get_by_text("Tree: what Tangy's behavior tree is doing").click()
+    page.get_by_role("treeitem").first.wait_for()
+    page.wait_for_timeout(500)
+    page.get_by_text("Tree: what Tangy's behavior tree is doing").locator("../../..").screenshot(
+        path=str(out / "tree-panel.png"))
+    page.close()
 
 
 CASES = ("idle", "clients", "tabs", "learned", "gesture", "training")
@@ -509,15 +542,18 @@ def main() -> None:
                 behaviors_screenshots(browser, url, args.screenshots)
                 learned_and_activity_screenshots(browser, url, args.screenshots)
                 study_screenshots(browser, url, args.screenshots)
+                history_screenshots(browser, url, args.screenshots, folder / "facility")
             tab, other = (browser.new_page(viewport={"width": 1280, "height": 800}) for _ in range(2))
             tab.goto(url)
             tab.get_by_role("button", name="Start game").click()
             tab.get_by_text("Bingo: running").wait_for()
-            log = EventLog(next((folder / "facility" / "events").glob("*-bingo.jsonl")))  # the app keeps it there
+            kept = sorted((folder / "facility" / "sessions").glob("*-bingo-*.jsonl"))
+            log = EventLog(kept[-1])  # this game's record: the newest
             other.goto(url)
             if args.screenshots:
                 time.sleep(12)
                 game_screenshots(browser, url, args.screenshots)
+                tree_panel_screenshot(browser, url, args.screenshots)
             page_ms = page_latency(tab, log, args.seconds) if "idle" in cases else []
             for case in cases:
                 started = time.monotonic()

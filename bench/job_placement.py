@@ -75,9 +75,8 @@ def learn_gesture_job() -> Any:
 
 
 def paddles_job(folder: Path) -> Any:
+    from tangy_bt.sim.simulated_room import default_residents
     from tangy_plugins.activities.trivia.paddles import make_paddles
-
-    from tangy_bt.sim.room import default_residents
 
     return lambda: make_paddles(default_residents(1), folder / "paddles")
 

@@ -19,9 +19,9 @@ import time
 
 import numpy as np
 
-from tangy_bt.navigation.grid import from_room
+from tangy_bt.navigation.floor_plan import parse
 from tangy_bt.navigation.planner import GlobalPlanner, NoPath, approach_pose
-from tangy_bt.navigation.room import parse
+from tangy_bt.navigation.room_grid import from_room
 
 
 def big_room() -> dict:
@@ -74,7 +74,7 @@ def main() -> None:
 def localisation(games: int) -> None:
     import math
 
-    from tangy_bt.navigation.room import default_room
+    from tangy_bt.navigation.floor_plan import default_room
     from tangy_bt.registry import load_plugins
     from tangy_bt.runtime.session import Session, SessionSettings, default_policy
 

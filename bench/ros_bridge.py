@@ -1,5 +1,5 @@
 """Tangy over the rosbridge protocol on loopback, against the test robot
-(``tests/tangy_bt/ros/rosbridge_robot.py``: a websockets rosbridge server with the simulated room
+(``tangy_bt/ros/fake_robot.py``: a websockets rosbridge server with the simulated room
 behind it), through the real client (roslibpy 2.1, asyncio transport):
 
 - per command: goal sent → result heard → the executor no longer busy (the behavior can end), for
@@ -7,7 +7,10 @@ behind it), through the real client (roslibpy 2.1, asyncio transport):
   its feedback, here after the test robot's first 10 Hz base step);
   a service round trip (``/rosapi/get_time``) and a published message reaching the robot;
 - sensors: messages per second the client takes in from a flood of poses while camera images
-  (``sensor_msgs/CompressedImage``, a 640×480 JPEG) arrive at 10 Hz;
+  (``sensor_msgs/CompressedImage``, a 640×480 JPEG) arrive at 10 Hz, taken as the card and
+  paddle readers take them (:class:`tangy_bt.ros.images.CameraFrames`, each new image decoded
+  once, on the tick); and what one new 1280×720 card image costs the tick: decoding it, and the
+  card reader reading it;
 - stop → cancel on the wire: ``env.stop()`` with a goal running → the robot has read
   ``cancel_action_goal`` (goal: median ≤ 100 ms).
 
@@ -18,9 +21,7 @@ from __future__ import annotations
 
 import argparse
 import base64
-import importlib.util
 import statistics
-import sys
 import threading
 import time
 import tomllib
@@ -32,12 +33,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def load_test_robot():
-    path = ROOT / "tests" / "tangy_bt" / "ros" / "rosbridge_robot.py"
-    spec = importlib.util.spec_from_file_location("rosbridge_robot", path)
-    module = importlib.util.module_from_spec(spec)
-    sys.modules["rosbridge_robot"] = module
-    spec.loader.exec_module(module)
-    return module
+    from tangy_bt.ros import fake_robot
+
+    return fake_robot
 
 
 def ms(values: list[float]) -> str:
@@ -64,6 +62,7 @@ def main() -> None:
     from tangy_bt.registry import load_plugins
     from tangy_bt.ros import environment
     from tangy_bt.ros.actions import GoalTracker
+    from tangy_bt.ros.images import CameraFrames
     from tangy_bt.ros.latest import Latest
     from tangy_bt.ros.profile import Endpoint, parse
     from tangy_bt.runtime.clock import WallClock
@@ -118,7 +117,8 @@ def main() -> None:
         jpeg = base64.b64encode(cv2.imencode(".jpg", frame, [cv2.IMWRITE_JPEG_QUALITY, 80])[1].tobytes()).decode()
         robot.server.topics["/camera/image/compressed"] = "sensor_msgs/msg/CompressedImage"
         robot.server.topics["/odom_flood"] = "geometry_msgs/msg/PoseWithCovarianceStamped"
-        images = Latest(env.link, Endpoint("/camera/image/compressed", "sensor_msgs/msg/CompressedImage", "topic"))
+        images = CameraFrames(env.link, Endpoint("/camera/image/compressed", "sensor_msgs/msg/CompressedImage",
+                                                 "topic"))
         poses = Latest(env.link, Endpoint("/odom_flood", "geometry_msgs/msg/PoseWithCovarianceStamped", "topic"))
         time.sleep(0.3)
         stop = threading.Event()
@@ -137,13 +137,20 @@ def main() -> None:
         t0 = time.perf_counter()
         flooding = threading.Thread(target=flood, daemon=True)
         flooding.start()
-        time.sleep(args.seconds)
+        ticks = 0
+        while time.perf_counter() - t0 < args.seconds:  # the tree's reads, at its 10 Hz
+            images.latest()
+            poses.get()
+            ticks += 1
+            time.sleep(0.1)
         stop.set()
         flooding.join()
         elapsed = time.perf_counter() - t0
         got_poses, got_images = poses.heard - start_poses, images.heard - start_images
         print(f"sensors: {got_poses / elapsed:.0f} pose messages/s taken in while camera images "
-              f"({len(jpeg) / 1024:.0f} KiB base64 JPEG) came at {got_images / elapsed:.1f} Hz, over {elapsed:.1f} s")
+              f"({len(jpeg) / 1024:.0f} KiB base64 JPEG) came at {got_images / elapsed:.1f} Hz and were read on "
+              f"{ticks} ticks, over {elapsed:.1f} s")
+        card_image_costs(robot, env, bingo, rb)
 
         # stop -> cancel on the wire ------------------------------------------------------
         env.trackers.append(nav)
@@ -162,6 +169,35 @@ def main() -> None:
     finally:
         env.close()
         robot.close()
+
+
+def card_image_costs(robot, env, bingo, rb, rounds: int = 20) -> None:
+    """One new card image on the tick: decoding the JPEG, and the card reader reading it."""
+    from tangy_bt.ros.images import decode
+    from tangy_plugins.activities.bingo.card import BingoCard
+    from tangy_plugins.activities.bingo.card_scenes import Distortion, scene
+    from tangy_plugins.activities.bingo.patterns import PATTERNS
+    from tangy_plugins.activities.bingo.vision import card_reader
+
+    rng = np.random.default_rng(2)
+    players = list(env.players())
+    cards = [BingoCard.generate(f"card-{i}", rng) for i in range(len(players))]
+    reader = card_reader(players, cards)
+    pattern = next(iter(PATTERNS.values()))
+    decoding, reading = [], []
+    for i in range(rounds):
+        frame = scene(cards[i % len(cards)], i % len(cards), players[i % len(cards)].name, set(),
+                      Distortion(tilt=20.0, turn=5.0, blur=0.5, noise=4.0, light=0.2), rng)
+        msg = rb.compressed_image(frame)
+        t0 = time.perf_counter()
+        seen = decode(msg, compressed=True)
+        decoding.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        view = reader.read(seen, set(), pattern)
+        reading.append(time.perf_counter() - t0)
+        assert view.card_id == i % len(cards), view
+    print(f"one new 1280x720 card image on the tick ({len(msg['data']) / 1024:.0f} KiB base64 JPEG): "
+          f"decode {ms(decoding)}; card reader {ms(reading)}")
 
 
 if __name__ == "__main__":

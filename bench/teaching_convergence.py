@@ -35,7 +35,7 @@ def main() -> None:
                               bingo.schema)
     visits: Counter[tuple[str, ...]] = Counter()
     for index in range(EVALUATION_GAMES):
-        session = Session(bingo, None, registry, SessionSettings(seed=10_000 + index), decide=model)
+        session = Session(bingo, None, registry, SessionSettings(seed=10_000 + index), draw_from=model)
         session.run()
         visits.update(bingo.schema.key(e["state"]) for e in session.events.of_type("behavior"))
     states = [dict(zip(bingo.schema.feature_names, key)) for key in visits]

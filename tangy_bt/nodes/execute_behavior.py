@@ -12,7 +12,7 @@ behavior a change the game watches — cancels the executors (``Game.interrupted
 from __future__ import annotations
 
 import dataclasses
-
+from collections.abc import Callable
 from typing import Any
 
 import py_trees
@@ -20,8 +20,10 @@ from py_trees.common import Access, Status
 
 from tangy_bt.activity import NotApplicable
 from tangy_bt.behavior import Command
+from tangy_bt.learning.decision import Decision, DecisionSource
 from tangy_bt.nodes import DECISION, STATE, WATCH, WORLD
 from tangy_bt.nodes.setup_args import require
+from tangy_bt.world import WorldState
 
 
 class ExecuteBehavior(py_trees.behaviour.Behaviour):
@@ -38,42 +40,62 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
             self.blackboard.register_key(key=key, access=Access.READ)
         self.robot: Any = None
         self.game: Any = None
+        #: Binds this behavior when the facility created it (the game knows nothing of it).
+        self.created: Callable[[WorldState], Command] | None = None
         self.events: Any = None
         self.command: Command | None = None
         self.not_applicable: str | None = None
         self._watched: Any = None
 
     def setup(self, **kwargs: Any) -> None:
+        """``created``: how the runtime binds each of the facility's created behaviors (name →
+        ``bind(world)``); the game binds, and hears about, only its own."""
         self.robot = require(kwargs, "robot", self.name)
         self.game = require(kwargs, "game", self.name)
         self.events = require(kwargs, "events", self.name)
+        self.created = kwargs.get("created", {}).get(self.name)
+
+    def _decision(self) -> Decision:
+        decision = self.blackboard.get(DECISION) if self.blackboard.exists(DECISION) else None
+        if decision is None or decision.behavior != self.name:  # ticked by a tree with no selector of ours
+            decision = Decision(self.name, self.blackboard.get(STATE), None, DecisionSource.TEACHER)
+        return decision
+
+    def _bind(self, decision: Decision) -> Command:
+        world = self.blackboard.get(WORLD)
+        if decision.to:  # a teacher's "go to this player"
+            world = dataclasses.replace(world, chosen=decision.to)
+        return self.created(world) if self.created else self.game.bind(self.name, world)
+
+    def why_not(self) -> str | None:
+        """Why this behavior cannot start in the room as it is now (None: it can), asked before it
+        is proposed to a supervising caregiver, so she is never shown what the robot cannot do.
+        A bind changes nothing in the game (``Game.bind``), so asking is free of side effects."""
+        try:
+            self._bind(self._decision())
+        except NotApplicable as reason:
+            return str(reason)
+        return None
 
     def initialise(self) -> None:
         self.not_applicable = None
-        decision = self.blackboard.get(DECISION) if self.blackboard.exists(DECISION) else None
-        if not decision or decision.get("behavior") != self.name:
-            decision = {"state": self.blackboard.get(STATE), "probabilities": None}
-        world = self.blackboard.get(WORLD)
-        if decision.get("user"):  # a teacher's "go to this player"
-            world = dataclasses.replace(world, chosen=decision["user"])
+        decision = self._decision()
         try:
-            command = self.game.bind(self.name, world)
+            command = self._bind(decision)
         except NotApplicable as reason:
             self.not_applicable = str(reason)
             self.feedback_message = f"not applicable: {reason}"
             return
         self.events.emit(
-            self.robot.clock.now(), "behavior", name=self.name,
-            state=decision["state"], probabilities=decision["probabilities"],
-            redrawn_after=decision.get("excluded", []), source=decision.get("source", "teacher"),
-            speech=command.speech, to=command.user_name, gesture=command.gesture.name if command.gesture else None,
+            self.robot.clock.now(), "behavior", **decision.to_event(),
+            speech=command.speech, to=command.player_name, gesture=command.gesture.name if command.gesture else None,
             tablet=command.tablet, destination=_destination(command),
             **({"wait": command.wait} if command.wait else {}),
         )
         self.command = command
         self._watched = self.blackboard.get(WATCH)
         self.robot.start(command)
-        self.game.started(command)
+        self._tell_game(self.game.started, command)
 
     def room_changed(self) -> bool:
         """Running an interruptible behavior while something the game watches has changed."""
@@ -88,14 +110,14 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
         if failure is not None:
             command, self.command = self.command, None
             self.robot.cancel(command)
-            self.game.interrupted(command)
+            self._tell_game(self.game.interrupted, command)
             self.feedback_message = f"failed: {failure}"
             self.events.emit(self.robot.clock.now(), "behavior_failed", name=self.name, reason=failure)
             return Status.FAILURE
         if busy:
             return Status.RUNNING
         command, self.command = self.command, None
-        self.game.completed(command)
+        self._tell_game(self.game.completed, command)
         self.robot.completed(command)
         return Status.SUCCESS
 
@@ -104,11 +126,16 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
             reason = "the room changed" if self.room_changed() else "preempted"
             command, self.command = self.command, None
             self.robot.cancel(command)
-            self.game.interrupted(command)
+            self._tell_game(self.game.interrupted, command)
             self.events.emit(self.robot.clock.now(), "interrupted", name=self.name, reason=reason)
+
+    def _tell_game(self, hook: Callable[[Command], None], command: Command) -> None:
+        """The game hears of its own behaviors only: a created one was never the game's."""
+        if self.created is None:
+            hook(command)
 
 
 def _destination(command: Command) -> str | None:
     if command.destination is None:
         return None
-    return command.user_name or ("the front of the room" if command.destination == "front" else command.destination)
+    return command.player_name or ("the front of the room" if command.destination == "front" else command.destination)

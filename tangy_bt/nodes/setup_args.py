@@ -1,4 +1,4 @@
-"""Reading what ``tree.setup(robot=..., game=..., events=...)`` hands to each node."""
+"""Reading what ``tree.setup(robot=..., game=..., events=..., created=...)`` hands to each node."""
 
 from __future__ import annotations
 

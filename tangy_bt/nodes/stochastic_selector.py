@@ -3,8 +3,9 @@
 It is written like ``py_trees.composites.Selector.tick``: on a fresh start it clears stale
 children and picks a ``current_child``, yields from the child's tick, mirrors RUNNING, and
 otherwise stops with the child's status. The pick is a sample from the policy's distribution
-over the children for the state on the blackboard. A child that fails is excluded and another
-is drawn in the same tick, as a selector moves on to its next option; when none with
+over the children for the state on the blackboard, and the draw is written to the blackboard
+as a :class:`~tangy_bt.learning.decision.Decision` for the leaf that carries it out. A child
+that fails is excluded and another is drawn in the same tick, as a selector moves on to its next option; when none with
 non-zero probability is left, the selector fails.
 
 An interruptible child (a wait, say) whose room has changed is preempted the way a memoryless
@@ -12,8 +13,11 @@ An interruptible child (a wait, say) whose room has changed is preempted the way
 new state in the same tick.
 
 With a ``review`` (supervised facilitation, after SPARC), a drawn child is not started until
-the review lets it go: the selector stays RUNNING while the review answers ``WAIT``, redraws
-without the child on ``SKIP``, or starts another child the review names instead.
+the review lets it go: the selector stays RUNNING while the review answers ``Verdict.WAIT``,
+redraws without the child on ``Verdict.SKIP``, or starts the child an :class:`Instead` names. A
+drawn child that says it cannot start now (``why_not``) is drawn again without, before the
+review sees it: the caregiver is shown only what the robot can do. Every draw is reviewed, also
+the fresh one after a change in the room.
 """
 
 from __future__ import annotations
@@ -26,14 +30,13 @@ import py_trees
 from py_trees.common import Access, Status
 
 from tangy_bt.errors import PolicyError
+from tangy_bt.learning.decision import Decision, DecisionSource
 from tangy_bt.nodes import DECISION, STATE
 from tangy_bt.nodes.choosing import room_changed, start_fresh
+from tangy_bt.review import Instead, Review, Verdict
 
 Distribution = Mapping[str, float]
 DistributionFn = Callable[[Mapping[str, str]], Distribution]
-#: A review's answers besides a behavior's name (start that one instead).
-GO, WAIT, SKIP = "go", "wait", "skip"
-Review = Callable[[Mapping[str, object]], str]
 
 
 class StochasticSelector(py_trees.composites.Selector):
@@ -74,6 +77,7 @@ class StochasticSelector(py_trees.composites.Selector):
         if self.status != Status.RUNNING or room_changed(self.current_child):
             start_fresh(self)
             self._excluded = set()
+            self._approved = False  # a fresh draw after a change in the room is reviewed too
             self.initialise()
         if not self.children:
             self.stop(Status.FAILURE)
@@ -87,17 +91,21 @@ class StochasticSelector(py_trees.composites.Selector):
                     yield self
                     return
             if self.review is not None and not self._approved:
-                verdict = self.review(self.blackboard.get(DECISION))
-                if verdict == WAIT:
-                    self.status = Status.RUNNING
-                    yield self
-                    return
-                if verdict == SKIP:
+                if _why_not(self.current_child) is not None:  # never proposed: it would fail at once
                     self._excluded.add(self.current_child.name)
                     self.current_child = None
                     continue
-                if verdict != GO:
-                    self.current_child = self._replace(verdict)
+                verdict = self.review(self.blackboard.get(DECISION))
+                if verdict is Verdict.WAIT:
+                    self.status = Status.RUNNING
+                    yield self
+                    return
+                if verdict is Verdict.SKIP:
+                    self._excluded.add(self.current_child.name)
+                    self.current_child = None
+                    continue
+                if isinstance(verdict, Instead):
+                    self.current_child = self._replace(verdict.behavior)
                 self._approved = True
             child = self.current_child
             yield from child.tick()
@@ -125,9 +133,7 @@ class StochasticSelector(py_trees.composites.Selector):
         chosen = next((c for c in self.children if c.name == behavior), None)
         if chosen is None:
             raise PolicyError(f"the review chose {behavior!r}, which selector '{self.name}' has no child for")
-        decision = dict(self.blackboard.get(DECISION))
-        decision.update(behavior=behavior, source="caregiver", drawn=decision["behavior"])
-        self.blackboard.set(DECISION, decision)
+        self.blackboard.set(DECISION, self.blackboard.get(DECISION).picked_by_caregiver(behavior))
         return chosen
 
     def _checked(self, distribution: Distribution) -> dict[str, float]:
@@ -157,10 +163,10 @@ class StochasticSelector(py_trees.composites.Selector):
         cumulative = np.cumsum(weights / weights.sum())
         index = min(int(np.searchsorted(cumulative, self.rng.random(), side="right")), len(options) - 1)
         chosen = options[index]
-        self.blackboard.set(DECISION, {
-            "behavior": chosen.name, "state": dict(state), "probabilities": dict(distribution),
-            "excluded": sorted(self._excluded), "source": getattr(answer, "source", "policy"),
-        })
+        self.blackboard.set(DECISION, Decision(
+            chosen.name, state, distribution, getattr(answer, "source", DecisionSource.POLICY),
+            support=getattr(answer, "support", None), redraws=tuple(sorted(self._excluded)),
+        ))
         return chosen
 
     def stop(self, new_status: Status = Status.INVALID) -> None:
@@ -168,3 +174,9 @@ class StochasticSelector(py_trees.composites.Selector):
             self._excluded = set()
         self._approved = False
         super().stop(new_status)
+
+
+def _why_not(child: py_trees.behaviour.Behaviour) -> str | None:
+    """Why ``child`` cannot start now, for a child that can tell (None: it can, or cannot tell)."""
+    check = getattr(child, "why_not", None)
+    return check() if check is not None else None

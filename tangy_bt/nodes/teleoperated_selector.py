@@ -13,6 +13,7 @@ import py_trees
 from py_trees.common import Access, Status
 
 from tangy_bt.errors import TangyError
+from tangy_bt.learning.decision import Decision, DecisionSource
 from tangy_bt.nodes import DECISION, STATE
 from tangy_bt.nodes.choosing import start_fresh
 
@@ -47,10 +48,8 @@ class TeleoperatedSelector(py_trees.composites.Composite):
                 return
             self.current_child = next(c for c in self.children if c.name == self.pending)
             self.pending = None
-            self.blackboard.set(DECISION, {
-                "behavior": self.current_child.name, "state": dict(self.blackboard.get(self.state_key)),
-                "probabilities": None, "excluded": [], "source": "teacher", "user": self.pending_user,
-            })
+            self.blackboard.set(DECISION, Decision(self.current_child.name, self.blackboard.get(self.state_key),
+                                                   None, DecisionSource.TEACHER, to=self.pending_user))
             self.pending_user = None
         child = self.current_child
         yield from child.tick()

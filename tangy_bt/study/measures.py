@@ -17,6 +17,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
+from tangy_bt.learning.decision import DecisionSource
 from tangy_bt.learning.store import Pair
 from tangy_bt.reading import MB, parse_json, read_text
 from tangy_bt.study.tables import StudyError
@@ -24,7 +25,7 @@ from tangy_bt.study.tables import StudyError
 #: Picks made while supervising a game are demonstrations, but not teaching time.
 SUPERVISING = "supervised-facilitation"
 #: Events the runtime itself writes; every other type is the activity's own.
-CORE_EVENTS = {"behavior", "interrupted", "help", "end", "console", "supervision"}
+CORE_EVENTS = {"behavior", "interrupted", "help", "end", "console", "supervision", "supervised"}
 
 
 @dataclass(frozen=True)
@@ -130,5 +131,5 @@ def game(name: str, events: list[dict[str, Any]]) -> GameMeasures:
         dict(Counter(e["type"] for e in events if e["type"] not in CORE_EVENTS)),
         sum(e["type"] == "help" for e in events), waits,
         sum(len(e.get("redrawn_after") or []) for e in behaviors),
-        sum(e.get("source") == "safe_behavior" for e in behaviors),
+        sum(e.get("source") == DecisionSource.SAFE_FALLBACK for e in behaviors),
         sum(e["type"] == "interrupted" for e in events))

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from tangy_bt import csv_cells
 from tangy_bt.atomic_files import atomic_writer
+from tangy_bt.facility_folder import FacilityFolder
 from tangy_bt.study import likert, sus, tlx
 from tangy_bt.study.tables import PARTICIPANT, StudyError, read_table
 
@@ -60,7 +61,7 @@ SUS_COLUMNS = (PARTICIPANT, *sus.ITEMS)
 
 
 def study_folder(facility: Path) -> Path:
-    return Path(facility) / "study"
+    return FacilityFolder(Path(facility)).study
 
 
 def resident_statements(facility: Path) -> dict[str, str]:

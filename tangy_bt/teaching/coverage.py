@@ -11,15 +11,18 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from tangy_bt.activity import Activity
+from tangy_bt.behaviors.library import facility_activity
+from tangy_bt.learning.decision import DecisionSource
 from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.learning.policy import PolicyAnswer, train
 from tangy_bt.learning.support_guard import SupportGuard
-from tangy_bt.registry import PluginRegistry
+from tangy_bt.registry import PluginRegistry, load_plugins
 from tangy_bt.runtime.session import Session, SessionSettings
 
 ENOUGH = 2
@@ -34,7 +37,8 @@ class Explorer:
     def __call__(self, state: Mapping[str, str]) -> PolicyAnswer:
         base = self.guard(state)
         uniform = self.explore / len(self.behaviors)
-        return PolicyAnswer({b: (1 - self.explore) * base.get(b, 0.0) + uniform for b in self.behaviors}, "explore")
+        return PolicyAnswer({b: (1 - self.explore) * base.get(b, 0.0) + uniform for b in self.behaviors},
+                            DecisionSource.EXPLORE)
 
 
 def reachable_states(activity: Activity, registry: PluginRegistry, demos: Demonstrations, *, games: int = 40,
@@ -49,9 +53,11 @@ def reachable_states(activity: Activity, registry: PluginRegistry, demos: Demons
     explorer = Explorer(SupportGuard(policy, activity), activity.schema.behaviors, explore)
     seen = Counter() if seen is None else seen
     for index in range(games):
+        # the plain room: a situation is the same however the base drove there, and a search in
+        # the default room (its laser and particle filter at every base step) is ten times slower
         settings = SessionSettings(players=players, seed=seed * 7919 + index, max_minutes=90,
-                                   options=dict(options or {}))
-        with Session(activity, policy, registry, settings, decide=explorer) as session:
+                                   options=dict(options or {}), room=None)
+        with Session(activity, policy, registry, settings, draw_from=explorer) as session:
             session.run()
             seen.update(activity.schema.key(e["state"]) for e in session.events.of_type("behavior"))
         if on_game is not None:
@@ -78,3 +84,12 @@ def gaps(demos: Demonstrations, reachable: Counter[tuple[str, ...]], *, enough: 
 def total_variation(p: Mapping[str, float], q: Mapping[str, float]) -> float:
     keys = set(p) | set(q)
     return 0.5 * float(np.sum([abs(p.get(k, 0.0) - q.get(k, 0.0)) for k in keys]))
+
+
+def coverage_gaps(activity_name: str, facility: Path, demos: Any, games: int = 10) -> list[Any]:
+    """The reachable situations taught fewer than twice (``tangy coverage``), for a caller that
+    runs it in a process of its own (the app's pool): its simulated games must not touch the
+    teaching session's blackboard, which py_trees keeps per process."""
+    registry = load_plugins()
+    activity = facility_activity(registry, activity_name, facility)
+    return gaps(demos, reachable_states(activity, registry, demos, games=games))

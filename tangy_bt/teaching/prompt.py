@@ -16,7 +16,7 @@ from tangy_bt.teaching.session import TeachingSession
 
 
 class TeachPrompt(cmd.Cmd):
-    intro = ("Teaching Tangy. 'state' shows what the robot sees, 'stage SCENARIO PLAYER' sets up a situation, "
+    intro = ("Teaching Tangy. 'state' shows what the robot sees, 'stage SCENARIO [PLAYER]' sets up a situation, "
              "'do BEHAVIOR' demonstrates, 'taught' lists what it has learned. 'help' for more.")
     prompt = "teach> "
 
@@ -49,15 +49,17 @@ class TeachPrompt(cmd.Cmd):
 
     def do_scenarios(self, arg: str) -> None:
         """scenarios: what can be staged"""
-        for name, what in self.session.scenarios.items():
-            self._say(f"  {name:14} {what}")
+        for name, scenario in self.session.scenarios.items():
+            usage = f"{name} PLAYER" if scenario.takes_player else name
+            self._say(f"  {usage:21} {scenario.description}")
 
     def do_behaviors(self, arg: str) -> None:
         """behaviors: what the robot can be told to do"""
         self._say("  " + ", ".join(self.session.activity.schema.behaviors))
 
     def do_stage(self, arg: str) -> None:
-        """stage SCENARIO [PLAYER]: set up a situation ('scenarios' lists them), e.g. 'stage SCENARIO p1'"""
+        """stage SCENARIO [PLAYER]: set up a situation ('scenarios' lists them, with PLAYER for those
+        about one player), e.g. 'stage SCENARIO p1'"""
         words = shlex.split(arg)
         if len(words) not in (1, 2):
             raise TangyError("stage takes a scenario and, for most, a player: e.g. 'stage SCENARIO p1'")
@@ -93,6 +95,13 @@ class TeachPrompt(cmd.Cmd):
             shares = {b: n / total for b, n in counts.items()}
             self._say(f"  [{total:3d}] " + ", ".join(f"{k}={v}" for k, v in state.items()))
             self._say(f"        -> {format_distribution(shares)}")
+
+    def do_resume(self, arg: str) -> None:
+        """resume: go on after the robot was paused (a link to the robot that dropped pauses it
+        until you resume; the robot was told to stop when the link came back)"""
+        result = self.session.resume()
+        held = self.session.holding()
+        self._say(f"  resume: {result.words()}" + (f"; still holding: {held}" if held else ""))
 
     def do_quit(self, arg: str) -> bool:
         """quit: end the session (everything is already saved)"""

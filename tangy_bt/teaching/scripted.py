@@ -14,6 +14,7 @@ from typing import Any
 from tangy_bt.activity import Activity
 from tangy_bt.learning.demonstrations import Demonstrations
 from tangy_bt.learning.store import DemonstrationStore
+from tangy_bt.learning.writer import DemonstrationWriter
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.runtime.session import Session, SessionSettings
 from tangy_bt.teaching.session import StoreRecorder
@@ -29,11 +30,14 @@ def demonstrate_games(activity: Activity, registry: PluginRegistry, store: Demon
     each game's session recorder (:mod:`tangy_bt.sessions`), or None not to keep it."""
     stored = 0
     for index in range(games):
-        recorder = StoreRecorder(store, activity, teacher=teacher or model.name, session=f"auto-{seed}-{index}")
-        settings = SessionSettings(players=players, seed=seed * 100_003 + index, options=dict(options or {}))
+        recorder = StoreRecorder(DemonstrationWriter(store, activity.schema, teacher=teacher or model.name,
+                                                     session=f"auto-{seed}-{index}"))
+        # the plain room, as for the coverage search: the situations taught, ten times sooner
+        settings = SessionSettings(players=players, seed=seed * 100_003 + index, options=dict(options or {}),
+                                   room=None)
         kept = keep(index, settings) if keep is not None else None
         with Session(activity, None, registry, settings, sinks=[recorder, *([kept] if kept else [])],
-                     decide=model) as session:
+                     draw_from=model) as session:
             if kept is not None:
                 kept.attach(session.parts)
             try:

@@ -6,6 +6,11 @@ exactly as the robot perceives it, commands a behavior, the robot carries it out
 (W, b) is stored with the teacher, the session and the time — on disk before ``command``
 returns. Pairs can be undone (any of them), relabelled and listed by world state, which is the
 paper's "information section".
+
+On a real robot the tree holds still while the robot's emergency stop is on or the game is
+paused, and a link to the robot that drops pauses it until the teacher resumes
+(:meth:`TeachingSession.resume`, the prompt's ``resume``): a command is refused while the robot
+holds, and one the hold interrupts is not saved.
 """
 
 from __future__ import annotations
@@ -23,20 +28,23 @@ from py_trees.common import Status
 from tangy_bt.activity import Activity
 from tangy_bt.errors import TangyError
 from tangy_bt.events import Event, Sink
-from tangy_bt.names import check_name
 from tangy_bt.learning.store import DemonstrationStore, Pair
-from tangy_bt.nodes import WORLD
+from tangy_bt.learning.writer import DemonstrationWriter
+from tangy_bt.names import check_name
+from tangy_bt.nodes import WORLD, percept_key
 from tangy_bt.nodes.execute_behavior import ExecuteBehavior
 from tangy_bt.nodes.teleoperated_selector import TeleoperatedSelector
 from tangy_bt.registry import PluginRegistry
 from tangy_bt.roster import RosterEntry
-from tangy_bt.runtime.parts import GameParts, GameSettings
+from tangy_bt.runtime.parts import GameParts, GameSettings, default_game_room
+from tangy_bt.runtime.stopping import Confirmation
 from tangy_bt.safety import SafetyLimits
-from tangy_bt.sim.participants import SimulatedGroup
+from tangy_bt.sim.players import Scenario, SimulatedGroup
 from tangy_bt.world import WorldState
 
 MAX_TEACHING_SPEED = 3.0  # the paper's caregivers asked for "faster", not for a different robot
 MAX_TICKS_PER_COMMAND = 1_000_000
+CONSOLE = percept_key("console")
 
 
 class StoreRecorder:
@@ -44,16 +52,15 @@ class StoreRecorder:
     set, is the state the next one is stored in instead of the one the robot decided in (after
     an undo, the situation the teacher meant)."""
 
-    def __init__(self, store: DemonstrationStore, activity: Activity, *, teacher: str, session: str) -> None:
-        self.store, self.activity, self.teacher, self.session = store, activity, teacher, session
+    def __init__(self, write: DemonstrationWriter) -> None:
+        self.write = write
         self.last: Pair | None = None
         self.situation: dict[str, str] | None = None
 
     def __call__(self, event: Event) -> None:
         if event["type"] == "behavior":
             state, self.situation = self.situation or event["state"], None
-            self.last = self.store.record(self.activity.schema, state, event["name"],
-                                          teacher=self.teacher, session=self.session, t=event["t"])
+            self.last = self.write(state, event["name"], event["t"])
 
 
 @dataclass
@@ -76,6 +83,8 @@ class TeachingSettings:
     robot: Any = None
     realtime: bool = False
     limits: SafetyLimits | None = None
+    #: The room taught in, as a game's (:attr:`GameSettings.room`): the default room unless given.
+    room: Any = field(default_factory=default_game_room)
 
 
 class TeachingSession:
@@ -89,19 +98,21 @@ class TeachingSession:
         self.store = store
         self.teacher = teacher = check_name(teacher, what="teacher's name")
         self.session_id = session or uuid.uuid4().hex[:12]
-        self.recorder = StoreRecorder(store, activity, teacher=teacher, session=self.session_id)
+        self.recorder = StoreRecorder(DemonstrationWriter(store, activity.schema, teacher=teacher,
+                                                          session=self.session_id))
         drivers = {**settings.drivers, **({"gesture": "none"} if settings.skip_motion else {})}
         self.parts = GameParts(activity, registry, GameSettings(
             players=settings.players, seed=settings.seed, options=settings.options, drivers=drivers,
             limits=settings.limits or SafetyLimits(speed_factor=settings.speed_factor), staged=True,
             residents=settings.residents, facility=settings.facility, environment=settings.environment,
-            robot=settings.robot, realtime=settings.realtime,
+            robot=settings.robot, realtime=settings.realtime, room=settings.room,
         ), sinks=[self.recorder, *(sinks or [])])
         self.selector: TeleoperatedSelector | None = None
         self.root = registry.trees().create_root(activity, self._selector)
         self.tree = self.parts.build_tree(self.root)
         self._view = py_trees.blackboard.Client(name="Teacher's view")
         self._view.register_key(key=WORLD, access=py_trees.common.Access.READ)
+        self._view.register_key(key=CONSOLE, access=py_trees.common.Access.READ)
         #: After undoing the session's last pair: the situation it was taught in, and the room as
         #: the robot perceived it at the undo (a change there ends the taking back).
         self._undone: tuple[dict[str, str], dict[str, str]] | None = None
@@ -130,8 +141,19 @@ class TeachingSession:
         self._undone = None
         return perceived
 
+    def holding(self) -> str | None:
+        """Why the robot holds still now, or None when it does not."""
+        console = self._view.get(CONSOLE) if self._view.exists(CONSOLE) else None
+        if console is None:
+            return None
+        if console.estop:
+            return "the emergency stop is on"
+        if console.paused:
+            return "the robot is paused (the link to it dropped, or a pause); type 'resume' when ready"
+        return None
+
     @property
-    def scenarios(self) -> Mapping[str, str]:
+    def scenarios(self) -> Mapping[str, Scenario]:
         return self.group.scenarios if self.group is not None else {}
 
     @property
@@ -145,17 +167,18 @@ class TeachingSession:
 
     # what the teacher does ------------------------------------------------------------
     def stage(self, scenario: str, user: str | None = None) -> dict[str, str]:
-        """Set up a scenario in the room; returns the state the robot now perceives."""
+        """Set up a scenario in the room; returns the state the robot now perceives. ``user`` is
+        the player for a scenario that takes one, and must be None for a group scenario."""
         if self.group is None:
             raise TangyError("scenarios are staged in simulation; in a real room, set the scene yourself")
-        self.group.stage(scenario, user)
+        self.group.stage(scenario, self.group.check_scenario(scenario, user, self.parts.game.players))
         self.tree.tick()
         return self.state()
 
     def asking_for_help(self) -> list[tuple[str, str]]:
         """Who is asking for help now, the longest-waiting first: whom a teacher can send the robot to."""
         world = self.world
-        return [(u, world.user(u).name) for u in world.help_queue]
+        return [(u, world.player(u).name) for u in world.help_queue]
 
     def command(self, behavior: str, user: str | None = None) -> Pair:
         """Have the robot carry out ``behavior`` now and record (W, b). Durable on return.
@@ -167,6 +190,10 @@ class TeachingSession:
         if user is not None and user not in dict(self.asking_for_help()):
             asking = ", ".join(f"{u} {name}" for u, name in self.asking_for_help()) or "nobody"
             raise TangyError(f"{user} is not asking for help; asking now: {asking}")
+        self.tree.tick()  # perceive the room as it is now: a link that dropped meanwhile holds the robot
+        held = self.holding()
+        if held is not None:
+            raise TangyError(f"{behavior} cannot be done now: {held}")
         situation = self.state()
         self.selector.request(behavior, user)
         self.recorder.last = None
@@ -174,6 +201,10 @@ class TeachingSession:
         self._undone = None
         for _ in range(MAX_TICKS_PER_COMMAND):
             self.tree.tick()
+            held = self.holding()
+            if held is not None:  # the hold interrupted it: it must not run again on resume unasked
+                self.selector.pending = None
+                raise TangyError(f"{behavior} was interrupted and not saved: {held}")
             leaf = self._leaf(behavior)
             if leaf.status == Status.FAILURE:
                 raise TangyError(f"{behavior} cannot be done now: {leaf.not_applicable}")
@@ -183,6 +214,12 @@ class TeachingSession:
                 return self.recorder.last
             self.parts.advance_if_waiting(self.root)
         raise TangyError(f"{behavior} did not finish")
+
+    def resume(self) -> Confirmation:
+        """Go on after a pause: a dropped link's once it is back, whose robot was told to stop."""
+        result = self.parts.robot.operate("resume")
+        self.tree.tick()  # perceive the room as it is now
+        return result
 
     def _leaf(self, behavior: str) -> ExecuteBehavior:
         assert self.selector is not None

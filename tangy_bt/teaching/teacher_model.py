@@ -19,6 +19,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from tangy_bt.errors import SchemaError, TangyError
+from tangy_bt.learning.decision import DecisionSource
 from tangy_bt.learning.policy import PolicyAnswer
 from tangy_bt.reading import read_json
 from tangy_bt.world import Schema
@@ -48,7 +49,7 @@ class TeacherModel:
             rules.append((when, {b: p / total for b, p in do.items()}))
         if not rules:
             raise TangyError(f"teacher model {path} has no rules")
-        return cls(schema, rules, str(document.get("teacher") or Path(path).stem))
+        return cls(schema, rules, str(document.get(DecisionSource.TEACHER) or Path(path).stem))
 
     def distribution(self, state: Mapping[str, str]) -> dict[str, float]:
         for when, do in self.rules:
@@ -57,4 +58,4 @@ class TeacherModel:
         raise TangyError(f"the teacher model has no rule for {dict(state)}; end it with a rule whose 'when' is {{}}")
 
     def __call__(self, state: Mapping[str, str]) -> PolicyAnswer:
-        return PolicyAnswer(self.distribution(state), "teacher")
+        return PolicyAnswer(self.distribution(state), DecisionSource.TEACHER)
