@@ -189,6 +189,15 @@ class Command:
         player: str | None = None,
         player_name: str | None = None,
     ) -> Command:
+        """The command ``Game.bind`` returns: ``spec`` filled for this moment of the game.
+
+        ``values`` fill the speech's and tablet's placeholders (``{number}``) and pick a per-item
+        gesture (``gesture_by``); they are also kept as ``details``, where the game reads them
+        back when the behavior completes (``command.details["number"]``). ``{name}`` is filled
+        from ``player_name``, the player the behavior is for (``player``, an id); a behavior
+        ``to_group`` is for nobody. ``destination`` is where the robot goes (``"front"`` or a
+        player's id) for a behavior with a location.
+        """
         values = dict(values or {})
         if spec.to_group:
             player = player_name = None

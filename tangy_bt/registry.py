@@ -10,9 +10,11 @@ from __future__ import annotations
 import importlib.metadata
 import os
 import re
+import traceback
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
+from types import TracebackType
 from typing import Any
 
 import pluggy
@@ -115,6 +117,22 @@ class PluginRegistry:
         for p in self.provided:
             if p.value is value:
                 return p.origin
+        return None
+
+    def origin_in_traceback(self, tb: TracebackType | None) -> tuple[Origin, str] | None:
+        """The plugin whose code raised, innermost frame first, and where in it.
+
+        So a bug in a plugin (an ``assert`` in its ``bind``) is reported against that plugin, not
+        as the core's internal error. Plugins the core ships from ``tangy_bt`` itself are the core's.
+        """
+        origins = {p.origin.module: p.origin for p in self.provided if not p.origin.module.startswith("tangy_bt.")}
+        frames = [(frame, line) for frame, line in traceback.walk_tb(tb)]
+        for frame, line in reversed(frames):
+            module = frame.f_globals.get("__name__", "")
+            owners = [m for m in origins if module == m or module.startswith(m + ".")]
+            if owners:
+                where = f"{Path(frame.f_code.co_filename).name}:{line}, in {frame.f_code.co_name}"
+                return origins[max(owners, key=len)], where
         return None
 
     def environment(self, name: str) -> Callable[..., Any]:

@@ -190,7 +190,8 @@ def _stored_feature(stored: Mapping[str, Any], current: Feature) -> Feature:
 def robot_features(behaviors: Sequence[str], after: Mapping[str, str] | None = None) -> tuple[Feature, Feature]:
     """R = {b, l_r} as two features an activity's schema can start with: the behavior the robot
     is carrying out (or last carried out) and whether it is at the front or at a player's seat.
-    ``after`` phrases the situation after each behavior ("after calling a number")."""
+    ``after`` phrases the situation after each behavior ("after calling a number"); ``none``, before
+    the first behavior, is phrased already (give it in ``after`` to change it)."""
     return (Feature("robot_behavior", ("none", *behaviors), "the behavior the robot is executing or last executed",
                     lists_behaviors=True, labels={"none": "before Tangy has done anything", **(after or {})}),
             Feature("robot_location", ("front", "at_user"),
@@ -202,8 +203,9 @@ def robot_features(behaviors: Sequence[str], after: Mapping[str, str] | None = N
 class RobotState:
     """R = {b, l_r}: the behavior the robot is executing (or last executed) and where it is.
 
-    ``player`` is the player whose seat the robot stands at, ``place`` a named place it is at
-    (``"front"``); both None while it is between places.
+    ``behavior`` is None before the first behavior (the ``robot_behavior`` feature then reads
+    ``"none"``). ``player`` is the player whose seat the robot stands at, ``place`` a named place
+    it is at (``"front"``); both None while it is between places.
     """
 
     behavior: str | None

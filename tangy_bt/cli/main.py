@@ -402,6 +402,17 @@ def _plugin_fault(exc: PluginFault, registry: PluginRegistry) -> str:
     return f"tangy: {where} is at fault, not your input: {exc}; please report it to the plugin's authors"
 
 
+def _bug(exc: Exception, registry: PluginRegistry) -> str:
+    """One line for a bug: the plugin whose code raised, when it is a plugin's, else the core's."""
+    what = f"{type(exc).__name__}: {exc}".rstrip(": ")
+    found = registry.origin_in_traceback(exc.__traceback__)
+    if found is None:
+        return f"tangy: internal error: {what} (set {DEBUG_ENV}=1 to see details)"
+    origin, where = found
+    return (f"tangy: plugin {origin.plugin!r} ({origin.describe()}) failed at {where}: {what}; "
+            f"please report it to the plugin's authors (set {DEBUG_ENV}=1 to see details)")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     registry = load_plugins()
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -428,8 +439,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except Exception as exc:  # a bug, not the user's doing: still no traceback on their screen
         if os.environ.get(DEBUG_ENV):
             raise
-        print(f"tangy: internal error: {type(exc).__name__}: {exc} (set {DEBUG_ENV}=1 to see details)",
-              file=sys.stderr)
+        print(_bug(exc, registry), file=sys.stderr)
         return EXIT_INTERNAL
 
 

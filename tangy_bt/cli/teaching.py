@@ -175,6 +175,8 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
                 return EXIT_INTERRUPTED
             games = "1 game" if args.games == 1 else f"{args.games} games"
             print(f"{model.name} demonstrated {games}: {stored} pairs stored in {facility.store_path}")
+            print(f"each game is kept as a teaching session in {facility.folder.sessions} "
+                  "(tangy sessions list; tangy sessions prune to forget them)")
             return 0
         if args.driver and args.environment != "ros":
             raise TangyError("teach --driver goes with --environment ros: it swaps one slot off the robot")
@@ -202,11 +204,11 @@ def cmd_demos(args: argparse.Namespace, registry: PluginRegistry) -> int:
     from tangy_bt.learning.disagreements import disagreements
     from tangy_bt.learning.inspection import format_distribution
 
+    if args.demos_command == "starter":  # the scripted teacher's games: no store to open
+        return _starter(Facility(args.facility, registry).activity(args.activity), args, registry)
     facility = Facility(args.facility, registry, store=args.store)
     activity = facility.activity(args.activity)
     schema = activity.schema
-    if args.demos_command == "starter":
-        return _starter(activity, args, registry)
     with facility:
         store = facility.store
         action = args.demos_command

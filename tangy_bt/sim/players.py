@@ -33,11 +33,12 @@ class Scenario:
 
     description: str
     takes_player: bool = True
-    #: The button's words (empty: the name's words, "press_help" → "Press help"), for a name
-    #: that reads as code ("mark_uncalled") or is cut too short to say what it stages.
     label: str = ""
+    """The words on the Teach page's button for it (empty: the name's own words, "press_help" →
+    "Press help"), for a name that reads as code ("mark_uncalled") or says too little."""
 
     def title(self, name: str) -> str:
+        """The Teach button's words and the prompt's: ``label``, else the scenario's name in words."""
         return self.label or name.replace("_", " ").capitalize()
 
 
@@ -53,7 +54,8 @@ class SimulatedGroup(abc.ABC):
         default names; ids, names, seats and positions); returns them as seated."""
 
     def join(self, game: Game) -> None:
-        """The game has been set up (cards dealt, questions chosen)."""
+        """The game has been set up (cards dealt, questions chosen), in a game and in a teaching
+        session alike."""
 
     def robot_started(self, command: Command) -> None:
         """The robot began ``command`` (the residents hear the first words)."""

@@ -76,8 +76,8 @@ class TeachPrompt(cmd.Cmd):
         self._say(f"  saved #{pair.id}: {pair.behavior} when " + ", ".join(f"{k}={v}" for k, v in pair.state.items()))
 
     def do_undo(self, arg: str) -> None:
-        """undo ID: remove a saved demonstration (any of them)"""
-        pair = self.session.undo(_number(arg))
+        """undo [ID]: remove this session's last demonstration, or any saved one by its number"""
+        pair = self.session.undo(_number(arg) if arg.strip() else None)
         self._say(f"  removed #{pair.id} ({pair.behavior})")
 
     def do_relabel(self, arg: str) -> None:

@@ -204,16 +204,30 @@ class TeachingSession:
             held = self.holding()
             if held is not None:  # the hold interrupted it: it must not run again on resume unasked
                 self.selector.pending = None
+                self._unfinished(situation)
                 raise TangyError(f"{behavior} was interrupted and not saved: {held}")
             leaf = self._leaf(behavior)
             if leaf.status == Status.FAILURE:
-                raise TangyError(f"{behavior} cannot be done now: {leaf.not_applicable}")
+                self.selector.pending = None
+                self._unfinished(situation)
+                why = leaf.not_applicable or leaf.feedback_message.removeprefix("failed: ")
+                raise TangyError(f"{behavior} cannot be done now: {why}")
             if leaf.status == Status.SUCCESS:
                 self.tree.tick()  # perceive the result
                 assert self.recorder.last is not None
                 return self.recorder.last
             self.parts.advance_if_waiting(self.root)
         raise TangyError(f"{behavior} did not finish")
+
+    def _unfinished(self, situation: dict[str, str]) -> None:
+        """A press that did not finish is not a demonstration: its pair (written as it started)
+        leaves the store, and the next press is taught in the situation this one was asked in."""
+        if self.recorder.last is not None:
+            self.store.delete(self.activity.name, self.recorder.last.id)
+            self.recorder.last = None
+        self.recorder.situation = None
+        self.tree.tick()  # perceive the room as the stop left it
+        self._undone = (situation, self.perceived())
 
     def resume(self) -> Confirmation:
         """Go on after a pause: a dropped link's once it is back, whose robot was told to stop."""
@@ -225,10 +239,15 @@ class TeachingSession:
         assert self.selector is not None
         return next(c for c in self.selector.children if c.name == behavior)  # type: ignore[return-value]
 
-    def undo(self, pair_id: int) -> Pair:
-        """Remove any pair; undoing the session's last one also takes its situation back, so the
-        next demonstration is taught where the undone one was (unless the room changes first)."""
+    def undo(self, pair_id: int | None = None) -> Pair:
+        """Remove any pair (None: this session's last); undoing the session's last one also takes
+        its situation back, so the next demonstration is taught where the undone one was (unless
+        the room changes first)."""
         mine = self.store.pairs(self.activity.name, session=self.session_id)
+        if pair_id is None:
+            if not mine:
+                raise TangyError("nothing has been taught in this session yet: give a demonstration's number")
+            pair_id = mine[-1].id
         pair = self.store.delete(self.activity.name, pair_id)
         if mine and mine[-1].id == pair_id:
             self._undone = (self.activity.schema.validate(dict(pair.state)), self.perceived())

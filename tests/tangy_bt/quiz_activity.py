@@ -65,6 +65,7 @@ class QuizGame(Game):
 
     def bind(self, behavior: str, world: WorldState) -> Command:
         spec = next(b for b in BEHAVIORS if b.name == behavior)
+        assert not os.environ.get("QUIZ_HAS_A_BUG"), "a bug in bind"  # for the test that a bug is named
         first = next((u for u in world.players if u.activity_state == "buzzed"), None)
         if behavior == "praise":
             if first is None:

@@ -142,3 +142,13 @@ def test_a_plugin_that_breaks_its_own_schema_is_named_not_blamed_on_the_user(ins
     line = result.stderr.strip().splitlines()[-1]
     assert line.startswith("tangy: plugin 'quiz' (quiz_activity (tangy-quiz 0.1)) is at fault, not your input:")
     assert "feature 'asked' has no value 'maybe'" in line and "Traceback" not in result.stderr
+
+
+def test_a_bug_in_a_plugins_code_names_the_plugin_and_where_not_the_core(installed):
+    """An author's ``assert`` in ``bind`` was reported as tangy's own "internal error"."""
+    result = tangy("run", "quiz", site=installed, QUIZ_HAS_A_BUG="1")
+    assert result.returncode == 3
+    line = result.stderr.strip().splitlines()[-1]
+    assert line.startswith("tangy: plugin 'quiz' (quiz_activity (tangy-quiz 0.1)) failed at quiz_activity.py:"), line
+    assert ", in bind: AssertionError: a bug in bind; please report it to the plugin's authors" in line
+    assert "internal error" not in result.stderr and "Traceback" not in result.stderr

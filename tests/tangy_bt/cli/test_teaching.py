@@ -152,3 +152,15 @@ def test_auto_teaching_without_teacher_uses_the_activitys_scripted_teacher(tmp_p
     auto = tangy("teach", "trivia", "--auto", "--games", "1", "--questions", "1", "--store", str(tmp_path / "t.db"))
     assert auto.returncode == 0, auto.stderr
     assert "scripted demonstrated 1 game" in auto.stdout
+
+
+def test_starter_demonstrations_are_written_from_the_scripted_teacher(tmp_path, capsys, bingo):
+    """`demos starter` has no --store: it once asked for one and crashed (an author's first step)."""
+    from tangy_bt.cli.main import main
+    from tangy_bt.learning.files import read
+
+    out = tmp_path / "starter.csv"
+    assert main(["demos", "starter", "bingo", "--games", "2", "--out", str(out),
+                 "--facility", str(tmp_path / "facility")]) == 0
+    assert "demonstrated 2 games" in capsys.readouterr().out
+    assert len(read(out, bingo.schema)) > 0

@@ -204,3 +204,42 @@ def test_after_undoing_the_last_pair_the_next_is_taught_in_its_situation_unless_
     teaching.stage("press_help", "p1")  # the room changed since: the next press is taught in the new room
     assert teaching.state()["help"] != after_greeting["help"]
     assert teaching.command("navigate_to_player").state == teaching.store.pairs("bingo")[-1].state != after_greeting
+
+
+def test_undo_without_a_number_takes_back_this_sessions_last_press(teaching):
+    """At the prompt ``undo`` alone said "'' is not a demonstration number"; the app's Undo undoes the last."""
+    from tangy_bt.errors import TangyError
+
+    with pytest.raises(TangyError, match="nothing has been taught in this session yet"):
+        teaching.undo()
+    teaching.command("greet")
+    joke = teaching.command("tell_joke")
+    assert teaching.undo().id == joke.id
+    assert [p.behavior for p in teaching.store.pairs("bingo", session=teaching.session_id)] == ["greet"]
+
+
+@pytest.mark.parametrize("how", ["held", "failed"])
+def test_a_press_that_does_not_finish_is_not_saved_and_the_next_is_taught_where_it_was_asked(teaching, how,
+                                                                                            monkeypatch):
+    """Over ROS a link dropped mid-joke: the prompt said "not saved" but the pair, written as the
+    joke started, stayed in the store (and the next press was taught "after the joke")."""
+    teaching.command("greet")
+    asked_in = teaching.state()
+    if how == "held":  # paused as the joke starts (over ROS: the link dropped, and the robot pauses)
+        advance = teaching.parts.advance_if_waiting
+
+        def pause_then_advance(root):
+            teaching.parts.robot.operate("pause")
+            advance(root)
+        monkeypatch.setattr(teaching.parts, "advance_if_waiting", pause_then_advance)
+    else:
+        monkeypatch.setattr(teaching.parts.robot, "failure", lambda: "the robot aborted the goal")
+    with pytest.raises(TangyError, match="tell_joke (was interrupted and not saved|cannot be done now: the robot "
+                                         "aborted the goal)"):
+        teaching.command("tell_joke")
+    monkeypatch.undo()
+    if how == "held":
+        assert teaching.resume().confirmed
+    assert [p.behavior for p in teaching.store.pairs("bingo")] == ["greet"]
+    assert teaching.state() == asked_in
+    assert teaching.command("call_number").state == asked_in
