@@ -144,13 +144,18 @@ class _Handler(BaseHTTPRequestHandler):
                 ("Vary", "Origin")]
 
     def _send(self, status: int, body: dict[str, Any], extra: list[tuple[str, str]] = ()) -> None:
+        """Answer; a page gone before its answer (a tab closed) is not an error: what it asked
+        for was already done."""
         data = json.dumps(body).encode() if status != 204 else b""
-        self.send_response(status)
-        for name, value in [("Content-Type", "application/json"), ("Cache-Control", "no-store"),
-                            ("Content-Length", str(len(data))), *self._cors(), *extra]:
-            self.send_header(name, value)
-        self.end_headers()
-        self.wfile.write(data)
+        try:
+            self.send_response(status)
+            for name, value in [("Content-Type", "application/json"), ("Cache-Control", "no-store"),
+                                ("Content-Length", str(len(data))), *self._cors(), *extra]:
+                self.send_header(name, value)
+            self.end_headers()
+            self.wfile.write(data)
+        except (BrokenPipeError, ConnectionResetError):
+            self.close_connection = True
 
     def do_OPTIONS(self) -> None:  # noqa: N802 - the base class's naming
         """A preflight (a client that adds a header): allowed for the app's own pages only."""

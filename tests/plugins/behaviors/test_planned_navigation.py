@@ -14,7 +14,7 @@ from tangy_bt.runtime.session import Session, SessionSettings, default_policy
 from tangy_bt.safety import CONTROL_RATE_HZ
 
 ROOM = default_room()
-GAMES = 100
+GAMES = 40  # each game checks ~1500 base steps; 100 took two minutes of CI
 
 
 def play(activity_name: str, seed: int) -> dict:
@@ -62,7 +62,7 @@ def bingo_games():
         return list(pool.map(play, ["bingo"] * GAMES, range(GAMES)))
 
 
-def test_a_hundred_bingo_games_in_the_default_room_all_complete(bingo_games):
+def test_forty_bingo_games_in_the_default_room_all_complete(bingo_games):
     assert all(g["won"] for g in bingo_games)
     assert all(g["trips"] and g["samples"] for g in bingo_games)  # every game goes to the winner at least
     trips = [t for g in bingo_games for t in g["trips"]]

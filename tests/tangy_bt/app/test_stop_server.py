@@ -115,3 +115,22 @@ def test_release_through_the_endpoint_lets_the_stopped_game_go_on_and_is_guarded
     assert status == 200 and answer["released"], answer
     assert not game.console().estop
     assert post(endpoint(passphrase="blue-teapot-42"), "/release")[0] == 401
+
+
+def test_a_page_gone_before_its_answer_is_written_is_not_a_traceback_in_the_apps_console():
+    """A tab closed while its heartbeat was answered: the stdlib printed a BrokenPipeError stack
+    under the caregiver's app (seen under load in the closing-tab browser test)."""
+    import io
+
+    from tangy_bt.app.stop_server import _Handler
+
+    class Gone(io.RawIOBase):
+        def write(self, data):
+            raise BrokenPipeError(32, "Broken pipe")
+
+    handler = _Handler.__new__(_Handler)  # not served: only its answer is under test
+    handler.wfile, handler.request_version, handler.requestline = Gone(), "HTTP/1.1", "POST /contact HTTP/1.1"
+    handler.command, handler.close_connection = "POST", False
+    handler.headers = {}
+    handler._send(200, {"contact": True})
+    assert handler.close_connection

@@ -9,6 +9,7 @@ import pytest
 from tangy_bt.runtime.session import Session, SessionSettings
 
 VISION = {"user_view": "vision", "help_requests": "vision"}
+GAMES = 40  # every frame of every game is rendered and read: 100 took two minutes of CI
 
 
 @pytest.fixture(scope="module")
@@ -16,14 +17,14 @@ def vision_games(registry, bingo, table3_policy):
     """In the plain room: the cameras and readers are under test, not the trips (the default
     room's vision games are measured by bench/card_vision.py --games)."""
     games = []
-    for seed in range(100):
+    for seed in range(GAMES):
         session = Session(bingo, table3_policy, registry, SessionSettings(seed=seed, drivers=VISION, room=None))
         games.append((session, session.run()))
     return games
 
 
-def test_a_hundred_games_with_vision_all_end_with_a_win_celebrated_and_goodbye(vision_games):
-    assert Counter(s.events.of_type("end")[-1]["outcome"] for s, _ in vision_games) == {"win": 100}
+def test_forty_games_with_vision_all_end_with_a_win_celebrated_and_goodbye(vision_games):
+    assert Counter(s.events.of_type("end")[-1]["outcome"] for s, _ in vision_games) == {"win": GAMES}
     assert all(ok for _, ok in vision_games)
 
 
