@@ -273,6 +273,8 @@ class SimulatedRobot:
     """
 
     SPEECH, GESTURE, NAVIGATION = "/say", "/arm_controller/follow_joint_trajectory", "/navigate_to_pose"
+    #: The say action's type as each ROS spells it (ROS 1: actionlib's ``...Action``, its goal a ``SayActionGoal``).
+    SPEECH_TYPE = {1: "tangy_msgs/SayAction", 2: "tangy_msgs/action/Say"}
     #: ROS 2: a controller per arm as well, for a profile's [gesture.left] and [gesture.right].
     ARM_GESTURES = {arm: f"/{arm}_arm_controller/follow_joint_trajectory" for arm in ("left", "right")}
 
@@ -341,7 +343,7 @@ class SimulatedRobot:
         s.listeners["/tangy/behavior"] = [self._behavior]
         s.listeners["/speech"] = [lambda m: self._speak_topic(m.get("data", ""))]
         if self.ros == 2:
-            s.actions[self.SPEECH] = ("tangy_msgs/action/Say", self._ros2(self._speak))
+            s.actions[self.SPEECH] = (self.SPEECH_TYPE[2], self._ros2(self._speak))
             s.actions[self.GESTURE] = ("control_msgs/action/FollowJointTrajectory", self._ros2(self._gesture))
             s.actions[self.NAVIGATION] = ("nav2_msgs/action/NavigateToPose", self._ros2(self._drive))
             for action in self.ARM_GESTURES.values():
@@ -349,6 +351,7 @@ class SimulatedRobot:
             for action in (self.SPEECH, self.GESTURE, self.NAVIGATION, *self.ARM_GESTURES.values()):
                 s.cancels[action] = self._ros2_cancel
         else:
+            self._ros1(self.SPEECH, "tangy_msgs/Say", self._speak)
             self._ros1(self.gesture, "control_msgs/FollowJointTrajectory", self._gesture)
             self._ros1(self.navigation, "move_base_msgs/MoveBase", self._drive)
         return url
@@ -395,7 +398,7 @@ class SimulatedRobot:
             "bridge": f'url = "{self.server.url}"\nros = {self.ros}',
             "speech": (f'topic = "/speech"\ntype = "std_msgs/{suffix}String"\n[speech.done]\ntopic = "/speech_done"\n'
                        f'type = "std_msgs/{suffix}String"') if self.speech_topic
-            else f'action = "{self.SPEECH}"\ntype = "tangy_msgs/action/Say"',
+            else f'action = "{self.SPEECH}"\ntype = "{self.SPEECH_TYPE[self.ros]}"',
             "gesture": (f'action = "{self.gesture}"\ntype = "control_msgs/FollowJointTrajectoryAction"' if self.ros == 1
                         else f'action = "{self.gesture}"\ntype = "control_msgs/action/FollowJointTrajectory"'),
             "navigation": (f'action = "{self.navigation}"\ntype = "move_base_msgs/MoveBaseAction"' if self.ros == 1

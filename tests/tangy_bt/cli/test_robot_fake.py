@@ -49,3 +49,28 @@ def test_the_documented_fake_robot_serves_passes_its_check_and_plays_over_the_wi
     assert "link to the robot dropped" not in out and "internal error" not in out
     assert "Game over: stopped after 1 minutes" in out
     assert server.returncode == 0
+
+
+def test_the_ros1_fake_serves_everything_its_own_profile_names_and_a_game_plays_on_it(tmp_path):
+    port = str(free_port())
+    tangy = [sys.executable, "-m", "tangy_bt.cli"]
+    server = subprocess.Popen([*tangy, "robot", "fake", "--port", port, "--ros", "1", "--profile-out", "ros1.toml"],
+                              cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        ready = server.stdout.readline()
+        assert "A fake ROS 1 robot" in ready, ready + server.stderr.read()
+        profile = (tmp_path / "ros1.toml").read_text()
+        assert "/action/" not in profile and "/msg/" not in profile  # ROS 1 type names throughout
+        checked = subprocess.run([*tangy, "robot", "check", "ros1.toml", "--activity", "bingo"], cwd=tmp_path,
+                                 capture_output=True, text=True, timeout=60)
+        assert checked.returncode == 0, checked.stdout + checked.stderr
+        assert "ok speech: action /say (tangy_msgs/SayAction)" in checked.stdout
+        played = subprocess.run([*tangy, "run", "bingo", "--players", "4", "--environment", "ros", "--robot",
+                                 "ros1.toml", "--room", "default", "--max-minutes", "0.4"],
+                                cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    finally:
+        server.send_signal(signal.SIGINT)
+        server.wait(timeout=30)
+    out = played.stdout + played.stderr
+    assert 'Tangy to everyone: "Hi!' in out and "(wave)" in out and "The next number is" in out, out
+    assert "could not carry out" not in out and "internal error" not in out
