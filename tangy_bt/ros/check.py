@@ -3,7 +3,8 @@
 its actionlib goal topic and type), the mapped joints among one ``/joint_states`` message's, and
 — for an activity — a topic for every percept it reads from the robot. ``tangy robot check``
 prints the lines; ``run`` and ``teach`` refuse to start a game on a robot that lacks something,
-with the same lines, so a check that passes means the game starts."""
+with the same lines (:func:`fits` for the robot, :func:`needs` for the game, both shared), so a
+check with ``--activity`` that passes means the game starts, and one that fails means it does not."""
 
 from __future__ import annotations
 
@@ -29,8 +30,7 @@ def _same_type(a: str, b: str) -> bool:
 def check(robot: RobotProfile, transport: Transport, *, joints: bool = False) -> list[str]:
     """One line per endpoint of the profile: ``ok ...`` or what is missing or of the wrong type
     (rosapi's ``/rosapi/topics`` and, for ROS 2, ``/rosapi/action_servers``); with ``joints``
-    the mapped joints against one ``/joint_states`` message (``tangy robot check`` only: a game's
-    link would go on carrying the robot's joint states for nothing)."""
+    the mapped joints against one ``/joint_states`` message (:func:`fits`)."""
     listed = _rosapi(transport, "/rosapi/topics", "rosapi/Topics")
     topics = dict(zip(listed.get("topics", []), listed.get("types", [])))
     servers: list[str] = []
@@ -94,7 +94,8 @@ def joint_lines(robot: RobotProfile, transport: Transport) -> list[str]:
     arrived = threading.Event()
 
     def take(msg: dict[str, Any]) -> None:
-        heard.append(msg)
+        if not heard:  # one message is enough (a game's link goes on carrying them)
+            heard.append(msg)
         arrived.set()
     transport.subscribe(JOINT_STATES, "sensor_msgs/JointState" if robot.ros == 1 else "sensor_msgs/msg/JointState",
                         take)
@@ -116,6 +117,31 @@ def uncovered(robot: RobotProfile, activity: Any, chosen: Mapping[str, str]) -> 
             if chosen.get(p, "ros") == "ros" and p not in robot.percepts and p not in robot.seat_topics]
 
 
+def unserved(robot: RobotProfile, activity: Any, chosen: Mapping[str, str]) -> list[str]:
+    """A line for each of speech, gesture, tablet and navigation the game does on the robot (its
+    driver is ``ros``, unless ``chosen`` swaps it) that the profile has no table for."""
+    from tangy_bt.registry import BUILTIN_MODALITIES
+
+    return [f"missing {m}: {activity.title} needs the robot's {m}; add [{m}] to robot.toml, or choose another "
+            f"{m} driver with --driver {m}=NAME" for m in BUILTIN_MODALITIES
+            if chosen.get(m, "ros") == "ros" and getattr(robot, m) is None]
+
+
+def needs(robot: RobotProfile, activity: Any, chosen: Mapping[str, str] | None = None) -> list[str]:
+    """Does the profile fit the game: a line for each modality and percept the activity takes
+    from the robot that the profile does not map. ``tangy robot check --activity`` prints them;
+    ``run`` and ``teach`` refuse on them (:func:`on_robot`), so the two always agree."""
+    chosen = chosen or {}
+    return unserved(robot, activity, chosen) + uncovered(robot, activity, chosen)
+
+
+def fits(robot: RobotProfile, transport: Transport) -> list[str]:
+    """Does the robot fit the profile: its topics, actions and mapped joints (:func:`check`).
+    ``tangy robot check`` prints the lines; a game connecting (``tangy run``, ``teach``) refuses
+    on the first problem, before anything moves."""
+    return check(robot, transport, joints=True)
+
+
 def problems(lines: list[str]) -> list[str]:
     return [line for line in lines if not line.startswith("ok")]
 
@@ -130,10 +156,10 @@ def check_file(path: Path, timeout: float, *, activity: Any = None,
     transport = RosbridgeTransport(robot.url)
     transport.connect(timeout)
     try:
-        found = check(robot, transport, joints=True)
+        found = fits(robot, transport)
     finally:
         transport.close()
-    return found + (uncovered(robot, activity, chosen or {}) if activity is not None else [])
+    return found + (needs(robot, activity, chosen) if activity is not None else [])
 
 
 def in_words(path: Path, timeout: float = TIMEOUT) -> tuple[bool, str]:
@@ -159,7 +185,7 @@ def on_robot(activity: Any, path: Path, chosen: Mapping[str, str] | None = None)
 
     robot = load(path)
     chosen = dict(chosen or {})
-    missing = uncovered(robot, activity, chosen)
+    missing = needs(robot, activity, chosen)
     if missing:
         more = f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""
         raise TangyError(f"the robot profile does not cover the activity: {missing[0]}{more}")

@@ -308,14 +308,18 @@ def connect(request: EnvironmentRequest, profile: RobotProfile, *, lockstep: boo
             kind: type[RosEnvironment] | None = None) -> RosEnvironment:
     """Connect, check the robot has what the profile names, and make the environment (``kind``:
     a subclass, e.g. a simulator's that also seats its simulated residents). That the profile
-    covers the activity's percepts is checked before, with the drivers chosen
+    covers what the activity takes from the robot is checked before, with the drivers chosen
     (:func:`tangy_bt.ros.check.on_robot`)."""
-    from tangy_bt.ros.check import check, problems
+    from tangy_bt.ros.check import fits, problems
     from tangy_bt.ros.rosbridge import RosbridgeTransport
 
     transport = RosbridgeTransport(profile.url)
     transport.connect(CONNECT_TIMEOUT)
-    wrong = problems(check(profile, transport))
+    try:
+        wrong = problems(fits(profile, transport))  # what 'tangy robot check' checks, joints and all
+    except BaseException:
+        transport.close()
+        raise
     if wrong:  # before anything moves
         transport.close()
         more = f" (and {len(wrong) - 1} more)" if len(wrong) > 1 else ""

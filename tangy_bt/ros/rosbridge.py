@@ -47,6 +47,9 @@ class RosbridgeTransport:
         self._parts = parts
         self._ros: Any = None
         self._topics: dict[tuple[str, str], Any] = {}
+        #: The last message heard on each topic subscribed to: a later subscriber to the same
+        #: topic (one subscription on the wire) is handed it, as the first had it on subscribing.
+        self._last: dict[str, dict[str, Any]] = {}
         self._actions: dict[tuple[str, str], Any] = {}
         self._link_callbacks: list[Callable[[bool], None]] = []
         self._lock = threading.Lock()
@@ -109,7 +112,15 @@ class RosbridgeTransport:
         self._topic(topic, msg_type).publish(_roslibpy().Message(msg))
 
     def subscribe(self, topic: str, msg_type: str, callback: Callable[[dict[str, Any]], None]) -> None:
-        self._topic(topic, msg_type).subscribe(lambda message: callback(dict(message)))
+        """A second subscriber to a topic (``tangy robot check``'s joint states, then the
+        game's) gets the last message at once: the robot's latched answer went to the first."""
+        def heard(message: Any) -> None:
+            self._last[topic] = dict(message)
+            callback(dict(message))
+        last = self._last.get(topic)
+        if last is not None:
+            callback(dict(last))
+        self._topic(topic, msg_type).subscribe(heard)
 
     def call_service(self, service: str, srv_type: str, args: dict[str, Any], timeout: float) -> dict[str, Any]:
         """Waits for the answer, the timeout, or the link dropping (roslibpy keeps a call that

@@ -154,3 +154,33 @@ def test_a_web_server_on_the_port_is_one_line_without_the_librarys_log(tmp_path)
     assert found.stderr.strip().splitlines() == [
         f"tangy: error: no rosbridge answers at ws://127.0.0.1:{server.server_port} "
         "(is rosbridge_server running on the robot?)"]
+
+
+def test_run_refuses_a_profile_joint_the_robot_lacks_with_the_checks_line_before_the_game_starts(tmp_path, test_robot):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml(**{"joints.right_elbow": 'name = "robot_right_elbo"'}))
+    found = tangy("robot", "check", str(profile), "--activity", "bingo")
+    assert found.returncode == 1
+    line = next(x for x in found.stdout.splitlines() if x.startswith("missing joints.right_elbow"))
+    assert "has no joint 'robot_right_elbo'" in line
+    ran = tangy("run", "bingo", "--players", "4", "--environment", "ros", "--robot", str(profile), "--room", "default",
+                "--max-minutes", "0.5")
+    assert ran.returncode == 2 and ran.stderr.strip().splitlines() == [
+        f"tangy: error: the robot does not fit its profile: {line}; see 'tangy robot check'"], ran.stderr
+    assert "Hi!" not in ran.stdout
+    assert not [m for _, m in test_robot.server.received if m["op"] == "send_action_goal"]
+
+
+def test_check_with_the_activity_says_the_game_needs_speech_as_run_does(tmp_path, test_robot):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml(speech=""))
+    found = tangy("robot", "check", str(profile), "--activity", "bingo")
+    assert found.returncode == 1, found.stdout
+    line = ("missing speech: Bingo needs the robot's speech; add [speech] to robot.toml, or choose another speech "
+            "driver with --driver speech=NAME")
+    assert line in found.stdout.splitlines()
+    ran = tangy("run", "bingo", "--players", "4", "--environment", "ros", "--robot", str(profile), "--room", "default")
+    assert ran.returncode == 2 and ran.stderr.strip().splitlines() == [
+        f"tangy: error: the robot profile does not cover the activity: {line}"], ran.stderr
+    swapped = tangy("robot", "check", str(profile), "--activity", "bingo", "--driver", "speech=sim")
+    assert swapped.returncode == 0 and "speech" not in swapped.stdout, swapped.stdout
