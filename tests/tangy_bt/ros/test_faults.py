@@ -131,3 +131,30 @@ def test_a_stop_with_nothing_running_says_what_it_did(robot, bingo):
     finally:
         env.close()
     assert stopped.words() == "confirmed (no goal was running; a zero velocity sent on /cmd_vel)"
+
+
+def test_the_robots_own_emergency_stop_going_on_and_off_is_in_the_events_and_the_transcript(
+        rosbridge_robot, lockstep_robot, bingo):
+    import io
+
+    from tangy_bt.events import TranscriptSink
+
+    robot = lockstep_robot
+
+    def press(action: str) -> None:  # pressed as the base first sets off, released a few goals later
+        if action == NAVIGATION and not robot.room.console.estop:
+            robot.room.clock.call_later(0.5, lambda: setattr(robot.room.console, "estop", True))
+            robot.room.clock.call_later(8.0, lambda: setattr(robot.room.console, "estop", False))
+            robot.on_goal = lambda action: None
+    robot.on_goal = press
+    with bridged_session(rosbridge_robot, robot, bingo, max_minutes=3) as session:
+        session.run()
+        events = session.events.events
+    stops = [e for e in events if e["type"] == "console"]
+    assert [(e["action"], e["by"]) for e in stops] == [("emergency_stop", "The robot"), ("release_stop", "The robot")]
+    out = io.StringIO()
+    transcript = TranscriptSink(out)
+    assert [transcript.format(e) for e in stops] == [
+        "The robot: EMERGENCY STOP (its own emergency stop, on /estop)",
+        "The robot: emergency stop released (its own emergency stop, on /estop)"]
+    assert stops[0]["t"] < stops[1]["t"]
