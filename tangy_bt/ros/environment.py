@@ -70,6 +70,9 @@ class RosEnvironment:
         self.held = False
         self._lock = threading.Lock()
         self._link_news: list[tuple[str, bool]] = []
+        #: Told ``(news, up)`` as the link drops and returns, on the transport's thread (the
+        #: teaching prompt prints it; the game's transcript has it from :meth:`link_news`).
+        self.link_listeners: list[Callable[[str, bool], None]] = []
         self._link_up = True
         self.link.on_link(self._link_changed)
         where = profile.percepts.get("robot_location")
@@ -198,6 +201,8 @@ class RosEnvironment:
             news = "the link to the robot dropped: the game is paused"
         with self._lock:
             self._link_news.append((news, up))
+        for listener in list(self.link_listeners):
+            listener(news, up)
 
     def sensor_news(self) -> list[str]:
         """Once, SILENCE_WARNING_AFTER into the game: a line for each percept's topic that has

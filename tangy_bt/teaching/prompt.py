@@ -12,7 +12,7 @@ from typing import IO
 
 from tangy_bt.errors import TangyError
 from tangy_bt.learning.inspection import format_distribution
-from tangy_bt.teaching.session import TeachingSession
+from tangy_bt.teaching.session import NOT_STAGED, TeachingSession
 
 
 class TeachPrompt(cmd.Cmd):
@@ -25,6 +25,7 @@ class TeachPrompt(cmd.Cmd):
         if stdin is not None:
             self.use_rawinput = False
         self.session = session
+        session.on_link_news(lambda news: self._say(f"! {news}"))
 
     def _say(self, text: str) -> None:
         print(text, file=self.stdout)
@@ -49,6 +50,8 @@ class TeachPrompt(cmd.Cmd):
 
     def do_scenarios(self, arg: str) -> None:
         """scenarios: what can be staged"""
+        if self.session.group is None:
+            raise TangyError(NOT_STAGED)
         for name, scenario in self.session.scenarios.items():
             usage = f"{name} PLAYER" if scenario.takes_player else name
             self._say(f"  {usage:21} {scenario.description}")

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import uuid
 from collections import Counter
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -45,6 +45,8 @@ from tangy_bt.world import WorldState
 MAX_TEACHING_SPEED = 3.0  # the paper's caregivers asked for "faster", not for a different robot
 MAX_TICKS_PER_COMMAND = 1_000_000
 CONSOLE = percept_key("console")
+#: Why nothing can be staged on a robot.
+NOT_STAGED = "scenarios are staged in simulation; in a real room, set the scene yourself"
 
 
 class StoreRecorder:
@@ -165,12 +167,20 @@ class TeachingSession:
         """The simulated people a teacher stages scenarios on (None on a real robot)."""
         return getattr(self.parts.env, "group", None)
 
+    def on_link_news(self, callback: Callable[[str], None]) -> None:
+        """``callback(news)`` as the link to a robot drops and comes back (at once, from the
+        transport's thread: the teacher hears it at the prompt, not at the next command); never
+        in the simulated room."""
+        listeners = getattr(self.parts.env, "link_listeners", None)
+        if listeners is not None:
+            listeners.append(lambda news, up: callback(news))
+
     # what the teacher does ------------------------------------------------------------
     def stage(self, scenario: str, user: str | None = None) -> dict[str, str]:
         """Set up a scenario in the room; returns the state the robot now perceives. ``user`` is
         the player for a scenario that takes one, and must be None for a group scenario."""
         if self.group is None:
-            raise TangyError("scenarios are staged in simulation; in a real room, set the scene yourself")
+            raise TangyError(NOT_STAGED)
         self.group.stage(scenario, self.group.check_scenario(scenario, user, self.parts.game.players))
         self.tree.tick()
         return self.state()

@@ -52,3 +52,28 @@ def test_a_link_dropped_while_teaching_holds_the_robot_until_resume_at_the_promp
         robot.close()
     assert "resume: confirmed" in said and "saved #2: call_number" in said, said
     assert links == [False, True] and pairs == ["greet", "call_number"]
+
+
+def test_the_prompt_says_when_the_link_drops_and_comes_back_and_that_scenarios_are_simulation_only(
+        rosbridge_robot, bingo, tmp_path):
+    robot = rosbridge_robot.SimulatedRobot(ros=2, lockstep=True)
+    robot.start()
+    try:
+        bridged = rosbridge_robot.bridged_registry(robot, robot.profile_toml())
+        settings = TeachingSettings(players=4, seed=3, environment="ros-fixture",
+                                    drivers=rosbridge_robot.ros_drivers(bingo))
+        with DemonstrationStore(tmp_path / "home.db") as store, \
+                TeachingSession(bingo, bridged, store, teacher="ann", session="s1", settings=settings) as session:
+            out = io.StringIO()
+            prompt = TeachPrompt(session, stdin=io.StringIO("scenarios\n"), stdout=out)
+            robot.server.drop()
+            wait_for(lambda: "dropped" in out.getvalue())  # at the prompt, with no command typed
+            robot.server.restore()
+            wait_for(lambda: "is back" in out.getvalue())
+            prompt.cmdloop()
+            said = out.getvalue().splitlines()
+    finally:
+        robot.close()
+    assert said[:2] == ["! the link to the robot dropped: the game is paused",
+                        "! the link to the robot is back: the robot was told to stop; resume when ready"], said
+    assert "teach> ! scenarios are staged in simulation; in a real room, set the scene yourself" in said
