@@ -35,7 +35,8 @@ def add_parsers(sub: argparse._SubParsersAction, parser_class: type) -> None:
                       help="the rosbridge port on 127.0.0.1 (default 9090)")
     fake.add_argument("--ros", type=int, choices=(1, 2), default=2, help="speak ROS 1 or ROS 2 (default 2)")
     fake.add_argument("--profile-out", type=Path, required=True, metavar="FILE",
-                      help="write the robot's profile here (never overwritten)")
+                      help="write the robot's profile here (never overwritten; "
+                           "a file holding exactly this profile, from a fake started the same way, is reused)")
     fake.add_argument("--activity", help="the activity its simulated room is set for (default: the first installed)")
     fake.add_argument("--players", type=whole_number(1, 12), default=4,
                       help="residents in its simulated room (1-12, default 4)")
@@ -76,8 +77,6 @@ def serve_fake_robot(args: argparse.Namespace, registry: PluginRegistry) -> int:
     except ImportError as missing:
         raise TangyError(f"the fake robot needs the ros extra ({missing.name} is missing): "
                          "pip install '.[ros]'") from None
-    if args.profile_out.exists():
-        raise TangyError(f"{args.profile_out} exists; give another --profile-out (nothing was overwritten)")
     names = registry.activity_names
     if not names:
         raise TangyError("no activity is installed for the fake robot's room")
@@ -87,8 +86,14 @@ def serve_fake_robot(args: argparse.Namespace, registry: PluginRegistry) -> int:
         url = robot.start(args.port)
     except OSError as exc:
         raise TangyError(f"cannot serve on 127.0.0.1:{args.port}: {exc.strerror or exc}; try another --port") from None
+    profile = robot.profile_toml()
+    if not args.profile_out.exists():
+        write_text_atomic(args.profile_out, profile)
+    elif not _same_text(args.profile_out, profile):  # the same profile again (a restarted fake) is reused
+        robot.close()
+        raise TangyError(f"{args.profile_out} exists and is not this robot's profile; give another --profile-out "
+                         "(nothing was overwritten)")
     robot.attach(fake_robot.standalone_room(activity, players=args.players))
-    write_text_atomic(args.profile_out, robot.profile_toml())
     print(f"A fake ROS {args.ros} robot ({activity.title}'s room, {args.players} residents) serves rosbridge at "
           f"{url}; its profile is {args.profile_out}. Ctrl-C ends it.", flush=True)
     try:
@@ -98,6 +103,13 @@ def serve_fake_robot(args: argparse.Namespace, registry: PluginRegistry) -> int:
     finally:
         robot.close()
     return 0
+
+
+def _same_text(path: Path, text: str) -> bool:
+    try:
+        return path.is_file() and path.read_text() == text
+    except (OSError, UnicodeDecodeError):
+        return False
 
 
 def ros_session_settings(activity: Any, robot_file: Path | None, environment: str,

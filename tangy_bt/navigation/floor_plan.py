@@ -214,6 +214,12 @@ def for_game(given: str | Path | None, *, on_robot: bool = False) -> FloorPlan |
     simulation's by default: localising on a room that is not there would mislead its base."""
     if given is None and on_robot:
         return None
+    if on_robot and str(given) == PLAIN:
+        from tangy_bt.errors import TangyError
+
+        raise TangyError("--room plain is the simulation's room without a map, not a robot's room: a robot drives "
+                         "to the seats of its facility's room (FACILITY/room.toml, made with 'tangy room import-map') "
+                         "or of the room file --room names")
     return None if given is not None and str(given) == PLAIN else named(given)
 
 

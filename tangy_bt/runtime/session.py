@@ -235,7 +235,8 @@ class Session:
         if self.game.finished:
             return ("succeeded" if self.game.succeeded else "finished"), self.game.outcome
         if self.timed_out:
-            return "timeout", f"stopped after {self.settings.max_minutes:g} minutes: {self.game.outcome}"
+            minutes = self.settings.max_minutes
+            return "timeout", f"stopped after {minutes:g} minute{'' if minutes == 1 else 's'}: {self.game.outcome}"
         if self.root.status == py_trees.common.Status.FAILURE:
             return "stalled", f"the robot found no behavior to carry out: {self.game.outcome}"
         return "stopped", f"stopped by the facilitator: {self.game.outcome}"  # Ctrl-C ends tick_tock

@@ -386,3 +386,9 @@ def test_no_policy_trained_is_said_and_current_is_refused_in_one_line(tmp_path):
     assert refused.returncode == 2
     assert refused.stderr.strip() == "tangy: error: no bingo policy trained in this facility yet: " \
                                      "'tangy train bingo' first"
+
+
+@pytest.mark.parametrize(("minutes", "says"), [("1", "stopped after 1 minute: "), ("2", "stopped after 2 minutes: ")])
+def test_a_game_stopped_at_max_minutes_says_minute_or_minutes(tmp_path, minutes, says):
+    result = tangy("run", "bingo", "--seed", "5", "--players", "4", "--max-minutes", minutes, "--quiet", cwd=tmp_path)
+    assert result.returncode == 1 and says in result.stderr, result.stderr

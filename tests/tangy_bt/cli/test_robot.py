@@ -184,3 +184,12 @@ def test_check_with_the_activity_says_the_game_needs_speech_as_run_does(tmp_path
         f"tangy: error: the robot profile does not cover the activity: {line}"], ran.stderr
     swapped = tangy("robot", "check", str(profile), "--activity", "bingo", "--driver", "speech=sim")
     assert swapped.returncode == 0 and "speech" not in swapped.stdout, swapped.stdout
+
+
+def test_room_plain_on_a_robot_says_the_simulations_room_is_not_a_robots(tmp_path, test_robot):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml())
+    ran = tangy("run", "bingo", "--environment", "ros", "--robot", str(profile), "--room", "plain")
+    assert ran.returncode == 2 and len(ran.stderr.strip().splitlines()) == 1, ran.stderr
+    assert "--room plain is the simulation's room without a map, not a robot's room" in ran.stderr
+    assert not test_robot.server.received  # refused before it connects

@@ -47,7 +47,7 @@ def test_the_documented_fake_robot_serves_passes_its_check_and_plays_over_the_wi
     out = played.stdout + played.stderr
     assert 'Tangy to everyone: "Hi!' in out and "(wave)" in out and "The next number is" in out
     assert "link to the robot dropped" not in out and "internal error" not in out
-    assert "Game over: stopped after 1 minutes" in out
+    assert "Game over: stopped after 1 minute: " in out
     assert server.returncode == 0
 
 
@@ -74,3 +74,28 @@ def test_the_ros1_fake_serves_everything_its_own_profile_names_and_a_game_plays_
     out = played.stdout + played.stderr
     assert 'Tangy to everyone: "Hi!' in out and "(wave)" in out and "The next number is" in out, out
     assert "could not carry out" not in out and "internal error" not in out
+
+
+def _fake(tmp_path, port, out="fake.toml"):
+    server = subprocess.Popen([sys.executable, "-m", "tangy_bt.cli", "robot", "fake", "--port", port,
+                               "--profile-out", out], cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True)
+    ready = server.stdout.readline()
+    server.send_signal(signal.SIGINT)
+    _, err = server.communicate(timeout=30)
+    return ready, err, server.returncode
+
+
+def test_a_restarted_fake_reuses_its_own_profile_and_still_refuses_another_file(tmp_path):
+    port = str(free_port())
+    first, _, code = _fake(tmp_path, port)
+    assert "serves rosbridge" in first and code == 0
+    written = (tmp_path / "fake.toml").read_text()
+    again, err, code = _fake(tmp_path, port)  # the same robot again: the same profile, reused
+    assert "serves rosbridge" in again and code == 0, err
+    assert (tmp_path / "fake.toml").read_text() == written
+    other, err, code = _fake(tmp_path, str(free_port()))  # another port: another profile
+    assert code == 2 and err.strip().splitlines() == [
+        "tangy: error: fake.toml exists and is not this robot's profile; give another --profile-out "
+        "(nothing was overwritten)"], err
+    assert (tmp_path / "fake.toml").read_text() == written
