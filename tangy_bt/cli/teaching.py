@@ -180,7 +180,8 @@ def cmd_teach(args: argparse.Namespace, registry: PluginRegistry) -> int:
             return 0
         if args.driver and args.environment != "ros":
             raise TangyError("teach --driver goes with --environment ros: it swaps one slot off the robot")
-        on_robot = ros_session_settings(activity, args.robot, args.environment, dict(args.driver))
+        chosen = {**dict(args.driver), **({"gesture": "none"} if args.skip_motion else {})}  # no arm: no [gesture]
+        on_robot = ros_session_settings(activity, args.robot, args.environment, chosen)
         if on_robot and args.speed != 1.0:
             raise TangyError("--speed is for the simulated room: a real robot keeps to its own limits")
         settings = TeachingSettings(players=args.players or 4, seed=args.seed, options=options,

@@ -193,3 +193,14 @@ def test_room_plain_on_a_robot_says_the_simulations_room_is_not_a_robots(tmp_pat
     assert ran.returncode == 2 and len(ran.stderr.strip().splitlines()) == 1, ran.stderr
     assert "--room plain is the simulation's room without a map, not a robot's room" in ran.stderr
     assert not test_robot.server.received  # refused before it connects
+
+
+def test_teaching_without_motion_on_a_robot_needs_no_gesture_table(tmp_path, test_robot):
+    profile = tmp_path / "robot.toml"
+    profile.write_text(test_robot.profile_toml(gesture=""))
+    command = [sys.executable, "-m", "tangy_bt.cli", "teach", "bingo", "--store", str(tmp_path / "t.db"),
+               "--teacher-id", "Robo", "--environment", "ros", "--robot", str(profile), "--room", "default"]
+    refused = subprocess.run(command, input="quit\n", capture_output=True, text=True, timeout=120)
+    assert refused.returncode == 2 and "missing gesture: Bingo needs the robot's gesture" in refused.stderr
+    taught = subprocess.run([*command, "--skip-motion"], input="quit\n", capture_output=True, text=True, timeout=120)
+    assert taught.returncode == 0, taught.stderr
