@@ -70,6 +70,9 @@ class RosEnvironment:
         self.held = False
         self._lock = threading.Lock()
         self._link_news: list[tuple[str, bool]] = []
+        #: Told ``(news, up)`` as the link drops and returns, on the transport's thread (the
+        #: teaching prompt prints it; the game's transcript has it from :meth:`link_news`).
+        self.link_listeners: list[Callable[[str, bool], None]] = []
         self._link_up = True
         self.link.on_link(self._link_changed)
         where = profile.percepts.get("robot_location")
@@ -198,6 +201,8 @@ class RosEnvironment:
             news = "the link to the robot dropped: the game is paused"
         with self._lock:
             self._link_news.append((news, up))
+        for listener in list(self.link_listeners):
+            listener(news, up)
 
     def sensor_news(self) -> list[str]:
         """Once, SILENCE_WARNING_AFTER into the game: a line for each percept's topic that has
@@ -308,14 +313,18 @@ def connect(request: EnvironmentRequest, profile: RobotProfile, *, lockstep: boo
             kind: type[RosEnvironment] | None = None) -> RosEnvironment:
     """Connect, check the robot has what the profile names, and make the environment (``kind``:
     a subclass, e.g. a simulator's that also seats its simulated residents). That the profile
-    covers the activity's percepts is checked before, with the drivers chosen
+    covers what the activity takes from the robot is checked before, with the drivers chosen
     (:func:`tangy_bt.ros.check.on_robot`)."""
-    from tangy_bt.ros.check import check, problems
+    from tangy_bt.ros.check import fits, problems
     from tangy_bt.ros.rosbridge import RosbridgeTransport
 
     transport = RosbridgeTransport(profile.url)
     transport.connect(CONNECT_TIMEOUT)
-    wrong = problems(check(profile, transport))
+    try:
+        wrong = problems(fits(profile, transport))  # what 'tangy robot check' checks, joints and all
+    except BaseException:
+        transport.close()
+        raise
     if wrong:  # before anything moves
         transport.close()
         more = f" (and {len(wrong) - 1} more)" if len(wrong) > 1 else ""
