@@ -47,7 +47,7 @@ def test_the_documented_fake_robot_serves_passes_its_check_and_plays_over_the_wi
     out = played.stdout + played.stderr
     assert 'Tangy to everyone: "Hi!' in out and "(wave)" in out and "The next number is" in out
     assert "link to the robot dropped" not in out and "internal error" not in out
-    assert "Game over: stopped after 1 minute: " in out
+    assert "Game over: stopped after 0.5 minutes: " in out
     assert server.returncode == 0
 
 
