@@ -30,7 +30,8 @@ Sink = Callable[[Event], None]
 
 #: Why a running behavior was stopped (an ``interrupted`` event's short reason, which records
 #: keep), as the transcript says it to the people in the room.
-REASONS_IN_WORDS = {"preempted": "something more urgent came up", "the room changed": "the room changed"}
+REASONS_IN_WORDS = {"preempted": "something more urgent came up", "the room changed": "the room changed",
+                    "emergency stop": "the emergency stop is on", "paused": "the game is paused"}
 
 
 def reason_in_words(reason: str) -> str:

@@ -15,3 +15,7 @@ DECISION = "/tangy/decision"
 
 def percept_key(percept: str) -> str:
     return f"{PERCEPTS}/{percept}"
+
+
+#: The facilitator's switches (``Console``: emergency stop, pause), a percept like any other.
+CONSOLE = percept_key("console")

@@ -21,7 +21,7 @@ from py_trees.common import Access, Status
 from tangy_bt.activity import NotApplicable
 from tangy_bt.behavior import Command
 from tangy_bt.learning.decision import Decision, DecisionSource
-from tangy_bt.nodes import DECISION, STATE, WATCH, WORLD
+from tangy_bt.nodes import CONSOLE, DECISION, STATE, WATCH, WORLD
 from tangy_bt.nodes.setup_args import require
 from tangy_bt.world import WorldState
 
@@ -36,7 +36,7 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
     def __init__(self, behavior: str) -> None:
         super().__init__(name=behavior)
         self.blackboard = self.attach_blackboard_client(f"Execute {behavior}")
-        for key in (WORLD, STATE, DECISION, WATCH):
+        for key in (WORLD, STATE, DECISION, WATCH, CONSOLE):
             self.blackboard.register_key(key=key, access=Access.READ)
         self.robot: Any = None
         self.game: Any = None
@@ -123,11 +123,21 @@ class ExecuteBehavior(py_trees.behaviour.Behaviour):
 
     def terminate(self, new_status: Status) -> None:
         if new_status == Status.INVALID and self.command is not None:
-            reason = "the room changed" if self.room_changed() else "preempted"
+            reason = self._why_stopped()
             command, self.command = self.command, None
             self.robot.cancel(command)
             self._tell_game(self.game.interrupted, command)
             self.events.emit(self.robot.clock.now(), "interrupted", name=self.name, reason=reason)
+
+    def _why_stopped(self) -> str:
+        """Why the tree took this behavior away: the console's switches (the emergency stop, a
+        pause — a robot's own e-stop and a dropped link are these too), else the room or the chooser."""
+        console = self.blackboard.get(CONSOLE) if self.blackboard.exists(CONSOLE) else None
+        if console is not None and console.estop:
+            return "emergency stop"
+        if console is not None and console.paused:
+            return "paused"
+        return "the room changed" if self.room_changed() else "preempted"
 
     def _tell_game(self, hook: Callable[[Command], None], command: Command) -> None:
         """The game hears of its own behaviors only: a created one was never the game's."""

@@ -31,7 +31,7 @@ from tangy_bt.events import Event, Sink
 from tangy_bt.learning.store import DemonstrationStore, Pair
 from tangy_bt.learning.writer import DemonstrationWriter
 from tangy_bt.names import check_name
-from tangy_bt.nodes import WORLD, percept_key
+from tangy_bt.nodes import CONSOLE, WORLD
 from tangy_bt.nodes.execute_behavior import ExecuteBehavior
 from tangy_bt.nodes.teleoperated_selector import TeleoperatedSelector
 from tangy_bt.registry import PluginRegistry
@@ -44,7 +44,6 @@ from tangy_bt.world import WorldState
 
 MAX_TEACHING_SPEED = 3.0  # the paper's caregivers asked for "faster", not for a different robot
 MAX_TICKS_PER_COMMAND = 1_000_000
-CONSOLE = percept_key("console")
 #: Why nothing can be staged on a robot.
 NOT_STAGED = "scenarios are staged in simulation; in a real room, set the scene yourself"
 

@@ -66,6 +66,8 @@ def test_a_supervised_games_tally_reads_as_one_line_in_the_transcript():
 
 
 @pytest.mark.parametrize(("reason", "said"), [("preempted", "something more urgent came up"),
+                                              ("emergency stop", "the emergency stop is on"),
+                                              ("paused", "the game is paused"),
                                               ("the room changed", "the room changed")])
 def test_a_stopped_behavior_is_said_by_its_label_and_why_in_plain_words(reason, said):
     from tangy_bt.events import TranscriptSink

@@ -119,7 +119,8 @@ def test_the_emergency_stop_preempts_the_running_behavior_and_the_game_then_goes
     session.tree.tick()
     assert running.status == py_trees.common.Status.INVALID
     assert not session.robot.busy()
-    assert session.events.events[-1]["type"] == "interrupted"
+    cut = session.events.events[-1]
+    assert cut["type"] == "interrupted" and cut["reason"] == "emergency stop"  # it said "preempted"
     behaviors_before = len(session.events.of_type("behavior"))
     for _ in range(50):
         session._after_tick(session.tree)
@@ -136,6 +137,7 @@ def test_an_interrupted_call_is_not_counted_as_called(session_for):
     number = session.events.of_type("call")[-1]["value"]
     session.env.console.paused = True
     session.tree.tick()
+    assert session.events.events[-1]["reason"] == "paused"
     assert number not in session.game.called
     session.env.console.paused = False
     assert session.run()
