@@ -300,13 +300,14 @@ class LiveGame:
         self._thread.join(timeout)
 
 
-def robot_settings(activity: Activity, profile: Path | None) -> dict[str, Any]:
+def robot_settings(activity: Activity, profile: Path | None, *, skip_motion: bool = False) -> dict[str, Any]:
     """A game's or a teaching session's settings on the facility's robot over ROS (every slot
-    on its ``ros`` driver, its limits); nothing for the simulated room."""
+    on its ``ros`` driver, its limits); nothing for the simulated room. ``skip_motion``: teaching
+    with the arms off, so a robot profile without ``[gesture]`` still fits."""
     if profile is None:
         return {}
     from tangy_bt.ros.check import on_robot
 
-    settings = on_robot(activity, profile)
+    settings = on_robot(activity, profile, {"gesture": "none"} if skip_motion else None)
     settings.pop("realtime")
     return {**settings, "environment": "ros"}

@@ -145,7 +145,7 @@ class AppState:
             self.end_teaching()
             chosen = self.activity(activity)
             chosen.check_players(len(residents))
-            on_robot = robot_settings(chosen, robot)
+            on_robot = robot_settings(chosen, robot, skip_motion=skip_motion)
             if on_robot and speed != 1.0:
                 raise TangyError("the speed is for the simulated room: a real robot keeps to its own limits")
             drivers = on_robot.pop("drivers", None) or self._drivers(activity, vision)

@@ -30,3 +30,21 @@ def test_a_game_on_the_robot_takes_the_seats_of_the_facilitys_room_not_the_forms
     finally:
         game.end()
         robot.close()
+
+
+def test_teaching_on_the_robot_with_the_arms_off_needs_no_gesture_table(bingo, tmp_path):
+    """The command line's teach --skip-motion took a profile without [gesture]; the app refused it."""
+    from tangy_bt.app.live import robot_settings
+    from tangy_bt.errors import TangyError
+    from tangy_bt.ros import fake_robot as rb
+
+    robot = rb.SimulatedRobot(ros=2)
+    robot.start()
+    try:
+        profile = tmp_path / "robot.toml"
+        profile.write_text(robot.profile_toml(gesture=""))
+        with pytest.raises(TangyError, match="missing gesture"):
+            robot_settings(bingo, profile)
+        assert robot_settings(bingo, profile, skip_motion=True)["drivers"]["gesture"] == "none"
+    finally:
+        robot.close()
