@@ -41,12 +41,12 @@ def remembered(facility: Facility) -> dict[str, Any]:
 
 
 def remember(facility: Facility, *, activity: str, policy: str, room: str, supervised: bool, supervisor: str,
-             foxglove: bool = False) -> None:
+             foxglove: bool = False, autonomy: str | None = None) -> None:
     """Keep the form's choices for next time; the policy per activity (each has its own)."""
     kept = remembered(facility)
     policies = kept.get("policies") if isinstance(kept.get("policies"), dict) else {}
     kept.update(activity=activity, room=room, supervised=supervised, supervisor=supervisor, foxglove=foxglove,
-                policies={**policies, activity: policy})
+                policies={**policies, activity: policy}, **({"autonomy": autonomy} if autonomy else {}))
     path = facility.folder.form_choices("facilitate")
     path.parent.mkdir(parents=True, exist_ok=True)
     write_text_atomic(path, json.dumps(kept, indent=1))

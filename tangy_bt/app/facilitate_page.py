@@ -117,7 +117,9 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
                                      value=bool(last.get("supervised")))
             caregiver = ui.input("Your name (saved with every behavior you pick)",
                                  value=last.get("supervisor") or "").classes("w-96")
-            autonomy = ui.select({m.value: m.label for m in Autonomy}, value=Autonomy.ASK_ALL.value,
+            modes = {m.value: m.label for m in Autonomy}
+            autonomy = ui.select(modes, value=last.get("autonomy") if last.get("autonomy") in modes
+                                 else Autonomy.ASK_ALL.value,
                                  label="While supervising, Tangy should").classes("w-64").props(
                                      'aria-label="Autonomy"')
         ui.label(UNSURE_RULE).classes("tangy-muted")
@@ -140,7 +142,7 @@ def _setup_form(state: AppState, setup: ui.column, live: ui.column) -> None:
                 game = await state.workers.in_thread(state.start_game, request, loaded)  # or trains the built-in forest
                 remember(facility, activity=activity.value, policy=policy.value or BUILT_IN, room=room.value,
                          supervised=bool(supervised.value), supervisor=(caregiver.value or "").strip(),
-                         foxglove=bool(foxglove.value))
+                         foxglove=bool(foxglove.value), autonomy=autonomy.value)
             except TangyError as exc:  # a bug too, in one line (the app's log has the rest)
                 notify_error(exc)
                 return

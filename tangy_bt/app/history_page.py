@@ -195,7 +195,7 @@ def _replay_view(state: AppState, box: ui.column, session_id: str, replay: Repla
         for line in frame.transcript[now["lines"]:]:
             transcript.push(line)
         now["lines"] = len(frame.transcript)
-        tree.content = tree_html(frame.tree, frame.interrupted)
+        tree.content = tree_html(frame.tree, frame.interrupted, labels)
         if before is None or before.decision is not frame.decision:
             _why(why, frame.decision, labels, activity.schema if activity is not None else None)
             teach_box.visible = frame.decision is not None and activity is not None

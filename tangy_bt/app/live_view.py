@@ -60,7 +60,8 @@ def live_view(state: AppState, live: ui.column, setup: ui.column, top: ui.header
                 plan = ui.html("", sanitize=False).classes("w-full")
                 tablet = ui.label().classes("text-lg")
         cameras = camera_panel(state)
-        tree_panel(lambda: state.game.tree if state.game is not None else None)
+        tree_panel(lambda: state.game.tree if state.game is not None else None,
+                   lambda: state.game.labels if state.game is not None else {})
         with ui.card().classes("tangy-card"):
             ui.label("Transcript").classes("text-h6")
             transcript = ui.log(max_lines=200).classes("w-full h-64").props('aria-label="Transcript"')
@@ -102,6 +103,8 @@ def live_view(state: AppState, live: ui.column, setup: ui.column, top: ui.header
             supervisor.pick(instead.value)
             ui.notify(f"Saved as your demonstration: {state.game.labels.get(instead.value, instead.value)}",
                       type="positive")
+        else:  # pressed with nothing chosen: the countdown goes on, so say what is missing at once
+            ui.notify("First choose what Tangy should do instead, under \"Or do this instead\"", type="warning")
 
     let_go.on_click(lambda: supervise(Verdict.GO))
     skip.on_click(lambda: supervise(Verdict.SKIP))
@@ -162,6 +165,8 @@ def live_view(state: AppState, live: ui.column, setup: ui.column, top: ui.header
             notice.text = f"Tangy goes ahead: {game.labels.get(went.behavior, went.behavior)} ({went.why})"
         waiting = supervisor.proposal if running and supervisor is not None else None
         proposal_card.visible = waiting is not None
+        if waiting is None:
+            _dismiss_asking(shown)
         if waiting is not None:
             _show_proposal(game, waiting, paused or stopped, proposal, asking_why, skip, shown)
             for answer in (let_go, skip, do_instead):
@@ -192,12 +197,22 @@ def _show_proposal(game: LiveGame, waiting: Proposal, held: bool, proposal: ui.l
                            f"{when if held else f'by itself {when}'}.")
         if shown["asked"] is not waiting:
             situation = game.activity.schema.sentence(waiting.state)
-            ui.notify(f"Tangy asks: nobody taught it what to do here ({situation}). Choose a behavior "
-                      f"within {seconds:.0f} s, or it will {label.lower()}.", type="warning", timeout=10_000)
+            _dismiss_asking(shown)
+            shown["asking"] = ui.notification(
+                f"Tangy asks: nobody taught it what to do here ({situation}). Choose a behavior within "
+                f"{seconds:.0f} s under \"Or do this instead\", or it will {label.lower()}.", type="warning",
+                timeout=10, position="bottom")
     else:
         proposal.text = f"Tangy is about to: {label} ({when})"
         asking_why.text = f"Asking because {waiting.why}"
     shown["asked"] = waiting
+
+
+def _dismiss_asking(shown: dict[str, Any]) -> None:
+    """The question about an untaught situation goes once it is answered, or the game is over."""
+    asking = shown.pop("asking", None)
+    if asking is not None:
+        asking.dismiss()
 
 
 def _stop_status(result: Confirmation | None) -> str:
@@ -223,7 +238,7 @@ def _show_decision(game: LiveGame, doing: ui.label, said: ui.label, why: ui.colu
             ui.label("Taught by: the activity's built-in demonstrations").classes("tangy-muted")
         else:
             taught = ", ".join(f"{name} ×{n}" for name, n in sorted(decision.teachers.items(), key=lambda kv: -kv[1]))
-            ui.label(f"Taught by (this facility's store): {taught or 'nobody here'}").classes("tangy-muted")
+            ui.label(f"Taught here by: {taught or 'nobody yet'}").classes("tangy-muted")
         for behavior, p in sorted((decision.decision.distribution or {}).items(), key=lambda kv: -kv[1]):
             if p <= 0:
                 continue

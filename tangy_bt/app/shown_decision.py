@@ -26,7 +26,8 @@ class ShownDecision:
         """Where the decision came from and on how many demonstrations, as the page says it."""
         support = self.decision.support
         said = f"From: {SOURCE_WORDS[self.decision.source]}"
-        return said if support is None else f"{said}; support: {support} demonstrations of this situation"
+        times = "1 time" if support == 1 else f"{support} times"
+        return said if support is None else f"{said}; taught {times} in this situation"
 
 
 #: Each source of a decision in the caregivers' words.

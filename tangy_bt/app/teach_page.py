@@ -21,6 +21,7 @@ from tangy_bt.app.workers import notify_error, page_gone, reports_errors
 from tangy_bt.errors import TangyError
 from tangy_bt.sim.players import Scenario
 from tangy_bt.teaching.coverage import coverage_gaps
+from tangy_bt.teaching.session import NotNow
 
 
 def register(state: AppState) -> None:
@@ -121,7 +122,8 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
             ui.label("Said so far (newest first)").classes("text-subtitle1")
             so_far = ui.log(max_lines=500).classes("w-full h-40").props('aria-label="Said so far"')
         cameras = camera_panel(state)
-        tree_panel(lambda: state.teaching_tree)
+        tree_panel(lambda: state.teaching_tree,
+                   lambda: {b.name: b.label for b in state.teaching.activity.behaviors()} if state.teaching else {})
         who = None
         if session.scenarios:
             per_player = {n: s for n, s in session.scenarios.items() if s.takes_player}
@@ -187,9 +189,14 @@ def _teaching_view(state: AppState, box: ui.column, show: Any) -> None:
     def command(behavior: str) -> None:
         try:
             pair = session.command(behavior, whom.value if behavior in goes_to_player and whom.visible else None)
+        except NotNow as exc:  # the room does not call for it: said, and gone by itself
+            ui.notify(f"{labels.get(exc.behavior, exc.behavior)} can't be done now: {exc.reason}", type="warning",
+                      position="bottom-right", timeout=5000)
+            refresh()  # a hold that refused it shows, with its Resume
+            return
         except TangyError as exc:
             notify_error(exc)
-            refresh()  # a hold that refused it shows, with its Resume
+            refresh()
             return
         ui.notify(f"Saved #{pair.id}: {labels.get(behavior, behavior)}", type="positive", position="bottom-right",
                   timeout=1500)

@@ -95,7 +95,7 @@ def judge(mode: Autonomy, decision: Decision, evidence: Evidence | None) -> Judg
     state, behavior = decision.state, decision.behavior
     seen = evidence.evidence(state)
     if seen < MIN_EVIDENCE:
-        return Judgement(True, f"only {seen} demonstration(s) and verdict(s) here (fewer than {MIN_EVIDENCE})")
+        return Judgement(True, f"it was shown or answered here only {_times(seen)} (fewer than {MIN_EVIDENCE})")
     recent = evidence.recent(state, RECENT)
     answered = evidence.answered(state, behavior)
     if answered >= SETTLED:
@@ -107,12 +107,17 @@ def judge(mode: Autonomy, decision: Decision, evidence: Evidence | None) -> Judg
     p = float((decision.distribution or {}).get(behavior, 1.0))
     if p < RARE and not evidence.confirmed(state, behavior):
         return Judgement(True, f"a rare choice here ({p:.0%}) nobody has let go yet")
-    agreed = f", the last {len(recent)} verdict(s) here let it go" if recent else ""
-    return Judgement(False, f"sure: {seen} demonstrations and verdicts here{agreed}, {p:.0%} likely")
+    agreed = ((", the last answer here let it go" if len(recent) == 1 else f", the last {len(recent)} answers here "
+               "let it go") if recent else "")
+    return Judgement(False, f"sure: shown or answered here {_times(seen)}{agreed}, {p:.0%} likely")
+
+
+def _times(n: int) -> str:
+    return {1: "once", 2: "twice"}.get(n, f"{n} times")
 
 
 #: The rule in a sentence, for the pages and the command line's help.
-UNSURE_RULE = (f"Ask when unsure: Tangy asks where it has fewer than {MIN_EVIDENCE} demonstrations and verdicts, "
+UNSURE_RULE = (f"Ask when unsure: Tangy asks where it has fewer than {MIN_EVIDENCE} demonstrations and answers, "
                f"where one of the last {RECENT} answers there was a skip or a pick, or about a rare choice "
                f"(under {RARE:.0%}) nobody let go there, unless caregivers already answered that choice there "
                f"{SETTLED} times; otherwise it goes ahead and says why. A situation nobody taught is asked about "

@@ -116,7 +116,7 @@ class Replay:
         self._pose_times = [t for t, _ in self._poses]
         self._trees = self._tree_changes(record)
         self._tree_times = [t for t, _, _ in self._trees]
-        self.marks: list[Mark] = self._marks(events)
+        self.marks: list[Mark] = self._marks(events, labels or {})
 
     # indexing, once --------------------------------------------------------------------------
     @staticmethod
@@ -165,14 +165,18 @@ class Replay:
             changes.append((change["t"], change["status"], carried))
         return changes
 
-    def _marks(self, events: Sequence[Event]) -> list[Mark]:
+    def _marks(self, events: Sequence[Event], labels: Mapping[str, str]) -> list[Mark]:
+        def said(name: Any) -> str:
+            return labels.get(name, str(name))
+
         found = []
         for event in events:
             if event["type"] == "help":
                 found.append(Mark(event["t"], HELP, f"{event.get('name') or event.get('user')} asks for help"))
             elif event["type"] == "supervision":
-                what = (f"{event.get('caregiver')} picked {event.get('picked')} instead of {event.get('drawn')}"
-                        if event.get("verdict") == "pick" else f"{event.get('caregiver')} skipped {event.get('drawn')}")
+                what = (f"{event.get('caregiver')} picked {said(event.get('picked'))} instead of "
+                        f"{said(event.get('drawn'))}" if event.get("verdict") == "pick"
+                        else f"{event.get('caregiver')} skipped {said(event.get('drawn'))}")
                 found.append(Mark(event["t"], SUPERVISION, what))
             elif event["type"] == "console" and event.get("action") == "emergency_stop":
                 found.append(Mark(event["t"], EMERGENCY_STOP, "Emergency stop"))

@@ -48,6 +48,15 @@ MAX_TICKS_PER_COMMAND = 1_000_000
 NOT_STAGED = "scenarios are staged in simulation; in a real room, set the scene yourself"
 
 
+class NotNow(TangyError):
+    """A teacher's press the robot cannot carry out in the room as it is (nothing was saved):
+    ``behavior`` and ``reason`` apart, so a page can name the behavior as its button does."""
+
+    def __init__(self, behavior: str, reason: str) -> None:
+        super().__init__(f"{behavior} cannot be done now: {reason}")
+        self.behavior, self.reason = behavior, reason
+
+
 class StoreRecorder:
     """An event sink that stores every executed behavior as a demonstration; ``situation``, when
     set, is the state the next one is stored in instead of the one the robot decided in (after
@@ -202,7 +211,7 @@ class TeachingSession:
         self.tree.tick()  # perceive the room as it is now: a link that dropped meanwhile holds the robot
         held = self.holding()
         if held is not None:
-            raise TangyError(f"{behavior} cannot be done now: {held}")
+            raise NotNow(behavior, held)
         situation = self.state()
         self.selector.request(behavior, user)
         self.recorder.last = None
@@ -220,7 +229,7 @@ class TeachingSession:
                 self.selector.pending = None
                 self._unfinished(situation)
                 why = leaf.not_applicable or leaf.feedback_message.removeprefix("failed: ")
-                raise TangyError(f"{behavior} cannot be done now: {why}")
+                raise NotNow(behavior, why)
             if leaf.status == Status.SUCCESS:
                 self.tree.tick()  # perceive the result
                 assert self.recorder.last is not None

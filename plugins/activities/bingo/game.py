@@ -124,7 +124,7 @@ class BingoGame(Game):
         needs_card = NEEDS_CARD.get(behavior)
         if needs_card is not None:
             if focus is None or not needs_card(focus.activity_state, focus.details):
-                raise NotApplicable(f"no card in view that calls for {behavior}")
+                raise NotApplicable("no card in view that calls for this")
         elif behavior == "ask_show_card" and (focus is None or focus.activity_state is not None):
             raise NotApplicable("no hidden card to ask for")
         return Command.from_spec(spec, values=_numbers_for(behavior, focus), player=focus.id if focus else None,

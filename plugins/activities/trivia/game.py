@@ -87,7 +87,7 @@ class TriviaGame(Game):
         told = f"{self.asked} of {len(self.questions)} questions asked"
         if self.goodbye_said:
             return f"{told}; goodbye said with the scores: {self.scoreboard()}"
-        return f"the game is still going: {told}"
+        return f"{told}; not finished yet"  # read after "stopped by the facilitator: ", too
 
     # perception ------------------------------------------------------------------------
     def world_state(self, t: float, robot: RobotState, percepts: Mapping[str, Any]) -> WorldState:

@@ -113,6 +113,8 @@ def test_a_supervised_game_waits_for_the_caregiver_and_saves_what_she_picks(page
     expect(page.get_by_text("Tangy is about to: Greet players")).to_be_visible()
     page.get_by_role("button", name="Let it go").click()
     expect(page.get_by_text(re.compile("Tangy is about to: (?!Greet)"))).to_be_visible(timeout=30_000)
+    page.get_by_role("button", name="Do this instead").click()  # nothing chosen yet: it said nothing at all
+    expect(page.get_by_text('First choose what Tangy should do instead, under "Or do this instead"')).to_be_visible()
     page.get_by_label("Or do this instead").click()
     page.get_by_role("option", name="Tell a joke").click()
     page.get_by_role("button", name="Do this instead").click()

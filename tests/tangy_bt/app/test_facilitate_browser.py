@@ -134,8 +134,10 @@ def test_the_policy_is_chosen_from_what_the_facility_trained_and_the_form_rememb
     expect(page.get_by_role("combobox", name="Room")).to_have_value("Default room: two tables of six")  # the default
     choose(page, "Room", "No furniture (the robot drives straight)")
     supervise(page, "Bea")
+    choose(page, "Autonomy", "Ask about everything")  # a choice made, not only the default kept
+    choose(page, "Autonomy", "Don't ask")
     page.get_by_role("button", name="Start game").click()
-    expect(page.get_by_text("Tangy is about to: Greet players")).to_be_visible()
+    expect(page.get_by_text("Bingo: running")).to_be_visible()
     page.get_by_role("button", name="End game").click()
     page.get_by_role("button", name="Yes, end the game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
@@ -144,6 +146,7 @@ def test_the_policy_is_chosen_from_what_the_facility_trained_and_the_form_rememb
     expect(page.get_by_role("combobox", name="Room")).to_have_value("No furniture (the robot drives straight)")
     expect(page.get_by_role("checkbox", name="Supervise: show each behavior before it starts")).to_be_checked()
     expect(page.get_by_label("Your name (saved with every behavior you pick)")).to_have_value("Bea")
+    expect(page.get_by_label("Autonomy")).to_have_value("Don't ask")  # it went back to "Ask about everything"
 
 
 def test_end_game_asks_first_and_the_result_stays_in_view(page, app):

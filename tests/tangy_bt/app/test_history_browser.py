@@ -95,12 +95,12 @@ def test_the_tree_panel_follows_the_running_game_and_the_replay(page, history_ap
     page.get_by_role("button", name="Start game").click()
     expect(page.get_by_text("Bingo: running")).to_be_visible()
     page.get_by_text("Tree: what Tangy's behavior tree is doing").click()
-    expect(page.get_by_role("treeitem", name="greet: running, drawn with 100%")).to_be_visible()
-    expect(page.get_by_role("treeitem", name="Paused: failed", exact=True)).to_be_visible()
+    expect(page.get_by_role("treeitem", name="Greet players: running, drawn with 100%")).to_be_visible()
+    expect(page.get_by_role("treeitem", name="Paused: not now", exact=True)).to_be_visible()
     page.get_by_role("button", name="Pause").click()
     expect(page.get_by_role("treeitem", name="Paused: running", exact=True)).to_be_visible()
     page.get_by_role("button", name="Resume").click()
-    expect(page.get_by_role("treeitem", name="Paused: failed", exact=True)).to_be_visible()
+    expect(page.get_by_role("treeitem", name="Paused: not now", exact=True)).to_be_visible()
     page.get_by_role("button", name="End game").click()
     page.get_by_role("button", name="Yes, end the game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
@@ -108,10 +108,10 @@ def test_the_tree_panel_follows_the_running_game_and_the_replay(page, history_ap
     bingo = SessionArchive(history_app.facility).summaries("bingo")[0]  # the kept one, not the one just played
     page.get_by_role("button", name=f"Replay {bingo.id}").click()
     page.get_by_text("Tree: what Tangy's behavior tree was doing").click()
-    expect(page.get_by_role("treeitem", name="greet: running, drawn with 100%")).to_be_visible()
+    expect(page.get_by_role("treeitem", name="Greet players: running, drawn with 100%")).to_be_visible()
     page.get_by_role("button", name="Harold asks for help (4:38)").click()
     page.get_by_role("button", name="Next decision").click()
-    expect(page.get_by_role("treeitem", name=re.compile(r"^navigate_to_player: running, drawn with \d+%"))
+    expect(page.get_by_role("treeitem", name=re.compile(r"^Navigate to a player[^:]*: running, drawn with \d+%"))
            ).to_be_visible()
 
 

@@ -13,7 +13,7 @@ def test_every_source_of_a_decision_is_said_in_words_of_its_own():
     said = [ShownDecision(Decision("greet", STATE, {"greet": 1.0}, source, support=2), "Greet").origin()
             for source in DecisionSource]
     assert len(set(said)) == len(DecisionSource)
-    assert all(line.endswith("; support: 2 demonstrations of this situation") for line in said)
+    assert all(line.endswith("; taught 2 times in this situation") for line in said)
 
 
 def test_a_teachers_command_claims_no_support():

@@ -74,7 +74,7 @@ def test_a_decision_says_which_teachers_taught_its_situation(state, tmp_path):
     game.wait(10)
     assert game.decision.decision.behavior == "greet" and game.decision.teachers == {"Ann": 2, "Ben": 1}
     assert (game.decision.decision.source, game.decision.decision.support) == (DecisionSource.POLICY, 3)
-    assert game.decision.origin() == "From: learned from demonstrations; support: 3 demonstrations of this situation"
+    assert game.decision.origin() == "From: learned from demonstrations; taught 3 times in this situation"
 
 
 def test_a_game_plays_the_policy_the_page_loaded_in_a_worker_without_loading_it_again(state, tmp_path):

@@ -48,7 +48,7 @@ def test_in_ask_when_unsure_the_prompts_thin_out_as_the_caregivers_clicks_teach_
             expect(let_go).to_be_hidden()  # the answer was taken
         time.sleep(0.1)
     assert asked - unknown >= 2, "at first every situation is too little known: Tangy asks"
-    expect(notice).to_contain_text(re.compile(r"sure: (\d+ demonstrations and verdicts here|caregivers answered "
+    expect(notice).to_contain_text(re.compile(r"sure: (shown or answered here (\d+ times|twice|once)|caregivers answered "
                                               r"this choice here \d+ times)"))
     tally = page.get_by_label("Supervision so far")
     expect(tally).to_contain_text(re.compile(r"went ahead without asking"))

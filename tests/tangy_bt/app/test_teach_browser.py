@@ -279,3 +279,14 @@ def test_the_residents_names_on_the_room_plan_do_not_overlap(browser, app, start
                 if not (box["x"] - 1 <= left and r <= right and box["y"] - 1 <= top and b <= bottom)] == []
     finally:
         context.close()
+
+
+def test_a_press_the_room_does_not_call_for_is_named_as_its_button_and_goes_away(page, app, start_teaching):
+    """The notice said "ask_mark_missing cannot be done now: no card in view that calls for
+    ask_mark_missing", stayed until closed, and covered End teaching."""
+    start_teaching(page, app)
+    page.get_by_role("button", name="Celebrate a winning Bingo card", exact=True).click()
+    notice = page.get_by_text("Celebrate a winning Bingo card can't be done now: no card in view that calls for this")
+    expect(notice).to_be_visible()
+    expect(page.get_by_text("celebrate", exact=False).filter(has_text="cannot")).to_have_count(0)
+    expect(notice).to_be_hidden(timeout=10_000)

@@ -39,7 +39,8 @@ def test_an_unsupervised_game_asks_about_an_untaught_situation_keeps_the_pick_an
     question = page.get_by_text("Nobody has taught Tangy this situation: Before Tangy has done anything")
     expect(question).to_be_visible()
     expect(page.get_by_text(re.compile(r"Tangy asks: nobody taught it what to do here \(Before Tangy has done "
-                                       r"anything.*\)\. Choose a behavior within \d s"))).to_be_visible()
+                                       r"anything.*\)\. Choose a behavior within \d s under \"Or do this instead\""))
+           ).to_be_visible()
     expect(page.get_by_label("Supervision so far")).to_be_hidden()  # nobody supervises: only the question
     page.get_by_label("Or do this instead").click()
     page.get_by_role("option", name="Greet players").click()
@@ -54,5 +55,6 @@ def test_an_unsupervised_game_asks_about_an_untaught_situation_keeps_the_pick_an
     page.get_by_role("button", name="End game").click()
     page.get_by_role("button", name="Yes, end the game").click()
     expect(page.get_by_text(re.compile("Bingo: over"))).to_be_visible()
+    expect(page.get_by_text(re.compile("^Tangy asks: "))).to_have_count(0)  # no question left over a game that ended
     with sqlite3.connect(app.store) as db:
         assert db.execute("SELECT state, behavior, teacher FROM pairs").fetchall()[0][1:] == ("greet", "Dee")

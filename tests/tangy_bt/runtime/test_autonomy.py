@@ -39,7 +39,7 @@ def verdict(kind):
 
 def test_enough_evidence_agreeing_verdicts_and_a_likely_draw_is_sure():
     judgement = judge(Autonomy.ASK_WHEN_UNSURE, draw(), Known(recent=[verdict(VerdictKind.LET_GO)]))
-    assert not judgement.ask and judgement.why.startswith("sure: 10 demonstrations")
+    assert not judgement.ask and judgement.why.startswith("sure: shown or answered here 10 times")
 
 
 def test_each_clause_of_unsure_asks_and_says_which():

@@ -92,3 +92,14 @@ def test_pose_samples_place_the_robot_when_the_base_drove():
     assert replay.at(5.0).robot == pytest.approx((1.0, 2.0))
     assert replay.at(15.0).robot == (2.0, 4.0)
     assert replay.at(5.0).robot_at == "on its way to Ada"  # no arrival event: until the next behavior (none)
+
+
+def test_the_marks_name_behaviors_as_caregivers_see_them():
+    """History's buttons read "Bea skipped call_number" beside a transcript saying "Call a number"."""
+    replay = Replay(_record([
+        _behavior(0.0, "call"),
+        {"t": 2.0, "type": "supervision", "drawn": "joke", "caregiver": "Bea", "verdict": "pick", "picked": "call"},
+        {"t": 3.0, "type": "supervision", "drawn": "call", "caregiver": "Bea", "verdict": "skip"},
+    ]), labels={"call": "Call a number", "joke": "Tell a joke"})
+    assert [m.label for m in replay.marks] == ["Bea picked Call a number instead of Tell a joke",
+                                               "Bea skipped Call a number"]

@@ -129,3 +129,8 @@ def test_going_to_a_player_who_asked_for_help_and_helping_them_there(game):
 def test_names_are_joined_the_way_they_are_said():
     assert [names(n) for n in (["Ada"], ["Ada", "Bert"], ["Ada", "Bert", "Cleo"])] == \
         ["Ada", "Ada and Bert", "Ada, Bert and Cleo"]
+
+
+def test_a_game_ended_early_says_how_far_it_got_not_that_it_is_still_going(game):
+    """The app said "Trivia: over. stopped by the facilitator: the game is still going: 0 of 10 questions asked"."""
+    assert game.outcome == "0 of 2 questions asked; not finished yet"
