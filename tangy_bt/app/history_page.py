@@ -162,7 +162,7 @@ def _replay_view(state: AppState, box: ui.column, session_id: str, replay: Repla
             ui.button("Next decision", on_click=lambda: go(_next_decision(replay, now["t"]))).props("color=teal-10")
             for mark in replay.marks:
                 ui.button(f"{mark.label} ({clock(mark.t)})", on_click=lambda m=mark: go(m.t)).props(
-                    f"color={_mark_colour(mark)} no-caps")
+                    f"color={_mark_colour(mark)} outline no-caps")  # a moment to go to, not a live stop button
         with ui.row().classes("w-full gap-4 items-start"):
             with ui.card().classes("tangy-panel"):
                 ui.label("What Tangy was doing, and why").classes("text-h6")

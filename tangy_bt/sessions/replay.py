@@ -179,7 +179,7 @@ class Replay:
                         else f"{event.get('caregiver')} skipped {said(event.get('drawn'))}")
                 found.append(Mark(event["t"], SUPERVISION, what))
             elif event["type"] == "console" and event.get("action") == "emergency_stop":
-                found.append(Mark(event["t"], EMERGENCY_STOP, "Emergency stop"))
+                found.append(Mark(event["t"], EMERGENCY_STOP, "The emergency stop was pressed"))
         return found
 
     # one moment ---------------------------------------------------------------------------------

@@ -79,7 +79,7 @@ def test_supervision_picks_and_emergency_stops_are_marks_and_a_stop_blanks_the_t
         {"t": 6.0, "type": "console", "action": "release_stop", "confirmed": True},
     ]))
     assert [(m.t, m.kind, m.label) for m in replay.marks] == [
-        (2.0, SUPERVISION, "Bea picked call instead of joke"), (4.0, EMERGENCY_STOP, "Emergency stop")]
+        (2.0, SUPERVISION, "Bea picked call instead of joke"), (4.0, EMERGENCY_STOP, "The emergency stop was pressed")]
     assert replay.at(3.0).tablet == "B-1" and not replay.at(3.0).stopped
     assert replay.at(5.0).stopped and replay.at(5.0).tablet == ""
     assert replay.at(3.0).interrupted is None and replay.at(5.0).interrupted["reason"] == "emergency stop"
