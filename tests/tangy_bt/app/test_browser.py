@@ -141,6 +141,7 @@ def test_the_residents_are_kept_for_the_facility_and_the_cameras_shown(page, app
     page.get_by_text("Residents taking part (6)").click()
     page.get_by_label("Resident 1: name").fill("Ada")
     page.get_by_label("Resident 2: seat").fill("3")  # Dorothy's seat
+    page.get_by_label("Resident 2: seat").press("Tab")  # a number field takes its value as it is left
     page.get_by_role("button", name="Save residents").click()
     expect(page.get_by_text("seat 3 is given to both Harold and Dorothy")).to_be_visible()
     page.get_by_role("button", name="Remove resident 3").click()
