@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import itertools
 import os
 import shutil
+import socket
 import subprocess
 
 import py_trees
@@ -34,6 +36,34 @@ def bingo(registry):
 def table3_policy(bingo):
     """The default policy: trained once, shared (training takes a third of a second)."""
     return default_policy(bingo)
+
+
+#: Below the kernel's ephemeral range (32768 and up), where no server asking for port 0 lands.
+FIRST_TEST_PORT, PORTS_PER_WORKER = 20000, 400
+
+
+@pytest.fixture(scope="session")
+def free_port():
+    """Ports for servers a test starts as another process. A port the kernel handed out and was
+    given back is a race under pytest-xdist: another worker's app can be given it for its
+    emergency stop (port 0) before ours binds it, and the test then talks to someone else's
+    app. Each worker takes its own band below the ephemeral range instead."""
+    worker = int(os.environ.get("PYTEST_XDIST_WORKER", "gw0").removeprefix("gw") or 0)
+    first = FIRST_TEST_PORT + (worker % 30) * PORTS_PER_WORKER
+    band = itertools.cycle(range(first, first + PORTS_PER_WORKER))
+
+    def take() -> int:
+        for _ in range(PORTS_PER_WORKER):
+            port = next(band)
+            with socket.socket() as probe:
+                try:
+                    probe.bind(("127.0.0.1", port))
+                except OSError:
+                    continue
+            return port
+        raise RuntimeError(f"no free port in {first}-{first + PORTS_PER_WORKER - 1}")
+
+    return take
 
 
 @pytest.fixture(autouse=True)

@@ -7,6 +7,7 @@ import socket
 import subprocess
 import sys
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -20,15 +21,9 @@ CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic
                   "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 class App:
-    def __init__(self, tmp: Path, *extra: str) -> None:
-        self.port = free_port()
+    def __init__(self, tmp: Path, port: int, *extra: str) -> None:
+        self.port = port
         self.store = tmp / "facility.db"
         self.facility = tmp / "facility"
         #: What the app printed: a file, not a pipe, which would block the app once full.
@@ -68,12 +63,12 @@ class App:
 
 
 @pytest.fixture
-def app_factory(tmp_path):
+def app_factory(tmp_path, free_port: Callable[[], int]):
     """Start apps with extra arguments; each is stopped after the test."""
     started: list[App] = []
 
     def start(*extra: str) -> App:
-        started.append(App(tmp_path, *extra))
+        started.append(App(tmp_path, free_port(), *extra))
         return started[-1]
 
     yield start

@@ -5,7 +5,6 @@ from __future__ import annotations
 import re
 import shlex
 import signal
-import socket
 import subprocess
 import sys
 from pathlib import Path
@@ -22,13 +21,7 @@ def documented_commands() -> list[list[str]]:
     return [shlex.split(line) for block in blocks for line in block.splitlines() if line.strip()]
 
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def test_the_documented_fake_robot_serves_passes_its_check_and_plays_over_the_wire(tmp_path):
+def test_the_documented_fake_robot_serves_passes_its_check_and_plays_over_the_wire(tmp_path, free_port):
     fake, check, run = documented_commands()
     assert fake[:3] == ["tangy", "robot", "fake"] and check[:3] == ["tangy", "robot", "check"]
     port = str(free_port())
@@ -51,7 +44,7 @@ def test_the_documented_fake_robot_serves_passes_its_check_and_plays_over_the_wi
     assert server.returncode == 0
 
 
-def test_the_ros1_fake_serves_everything_its_own_profile_names_and_a_game_plays_on_it(tmp_path):
+def test_the_ros1_fake_serves_everything_its_own_profile_names_and_a_game_plays_on_it(tmp_path, free_port):
     port = str(free_port())
     tangy = [sys.executable, "-m", "tangy_bt.cli"]
     server = subprocess.Popen([*tangy, "robot", "fake", "--port", port, "--ros", "1", "--profile-out", "ros1.toml"],
@@ -86,7 +79,7 @@ def _fake(tmp_path, port, out="fake.toml"):
     return ready, err, server.returncode
 
 
-def test_a_restarted_fake_reuses_its_own_profile_and_still_refuses_another_file(tmp_path):
+def test_a_restarted_fake_reuses_its_own_profile_and_still_refuses_another_file(tmp_path, free_port):
     port = str(free_port())
     first, _, code = _fake(tmp_path, port)
     assert "serves rosbridge" in first and code == 0

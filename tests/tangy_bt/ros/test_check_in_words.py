@@ -3,8 +3,6 @@ thing missing, or why it cannot be reached — in one sentence each."""
 
 from __future__ import annotations
 
-import socket
-
 import pytest
 
 from tangy_bt.ros.check import in_words
@@ -29,10 +27,8 @@ def test_a_robot_lacking_a_topic_says_the_first_thing_missing(robot, tmp_path):
                             "robot has no such topic (and 1 more; 'tangy robot check' lists them).")
 
 
-def test_no_rosbridge_or_a_bad_profile_is_said_too(tmp_path):
-    with socket.socket() as s:  # a port nothing listens on
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
+def test_no_rosbridge_or_a_bad_profile_is_said_too(tmp_path, free_port):
+    port = free_port()  # nothing listens on it
     profile = tmp_path / "robot.toml"
     profile.write_text(f'[bridge]\nurl = "ws://127.0.0.1:{port}"\nros = 2\n')
     ready, words = in_words(profile, timeout=0.5)
