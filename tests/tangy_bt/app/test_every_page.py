@@ -171,7 +171,17 @@ def test_no_page_speaks_the_programmers_language(page, lived_in):
     assert not spoken, spoken
 
 
+#: Waits for every animation that ends (a notification fading in) to end: a text halfway in is
+#: not the colour it will be read in. Endless ones (a spinner) are not waited for.
+ANIMATIONS_ENDED = """
+async () => { await Promise.all(document.getAnimations()
+  .filter(a => a.effect && a.effect.getComputedTiming().endTime !== Infinity)
+  .map(a => a.finished.catch(() => null))); }
+"""
+
+
 def low_contrast(page) -> list[str]:
+    page.evaluate(ANIMATIONS_ENDED)
     return sorted({f"{t['text']!r}: {t['ratio']:.2f}:1 ({t['colour']} on {t['under']})"
                    for t in page.evaluate(CONTRASTS) if t["ratio"] < MINIMUM_CONTRAST})
 
@@ -201,5 +211,4 @@ def test_every_kind_of_notification_has_enough_contrast(page, app, kind):
         page.get_by_role("button", name=STOP_BUTTON).click()
     notification = page.locator(".q-notification").first
     expect(notification).to_be_visible()
-    page.wait_for_timeout(1500)  # its entrance animation has ended: full opacity
     assert not low_contrast(page)
