@@ -103,6 +103,18 @@ def page(browser):
     context.close()
 
 
+def wait_for_the_link(page) -> None:
+    """Waits for the page's link to the app (NiceGUI's handshake). Until then each event waits on
+    its own 10 ms timer, so a field's new value can reach the app after a later click: on a loaded
+    machine a seat typed just after the page opened was saved as the old one."""
+    page.wait_for_function("() => window.did_handshake === true")
+
+
+@pytest.fixture
+def connected():
+    return wait_for_the_link
+
+
 @pytest.fixture
 def stop_in_another_tab(browser, app):
     """Press the emergency stop in a second tab (on the Facilitate page, opened first); returns
@@ -130,6 +142,7 @@ def start_teaching():
 
     def start(page, app, teacher: str = "Ann", activity: str = "Bingo") -> None:
         page.goto(f"{app.url}/teach")
+        wait_for_the_link(page)
         page.get_by_label("Your name (saved with every demonstration)").fill(teacher)
         if activity != "Bingo":
             page.get_by_label("Activity", exact=True).click()

@@ -136,8 +136,9 @@ def test_a_supervised_game_waits_for_the_caregiver_and_saves_what_she_picks(page
     assert saved[0]["robot_behavior"] == "greet"
 
 
-def test_the_residents_are_kept_for_the_facility_and_the_cameras_shown(page, app):
+def test_the_residents_are_kept_for_the_facility_and_the_cameras_shown(page, app, connected):
     page.goto(app.url)
+    connected(page)
     page.get_by_text("Residents taking part (6)").click()
     page.get_by_label("Resident 1: name").fill("Ada")
     page.get_by_label("Resident 2: seat").fill("3")  # Dorothy's seat
